@@ -1,0 +1,41 @@
+# make build: install missing Debian packages (as root), configure and build build/cogil.
+# make test:  build, then run every test through ctest.
+# make demo:  build, then walk through the guided demonstration.
+PACKAGES := cmake g++ make libeigen3-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev \
+            libgtest-dev libbenchmark-dev libtinyxml2-dev
+JOBS ?= $(shell nproc)
+BUILD_TYPE ?= RelWithDebInfo
+
+.PHONY: build deps test demo bench format clean
+
+build: deps
+	cmake -S . -B build -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) >/dev/null
+	cmake --build build -j $(JOBS)
+
+deps:
+	@missing=""; for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing:$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	  else \
+	    echo "missing Debian packages:$$missing (run 'make build' as root, or apt-get install them)"; exit 1; \
+	  fi; \
+	fi
+
+test: build
+	cd build && ctest --output-on-failure -j $(JOBS) --timeout 600
+
+demo: build
+	./build/cogil demo
+
+bench: build
+	./build/bench/cogil_benchmarks
+
+format:
+	git ls-files '*.h' '*.cpp' | xargs clang-format -i
+
+clean:
+	rm -rf build
