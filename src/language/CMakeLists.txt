@@ -1,0 +1,2 @@
+cogil_module(language SOURCES grammar.cpp command.cpp DEPS cogil::core)
+cogil_test(language_test SOURCES test/command_test.cpp DEPS cogil::language)

@@ -1,0 +1,43 @@
+// primitives: Table 5's generation toolbox (attractor, LWR reproduction, DMPs, potential fields,
+// gripper) as one family of dynamical systems. Pure math: no behaviors, no robots. cm and s.
+#pragma once
+
+#include <vector>
+
+#include "core/json_field.h"
+#include "core/types.h"
+
+namespace cogil {
+
+// A timed 3-D path of the hand with a gripper value per point (0 open, 1 closed); the output
+// motion vector P of Chapter III's "Motion Trajectories Generation".
+struct Trajectory {
+  std::vector<double> times;
+  std::vector<Vec3> points;
+  std::vector<double> gripper;
+
+  std::size_t size() const { return points.size(); }
+  bool empty() const { return points.empty(); }
+  void reserve(std::size_t n);
+  void push_back(double t, const Vec3& p, double grip);
+
+  double duration() const;     // last time - first time; 0 when fewer than 2 points
+  double path_length() const;  // sum of segment lengths
+  // Throws InputError (naming `where`) unless the three lists have equal length, times are
+  // finite and strictly increasing, and gripper values lie in [0, 1].
+  void validate(const std::string& where = "trajectory") const;
+};
+
+// Linear interpolation of position and gripper at time t (clamped to the ends).
+Vec3 position_at(const Trajectory& trajectory, double t);
+double gripper_at(const Trajectory& trajectory, double t);
+
+// `count` (>= 2) points evenly spaced in time over the same interval.
+Trajectory resample_uniform(const Trajectory& trajectory, std::size_t count);
+// Evenly spaced by `dt` from the first time; the last point is the trajectory's end.
+Trajectory resample_dt(const Trajectory& trajectory, double dt);
+
+Json to_json(const Trajectory& trajectory);
+Trajectory parse_trajectory(const JsonField& field);
+
+}  // namespace cogil
