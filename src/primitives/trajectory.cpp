@@ -87,6 +87,24 @@ Trajectory resample_dt(const Trajectory& trajectory, double dt) {
   return resample_uniform(trajectory, intervals + 1);
 }
 
+std::vector<Vec3> differentiate(const std::vector<Vec3>& values, double dt, bool periodic) {
+  const std::size_t n = values.size();
+  std::vector<Vec3> out(n, Vec3::Zero());
+  if (n < 3) {
+    if (n == 2 && !periodic) out[0] = out[1] = (values[1] - values[0]) / dt;
+    return out;
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) out[i] = (values[i + 1] - values[i - 1]) / (2 * dt);
+  if (periodic) {
+    out[0] = (values[1] - values[n - 1]) / (2 * dt);
+    out[n - 1] = (values[0] - values[n - 2]) / (2 * dt);
+  } else {
+    out[0] = (-3 * values[0] + 4 * values[1] - values[2]) / (2 * dt);
+    out[n - 1] = (3 * values[n - 1] - 4 * values[n - 2] + values[n - 3]) / (2 * dt);
+  }
+  return out;
+}
+
 Json to_json(const Trajectory& trajectory) {
   Json points = Json::array();
   for (const Vec3& p : trajectory.points) points.push_back({p.x(), p.y(), p.z()});

@@ -37,6 +37,10 @@ Trajectory resample_uniform(const Trajectory& trajectory, std::size_t count);
 // Evenly spaced by `dt` from the first time; the last point is the trajectory's end.
 Trajectory resample_dt(const Trajectory& trajectory, double dt);
 
+// Derivative of values sampled every dt: central differences, second-order one-sided at the ends
+// (or wrapping around when `periodic`, the samples then being one cycle without its repeat).
+std::vector<Vec3> differentiate(const std::vector<Vec3>& values, double dt, bool periodic = false);
+
 Json to_json(const Trajectory& trajectory);
 Trajectory parse_trajectory(const JsonField& field);
 

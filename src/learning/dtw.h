@@ -1,0 +1,44 @@
+// learning: dynamic time warping (DTW) between multi-dimensional sequences, and path helpers.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "core/types.h"
+
+namespace cogil {
+
+// A multi-dimensional sequence: one column per time sample (dimensions x samples).
+using Sequence = Eigen::MatrixXd;
+
+// Scratch rows for dtw(); reused across calls, it allocates only when a longer sequence arrives.
+struct DtwWorkspace {
+  std::vector<double> previous, current;
+};
+
+inline constexpr std::size_t kNoWindow = 0;
+
+// Time-normalized DTW of Sakoe and Chiba (1978), symmetric form: the local cost is the Euclidean
+// distance between samples, diagonal steps count twice, and the accumulated cost is divided by
+// n + m. Every warping path then weighs each sample of both sequences equally, so the result is
+// the mean distance between matched samples (in the samples' unit, cm for hand paths) and
+// approximates a continuous-time integral: resampling either sequence in time (another sample
+// count, the same curve) changes it only by the discretization error.
+// `window` is a Sakoe-Chiba band half-width in samples of the longer sequence, measured around
+// the diagonal joining (0,0) to (n-1,m-1); kNoWindow means unconstrained. Symmetric in a and b,
+// zero for dtw(a, a). Two rolling rows; with a workspace, no heap allocation once it is grown.
+// Throws std::invalid_argument when the dimensions differ or a sequence is empty.
+double dtw(const Eigen::Ref<const Sequence>& a, const Eigen::Ref<const Sequence>& b,
+           std::size_t window = kNoWindow, DtwWorkspace* workspace = nullptr);
+
+// The hand path of a demonstration as a 3 x N sequence.
+Eigen::Matrix3Xd hand_path(const Demonstration& demonstration);
+
+// `count` samples uniform in time from t.front() to t.back(), by linear interpolation.
+Eigen::Matrix3Xd resample(const std::vector<Sample>& samples, std::size_t count);
+
+// `count` samples uniform in the sample index (for sequences without time stamps).
+Sequence resample(const Eigen::Ref<const Sequence>& path, std::size_t count);
+
+}  // namespace cogil

@@ -1,0 +1,61 @@
+// planning: the behavior graph of Fig. 43 and the behavior sequence search of eq 65 (Dijkstra).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "memory/behavior.h"
+
+namespace cogil {
+
+// The matching rule of Fig. 43: behavior i may follow behavior j when j's post-result is i's
+// pre-condition. A pre-condition of 0 ("unnecessary") accepts any predecessor.
+inline bool accepts(int post_of_previous, int pre_of_next) {
+  return pre_of_next == 0 || pre_of_next == post_of_previous;
+}
+
+// Nodes are the library's behaviors. Edges j -> i wherever accepts(post_j, pre_i), except into
+// "starting", out of "ending" and self-loops; every behavior has an edge to "ending", which
+// closes each sequence (eq 65). Built by indexing behaviors by feature value, not all pairs.
+class BehaviorGraph {
+ public:
+  explicit BehaviorGraph(std::vector<Behavior> behaviors);
+
+  const std::vector<Behavior>& nodes() const { return nodes_; }
+  std::optional<std::size_t> index_of(const std::string& name) const;
+  std::size_t starting() const { return starting_; }
+  std::size_t ending() const { return ending_; }
+
+  bool has_edge(std::size_t from, std::size_t to) const;
+  std::vector<std::size_t> successors(std::size_t from) const;
+  std::vector<std::pair<std::size_t, std::size_t>> edges() const;
+
+  // The cheapest behavior for each (pre, post) pair: the condensed graph Dijkstra runs on.
+  const std::map<std::pair<int, int>, std::size_t>& cheapest() const { return cheapest_; }
+
+ private:
+  std::vector<Behavior> nodes_;
+  std::unordered_map<std::string, std::size_t> by_name_;
+  std::map<int, std::vector<std::size_t>> by_pre_;  // behaviors a sequence may enter
+  std::map<std::pair<int, int>, std::size_t> cheapest_;
+  std::size_t starting_ = 0;
+  std::size_t ending_ = 0;
+};
+
+struct SequenceResult {
+  std::vector<std::string> sequence;  // "starting", ..., the goal, "ending"; empty when none
+  std::vector<std::string> missing;   // behaviors that must be taught first
+  std::string reason;                 // why there is no sequence
+  double cost = 0;                    // sum of the costs of the behaviors entered
+};
+
+// Dijkstra's shortest path from "starting" to `goal`, "ending" appended (eq 65). Runs on the
+// condensed graph whose states are post-result values, so a query costs O(V^2) in the number of
+// distinct feature values, whatever the number of behaviors.
+SequenceResult find_sequence(const BehaviorGraph& graph, const std::string& goal);
+
+}  // namespace cogil

@@ -1,0 +1,48 @@
+// primitives: the 2nd-order attractor of eqs 66-67 / 71-72 and its exact one-step integration.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "core/json_field.h"
+#include "core/types.h"
+
+namespace cogil {
+
+// tau z' = alpha_z (beta_z (g - y) - z) + f,  tau y' = z  (eqs 66-67 with f = 0, eqs 71-72).
+struct SpringDamper {
+  double alpha_z = 25.0;
+  double beta_z = 25.0 / 4.0;  // alpha_z = 4 beta_z: critically damped
+
+  // InputError unless both are positive and alpha_z >= 4 beta_z (critically or over-damped, as
+  // eqs 66 and 71 require: no overshoot of the goal).
+  void validate(const std::string& where) const;
+};
+
+// Rows: y (position, cm) and z = tau * dy/dt; one column per axis.
+using SpringState = Eigen::Matrix<double, 2, 3>;
+
+// The exact transition of the linear system above over one step dt, for a goal held constant over
+// the step and a forcing term equal to the cubic Hermite interpolant of its values and time
+// derivatives at both ends. Error O(dt^4) in f only (RK4-like order), none in the spring itself.
+class ExactStep {
+ public:
+  ExactStep() = default;
+  ExactStep(const SpringDamper& gains, double tau, double dt);
+
+  double dt() const { return dt_; }
+  // Never allocates.
+  void advance(SpringState& state, const Vec3& goal, const Vec3& f0, const Vec3& df0,
+               const Vec3& f1, const Vec3& df1) const;
+
+ private:
+  Eigen::Matrix2d phi_ = Eigen::Matrix2d::Identity();
+  Eigen::Matrix<double, 2, 4> gamma_ = Eigen::Matrix<double, 2, 4>::Zero();  // responses to s^i
+  double dt_ = 0;
+  double alpha_beta_ = 0;
+};
+
+Json to_json(const SpringDamper& gains);
+SpringDamper parse_spring_damper(const JsonField& field);
+
+}  // namespace cogil

@@ -1,0 +1,174 @@
+#include "robot/kinematics.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace cogil {
+namespace {
+
+// Restart seeds: a Halton sequence (bases 2, 3, 5, 7, 11) over the inner 80% of each range.
+double halton(int index, int base) {
+  double f = 1, r = 0;
+  for (int i = index; i > 0; i /= base) {
+    f /= base;
+    r += f * (i % base);
+  }
+  return r;
+}
+
+JointVector restart_seed(const ArmModel& arm, int k, double hand_roll) {
+  constexpr std::array<int, kArmDof - 1> bases = {2, 3, 5, 7, 11};
+  JointVector q;
+  for (int i = 0; i < kArmDof - 1; ++i) {
+    q[i] = arm.lower[i] + (0.1 + 0.8 * halton(k + 1, bases[i])) * (arm.upper[i] - arm.lower[i]);
+  }
+  q[kArmDof - 1] = hand_roll;
+  return q;
+}
+
+struct Residual {
+  Eigen::Matrix<double, 6, 1> r;
+  double position_error;
+  double axis_error;
+  double cost;
+};
+
+Residual residual(const KinematicsWorkspace& ws, const ToolTarget& target, double weight) {
+  Residual res;
+  res.r.head<3>() = target.position - ws.tool_position;
+  res.position_error = res.r.head<3>().norm();
+  if (target.constrain_axis) {
+    const Vec3 a = ws.tool_axis();
+    res.r.tail<3>() = weight * (target.axis - a);
+    res.axis_error = std::atan2(a.cross(target.axis).norm(), a.dot(target.axis));
+  } else {
+    res.r.tail<3>().setZero();
+    res.axis_error = 0;
+  }
+  res.cost = res.r.squaredNorm();
+  return res;
+}
+
+bool converged(const Residual& res, const IkOptions& options) {
+  return res.position_error <= options.position_tolerance && res.axis_error <= options.axis_tolerance;
+}
+
+// Levenberg-Marquardt on the residual [p* - p; w (a* - a)], projected onto the joint limits.
+// d a / d q_k = axis_k x a, so the axis rows of the Jacobian are axis_k x a (eq 76 is solved
+// numerically; the IRS only needs a solution and its residual).
+IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, JointVector q,
+                    KinematicsWorkspace& ws, const IkOptions& options) {
+  const ArmModel& a = model.arm(arm);
+  const double w = options.axis_weight;
+  q = q.cwiseMax(a.lower).cwiseMin(a.upper);
+  forward_kinematics(model, arm, q, ws);
+  Residual best = residual(ws, target, w);
+  double lambda = 1e-2;
+  IkResult result;
+  for (; result.iterations < options.max_iterations && !converged(best, options); ++result.iterations) {
+    tool_jacobian(model, arm, q, ws);
+    Eigen::Matrix<double, 6, kArmDof> j;
+    j.topRows<3>() = ws.jacobian.topRows<3>();
+    if (target.constrain_axis) {
+      const Vec3 axis = ws.tool_axis();
+      for (int k = 0; k < kArmDof; ++k) j.block<3, 1>(3, k) = w * ws.joint_axes[k].cross(axis);
+    } else {
+      j.bottomRows<3>().setZero();
+    }
+    const Eigen::Matrix<double, kArmDof, kArmDof> jtj = j.transpose() * j;
+    const JointVector g = j.transpose() * best.r;
+    bool improved = false;
+    while (!improved && lambda < 1e8) {
+      Eigen::Matrix<double, kArmDof, kArmDof> h = jtj;
+      h.diagonal().array() += lambda * (1.0 + jtj.diagonal().array());
+      JointVector step = h.ldlt().solve(g);
+      const double largest = step.cwiseAbs().maxCoeff();
+      if (largest > 0.5) step *= 0.5 / largest;  // at most 0.5 rad per joint per iteration
+      const JointVector trial = (q + step).cwiseMax(a.lower).cwiseMin(a.upper);
+      forward_kinematics(model, arm, trial, ws);
+      const Residual res = residual(ws, target, w);
+      if (res.cost < best.cost) {
+        q = trial;
+        best = res;
+        lambda = std::max(lambda * 0.3, 1e-7);
+        improved = true;
+      } else {
+        lambda *= 10;
+      }
+    }
+    if (!improved) break;  // a local minimum (often at a joint limit)
+  }
+  result.success = converged(best, options);
+  result.q = q;
+  result.position_error = best.position_error;
+  result.axis_error = best.axis_error;
+  return result;
+}
+
+}  // namespace
+
+void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
+                        KinematicsWorkspace& ws) {
+  const ArmModel& a = model.arm(arm);
+  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();  // X_BJ of the current joint
+  for (int k = 0; k < kArmDof; ++k) {
+    const JointModel& joint = a.joints[k];
+    x = x * joint.origin;
+    ws.joint_positions[k] = x.translation();
+    ws.joint_axes[k] = x.linear() * joint.axis;
+    x.linear() = x.linear() * Eigen::AngleAxisd(q[k], joint.axis).toRotationMatrix();
+  }
+  x = x * a.tool;
+  ws.tool_position = x.translation();
+  ws.tool_rotation = x.linear();
+}
+
+const ArmJacobian& tool_jacobian(const RobotModel& model, Arm arm, const JointVector& q,
+                                 KinematicsWorkspace& ws) {
+  forward_kinematics(model, arm, q, ws);
+  for (int k = 0; k < kArmDof; ++k) {
+    ws.jacobian.block<3, 1>(0, k) = ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
+    ws.jacobian.block<3, 1>(3, k) = ws.joint_axes[k];
+  }
+  return ws.jacobian;
+}
+
+IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& target,
+                            const JointVector& seed, KinematicsWorkspace& ws,
+                            const IkOptions& options) {
+  const ArmModel& a = model.arm(arm);
+  const auto error = [](const IkResult& r) { return r.position_error + 10.0 * r.axis_error; };
+  IkResult best;
+  int iterations = 0;
+  for (int attempt = 0; attempt <= options.restarts + 1; ++attempt) {
+    JointVector start = seed;
+    if (attempt == 1) {
+      start = a.home;
+      start[kArmDof - 1] = seed[kArmDof - 1];
+    } else if (attempt > 1) {
+      start = restart_seed(a, attempt - 2, seed[kArmDof - 1]);
+    }
+    IkResult r = solve_from(model, arm, target, start, ws, options);
+    iterations += r.iterations;
+    if (attempt == 0 || (r.success && !best.success) || error(r) < error(best)) {
+      best = r;
+    }
+    best.attempts = attempt + 1;
+    if (best.success) break;
+  }
+  best.iterations = iterations;
+  forward_kinematics(model, arm, best.q, ws);  // leave the workspace at the answer
+  return best;
+}
+
+bool within_limits(const RobotModel& model, Arm arm, const JointVector& q) {
+  const ArmModel& a = model.arm(arm);
+  return (q.array() >= a.lower.array()).all() && (q.array() <= a.upper.array()).all();
+}
+
+JointVector clamp_to_limits(const RobotModel& model, Arm arm, const JointVector& q) {
+  const ArmModel& a = model.arm(arm);
+  return q.cwiseMax(a.lower).cwiseMin(a.upper);
+}
+
+}  // namespace cogil

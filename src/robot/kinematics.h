@@ -1,0 +1,72 @@
+// robot: forward kinematics, Jacobian and inverse kinematics of one arm (the IRS Kinematics
+// Module, eqs 76-77). Free functions over an immutable RobotModel and a preallocated
+// KinematicsWorkspace: no call allocates on the heap.
+#pragma once
+
+#include <array>
+
+#include "robot/robot_model.h"
+
+namespace cogil {
+
+// Rows 0-2: tool point velocity (cm/rad); rows 3-5: angular velocity (rad/rad). Base frame.
+using ArmJacobian = Eigen::Matrix<double, 6, kArmDof>;
+
+inline const Vec3 kToolDown(0, 0, -1);  // the push orientation: hand hanging straight down
+
+// Scratch and results of the last call; one per thread. Not shared between threads.
+struct KinematicsWorkspace {
+  std::array<Vec3, kArmDof> joint_positions;  // P1..P6 of eq 77 (cm, base frame)
+  std::array<Vec3, kArmDof> joint_axes;       // unit axes in the base frame
+  Vec3 tool_position = Vec3::Zero();          // the manipulation point
+  Eigen::Matrix3d tool_rotation = Eigen::Matrix3d::Identity();
+  ArmJacobian jacobian = ArmJacobian::Zero();
+
+  Vec3 tool_axis() const { return tool_rotation.col(2); }
+};
+
+// Eq 77: joint positions P1..P6, tool point and tool orientation for q. Fills `ws`.
+void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
+                        KinematicsWorkspace& ws);
+
+// Forward kinematics, then the geometric Jacobian of the tool point into ws.jacobian.
+const ArmJacobian& tool_jacobian(const RobotModel& model, Arm arm, const JointVector& q,
+                                 KinematicsWorkspace& ws);
+
+// A tool point to reach, optionally with the tool axis pointing along `axis`. The rotation about
+// the tool axis is free (the hand's roll joint keeps the seed's value).
+struct ToolTarget {
+  Vec3 position = Vec3::Zero();
+  Vec3 axis = kToolDown;
+  bool constrain_axis = true;
+};
+
+struct IkOptions {
+  double position_tolerance = 0.01;  // cm
+  double axis_tolerance = 1e-4;      // rad
+  double axis_weight = 20.0;         // cm per unit of axis error in the least-squares cost
+  int max_iterations = 100;          // per attempt
+  int restarts = 8;                  // deterministic restarts after the seed (home, then spread)
+};
+
+struct IkResult {
+  bool success = false;
+  JointVector q = JointVector::Zero();  // always within the joint limits
+  double position_error = 0;            // cm
+  double axis_error = 0;                // rad; 0 when the axis is not constrained
+  int iterations = 0;                   // over all attempts
+  int attempts = 0;
+};
+
+// Eq 76: joint angles that put the tool point at `target` (damped least squares with the joint
+// limits enforced), starting from `seed` (warm start from the previous via point), then from
+// home and from a fixed spread of configurations until one converges. On failure, the attempt
+// with the smallest error.
+IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& target,
+                            const JointVector& seed, KinematicsWorkspace& ws,
+                            const IkOptions& options = {});
+
+bool within_limits(const RobotModel& model, Arm arm, const JointVector& q);
+JointVector clamp_to_limits(const RobotModel& model, Arm arm, const JointVector& q);
+
+}  // namespace cogil

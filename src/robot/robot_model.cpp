@@ -1,0 +1,64 @@
+#include "robot/robot_model.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "robot/kinematics.h"
+
+namespace cogil {
+namespace {
+
+// Home: the tool point kHomeForward in front of the shoulder and kHomeDrop below it (30 cm above
+// the table), tool axis down, hand roll 0; solved once by IK from a bent-arm guess.
+constexpr double kHomeForward = 30.0;
+constexpr double kHomeDrop = 16.0;
+
+void derive(ArmModel& arm) {
+  const Eigen::Isometry3d x2 = arm.joints[0].origin * arm.joints[1].origin;
+  arm.shoulder = x2.translation();
+}
+
+}  // namespace
+
+RobotModel::RobotModel(std::string name, std::string source, ArmModel right, ArmModel left)
+    : name_(std::move(name)), source_(std::move(source)), arms_{std::move(right), std::move(left)} {
+  for (ArmModel& arm : arms_) {
+    derive(arm);
+    JointVector guess = 0.5 * (arm.lower + arm.upper);
+    guess[kArmDof - 1] = 0;
+    KinematicsWorkspace ws;
+    const ToolTarget target{arm.shoulder + Vec3(kHomeForward, 0, -kHomeDrop)};
+    arm.home = inverse_kinematics(*this, arm.arm, target, guess, ws).q;
+  }
+}
+
+WorkspaceParameters RobotModel::workspace(Arm which) const {
+  KinematicsWorkspace ws;
+  forward_kinematics(*this, which, JointVector::Zero(), ws);
+  WorkspaceParameters p;
+  p.length_shoulder = ws.joint_positions[1].norm();
+  for (int k = 1; k + 1 < kArmDof; ++k) {
+    p.length_arm += (ws.joint_positions[k + 1] - ws.joint_positions[k]).norm();
+  }
+  p.length_arm += (ws.tool_position - ws.joint_positions[kArmDof - 1]).norm();
+  return p;
+}
+
+RobotModel read_robot_model(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw_input_error(path, "", "", "cannot be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_robot_model(text.str(), path);
+}
+
+std::string default_robot_urdf() {
+  if (const char* data = std::getenv("COGIL_DATA"); data != nullptr && *data != '\0') {
+    return std::string(data) + "/robot/isac.urdf";
+  }
+  return std::string(COGIL_SOURCE_DIR) + "/data/robot/isac.urdf";
+}
+
+}  // namespace cogil

@@ -1,0 +1,89 @@
+// robot: the ISAC-like dual-arm model read from one URDF file, and its arm kinematics.
+//
+// Units: the URDF is in metres and radians (the URDF standard); the reader converts every length
+// to centimetres on load, so a RobotModel is in centimetres and radians like the rest of cogil.
+// Frame: the URDF's root link is the robot base frame of CONTRACT.md (origin midway between the
+// shoulders, x forward, y to the robot's left, z up; table top at z = -46 cm).
+//
+// What the reader expects of the URDF:
+//   - links "right_tool" and "left_tool": the manipulation point (tool point) of each hand; the
+//     tool frame's z axis is the tool axis, pointing out of the hand;
+//   - on the path from the root to each tool link, exactly six revolute joints, numbered 1..6 as
+//     in eqs 77-80 (any fixed joints between them are folded into the next joint's origin);
+//   - a collision cylinder on the child links of joints 2, 3 and 6: upper arm (Link 2, P2 -> P3),
+//     forearm (Link 3, P3 -> P4) and hand (end-effector, P6 -> tool point). Their radii are the
+//     widths w2, w3, we of eqs 78-80.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "core/types.h"
+
+namespace cogil {
+
+inline constexpr int kArmDof = 6;
+using JointVector = Eigen::Matrix<double, kArmDof, 1>;
+
+// One revolute joint of an arm chain.
+struct JointModel {
+  std::string name;
+  // X_PJ: this joint's frame (at q = 0) in the previous revolute joint's moving frame (the base
+  // frame for joint 1), in cm.
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  Vec3 axis = Vec3::UnitX();  // unit, in this joint's frame
+  double lower = 0;           // rad
+  double upper = 0;           // rad
+  double velocity = 0;        // rad/s, from <limit velocity>
+  double effort = 0;          // N m, from <limit effort>
+};
+
+// One 6-DOF arm: the chain, the tool point and the collision widths of eqs 78-80.
+struct ArmModel {
+  Arm arm = Arm::right;
+  std::array<JointModel, kArmDof> joints;
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // X_6T: tool frame in joint 6's frame
+  std::string tool_link;
+  double upper_arm_radius = 0;  // w2 (cm), Link 2
+  double forearm_radius = 0;    // w3 (cm), Link 3
+  double hand_radius = 0;       // we (cm), end-effector
+  Vec3 shoulder = Vec3::Zero();  // P2 at q = 0, base frame (cm): where the upper arm starts
+  JointVector lower = JointVector::Zero();
+  JointVector upper = JointVector::Zero();
+  // Hands in front of the body above the table, tool axis down (see robot_model.cpp).
+  JointVector home = JointVector::Zero();
+};
+
+// The workspace parameters of eqs 74-75, derived from the model.
+struct WorkspaceParameters {
+  double length_shoulder = 0;  // distance from the base origin to the shoulder P2 (cm)
+  double length_arm = 0;       // P2 -> P3 -> P4 -> P5 -> P6 -> tool point at q = 0 (cm)
+};
+
+// Immutable after loading; cheap to share by const reference, copyable as a value.
+class RobotModel {
+ public:
+  RobotModel(std::string name, std::string source, ArmModel right, ArmModel left);
+
+  const std::string& name() const { return name_; }
+  const std::string& source() const { return source_; }  // the file it was read from
+  const ArmModel& arm(Arm arm) const { return arms_[arm == Arm::right ? 0 : 1]; }
+  WorkspaceParameters workspace(Arm arm) const;
+
+ private:
+  std::string name_;
+  std::string source_;
+  std::array<ArmModel, 2> arms_;
+};
+
+// Reads a URDF file. Throws InputError naming the file, the element and the value at fault.
+RobotModel read_robot_model(const std::string& path);
+// Parses URDF text; `where` names the source in error messages.
+RobotModel parse_robot_model(std::string_view urdf, const std::string& where);
+
+// $COGIL_DATA/robot/isac.urdf when COGIL_DATA is set, else the source tree's data/robot/isac.urdf.
+std::string default_robot_urdf();
+
+}  // namespace cogil

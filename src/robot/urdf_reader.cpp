@@ -1,0 +1,238 @@
+// The URDF subset ISAC's description uses: links with collision cylinders, revolute and fixed
+// joints with origin, axis and limits. Lengths in metres are converted to centimetres here.
+#include <tinyxml2.h>
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "core/error.h"
+#include "robot/kinematics.h"
+#include "robot/robot_model.h"
+
+namespace cogil {
+namespace {
+
+constexpr double kCmPerMetre = 100.0;
+
+struct UrdfJoint {
+  std::string name;
+  std::string type;
+  std::string parent;
+  std::string child;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // cm
+  Vec3 axis = Vec3::UnitX();
+  double lower = 0, upper = 0, velocity = 0, effort = 0;
+};
+
+struct UrdfLink {
+  std::string name;
+  double cylinder_radius = -1;  // cm; negative when the link has no collision cylinder
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string where) : where_(std::move(where)) {}
+
+  [[noreturn]] void fail(const std::string& element, std::string_view value,
+                         std::string_view why) const {
+    throw_input_error(where_, element, value, why);
+  }
+
+  std::string attribute(const tinyxml2::XMLElement& e, const std::string& path,
+                        const char* name) const {
+    const char* text = e.Attribute(name);
+    if (text == nullptr) fail(path, "", std::string("has no attribute '") + name + "'");
+    return text;
+  }
+
+  double number(std::string_view text, const std::string& path) const {
+    const auto first = text.find_first_not_of(" \t\n\r");
+    if (first == std::string_view::npos) fail(path, "''", "is not a number");
+    const std::string_view trimmed = text.substr(first, text.find_last_not_of(" \t\n\r") - first + 1);
+    double value = 0;
+    const auto [end, ec] = std::from_chars(trimmed.data(), trimmed.data() + trimmed.size(), value);
+    if (ec != std::errc() || end != trimmed.data() + trimmed.size() || !std::isfinite(value)) {
+      fail(path, "'" + std::string(text) + "'", "is not a finite number");
+    }
+    return value;
+  }
+
+  Vec3 triple(const char* text, const std::string& path) const {
+    std::vector<std::string_view> parts;
+    std::string_view rest(text);
+    while (!rest.empty()) {
+      const auto start = rest.find_first_not_of(" \t\n\r");
+      if (start == std::string_view::npos) break;
+      rest.remove_prefix(start);
+      const auto stop = std::min(rest.find_first_of(" \t\n\r"), rest.size());
+      parts.push_back(rest.substr(0, stop));
+      rest.remove_prefix(stop);
+    }
+    if (parts.size() != 3) fail(path, "'" + std::string(text) + "'", "is not three numbers");
+    return {number(parts[0], path), number(parts[1], path), number(parts[2], path)};
+  }
+
+  // <origin xyz="m m m" rpy="roll pitch yaw"/>: R = Rz(yaw) Ry(pitch) Rx(roll) (URDF standard).
+  Eigen::Isometry3d origin(const tinyxml2::XMLElement* e, const std::string& path) const {
+    Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+    if (e == nullptr) return x;
+    if (const char* xyz = e->Attribute("xyz")) {
+      x.translation() = kCmPerMetre * triple(xyz, path + "/origin@xyz");
+    }
+    if (const char* rpy = e->Attribute("rpy")) {
+      const Vec3 a = triple(rpy, path + "/origin@rpy");
+      x.linear() = (Eigen::AngleAxisd(a.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), Vec3::UnitY()) *
+                    Eigen::AngleAxisd(a.x(), Vec3::UnitX()))
+                       .toRotationMatrix();
+    }
+    return x;
+  }
+
+  UrdfLink link(const tinyxml2::XMLElement& e) const {
+    UrdfLink link;
+    link.name = attribute(e, "robot/link", "name");
+    const std::string path = "link[" + link.name + "]";
+    for (auto* c = e.FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
+      const auto* geometry = c->FirstChildElement("geometry");
+      const auto* cylinder = geometry ? geometry->FirstChildElement("cylinder") : nullptr;
+      if (cylinder == nullptr) continue;
+      const std::string cpath = path + "/collision/geometry/cylinder@radius";
+      link.cylinder_radius = kCmPerMetre * number(attribute(*cylinder, cpath, "radius"), cpath);
+      if (link.cylinder_radius <= 0) fail(cpath, std::to_string(link.cylinder_radius), "is not positive");
+    }
+    return link;
+  }
+
+  UrdfJoint joint(const tinyxml2::XMLElement& e) const {
+    UrdfJoint j;
+    j.name = attribute(e, "robot/joint", "name");
+    const std::string path = "joint[" + j.name + "]";
+    j.type = attribute(e, path, "type");
+    const auto* parent = e.FirstChildElement("parent");
+    const auto* child = e.FirstChildElement("child");
+    if (parent == nullptr) fail(path + "/parent", "", "is missing");
+    if (child == nullptr) fail(path + "/child", "", "is missing");
+    j.parent = attribute(*parent, path + "/parent", "link");
+    j.child = attribute(*child, path + "/child", "link");
+    j.origin = origin(e.FirstChildElement("origin"), path);
+    if (j.type != "revolute") return j;
+    if (const auto* axis = e.FirstChildElement("axis")) {
+      j.axis = triple(attribute(*axis, path + "/axis", "xyz").c_str(), path + "/axis@xyz");
+      if (j.axis.norm() < 1e-9) fail(path + "/axis@xyz", "0 0 0", "is not a direction");
+      j.axis.normalize();
+    }
+    const auto* limit = e.FirstChildElement("limit");
+    if (limit == nullptr) fail(path + "/limit", "", "is missing (required for a revolute joint)");
+    const std::string lpath = path + "/limit";
+    j.lower = number(attribute(*limit, lpath, "lower"), lpath + "@lower");
+    j.upper = number(attribute(*limit, lpath, "upper"), lpath + "@upper");
+    j.velocity = number(attribute(*limit, lpath, "velocity"), lpath + "@velocity");
+    j.effort = number(attribute(*limit, lpath, "effort"), lpath + "@effort");
+    if (!(j.lower < j.upper)) {
+      fail(lpath, std::to_string(j.lower) + ".." + std::to_string(j.upper), "is an empty range");
+    }
+    return j;
+  }
+
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string where_;
+};
+
+ArmModel build_arm(const Reader& reader, Arm arm, const std::string& tool_link,
+                   const std::map<std::string, UrdfJoint>& joint_by_child,
+                   const std::map<std::string, UrdfLink>& links, const std::string& root) {
+  if (!links.contains(tool_link)) reader.fail("robot/link", tool_link, "is missing (the tool point)");
+  std::vector<const UrdfJoint*> chain;  // tool -> root
+  for (std::string link = tool_link; link != root;) {
+    const auto it = joint_by_child.find(link);
+    if (it == joint_by_child.end() || chain.size() > links.size()) {
+      reader.fail("link[" + link + "]", "", "is not connected to the root link '" + root + "'");
+    }
+    chain.push_back(&it->second);
+    link = it->second.parent;
+  }
+  ArmModel model;
+  model.arm = arm;
+  model.tool_link = tool_link;
+  Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();
+  int n = 0;
+  std::array<std::string, kArmDof> child_links;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const UrdfJoint& j = **it;
+    const std::string path = "joint[" + j.name + "]";
+    pending = pending * j.origin;
+    if (j.type == "fixed") continue;
+    if (j.type != "revolute") reader.fail(path + "@type", j.type, "is not supported (revolute or fixed)");
+    if (n == kArmDof) {
+      reader.fail(path, "", "is a 7th revolute joint on the path to '" + tool_link + "' (expected 6)");
+    }
+    model.joints[n] = {j.name, pending, j.axis, j.lower, j.upper, j.velocity, j.effort};
+    child_links[n] = j.child;
+    model.lower[n] = j.lower;
+    model.upper[n] = j.upper;
+    pending.setIdentity();
+    ++n;
+  }
+  if (n != kArmDof) {
+    reader.fail("link[" + tool_link + "]", std::to_string(n),
+                "revolute joints on its path from the root (expected 6)");
+  }
+  model.tool = pending;
+  const auto radius = [&](int joint_index, const char* what) {
+    const UrdfLink& link = links.at(child_links[joint_index]);
+    if (link.cylinder_radius <= 0) {
+      reader.fail("link[" + link.name + "]/collision/geometry/cylinder", "",
+                  std::string("is missing (the ") + what + "'s width)");
+    }
+    return link.cylinder_radius;
+  };
+  model.upper_arm_radius = radius(1, "upper arm");
+  model.forearm_radius = radius(2, "forearm");
+  model.hand_radius = radius(5, "hand");
+  return model;
+}
+
+}  // namespace
+
+RobotModel parse_robot_model(std::string_view urdf, const std::string& where) {
+  Reader reader(where);
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(urdf.data(), urdf.size()) != tinyxml2::XML_SUCCESS) {
+    reader.fail("line " + std::to_string(doc.ErrorLineNum()), "", doc.ErrorStr());
+  }
+  const auto* robot = doc.FirstChildElement("robot");
+  if (robot == nullptr) reader.fail("robot", "", "root element is missing");
+  std::map<std::string, UrdfLink> links;
+  for (auto* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
+    UrdfLink link = reader.link(*e);
+    const std::string name = link.name;
+    if (!links.emplace(name, std::move(link)).second) reader.fail("robot/link", name, "is defined twice");
+  }
+  std::map<std::string, UrdfJoint> joint_by_child;
+  for (auto* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    UrdfJoint j = reader.joint(*e);
+    const std::string path = "joint[" + j.name + "]";
+    if (!links.contains(j.parent)) reader.fail(path + "/parent@link", j.parent, "is not a link");
+    if (!links.contains(j.child)) reader.fail(path + "/child@link", j.child, "is not a link");
+    const std::string child = j.child;
+    if (!joint_by_child.emplace(child, std::move(j)).second) {
+      reader.fail(path + "/child@link", child, "already has a parent joint");
+    }
+  }
+  std::string root;
+  for (const auto& [name, link] : links) {
+    if (joint_by_child.contains(name)) continue;
+    if (!root.empty()) reader.fail("robot/link", name, "is a second root (the first is '" + root + "')");
+    root = name;
+  }
+  if (root.empty()) reader.fail("robot", "", "has no root link");
+  ArmModel right = build_arm(reader, Arm::right, "right_tool", joint_by_child, links, root);
+  ArmModel left = build_arm(reader, Arm::left, "left_tool", joint_by_child, links, root);
+  return RobotModel(reader.attribute(*robot, "robot", "name"), where, std::move(right), std::move(left));
+}
+
+}  // namespace cogil
