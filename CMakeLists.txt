@@ -66,7 +66,11 @@ endfunction()
 # toolbox" the seed keeps in memory) stand beside core: every later module may use them.
 set(COGIL_MODULES core robot primitives perception memory learning language planning motion rehearsal
                   executive execution speech apps)
+set(COGIL_SKIP_MODULES "" CACHE STRING "Modules to leave out of the build (work in progress)")
 foreach(m ${COGIL_MODULES})
+  if(m IN_LIST COGIL_SKIP_MODULES)
+    continue()
+  endif()
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${m}/CMakeLists.txt)
     add_subdirectory(src/${m})
   endif()

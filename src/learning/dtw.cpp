@@ -27,10 +27,44 @@ Band band(std::size_t i, std::size_t n, std::size_t m, std::size_t window) {
           static_cast<std::size_t>(std::min(hi, static_cast<double>(m - 1)))};
 }
 
-double distance(const double* p, const double* q, Eigen::Index dims) {
-  double sum = 0;
-  for (Eigen::Index k = 0; k < dims; ++k) sum += (p[k] - q[k]) * (p[k] - q[k]);
-  return std::sqrt(sum);
+// Rows are stored shifted by one: row[0] stands for column -1, so that the first column's
+// diagonal predecessor needs no branch. Cells outside the band hold infinity. The distances of a
+// row are computed first, vectorized over b's samples held dimension by dimension, in single
+// precision (1e-7 relative, far below a depth camera's millimetres; four square roots per SSE
+// instruction); the recurrence then adds them in double precision.
+double dtw_rows(const Eigen::Ref<const Sequence>& a, std::size_t m, std::size_t window,
+                const float* b_by_dim, float* dist, double* prev, double* cur) {
+  using Row = Eigen::Map<Eigen::ArrayXf>;
+  using ConstRow = Eigen::Map<const Eigen::ArrayXf>;
+  const auto n = static_cast<std::size_t>(a.cols());
+  const Eigen::Index dims = a.rows();
+
+  Band r = band(0, n, m, window);
+  prev[0] = 0;  // virtual row -1: only the start cell (-1, -1) is reachable, at zero cost
+  std::fill(prev + 1, prev + r.last + 2, kInf);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto width = static_cast<Eigen::Index>(r.last - r.first + 1);
+    Row d(dist, width);
+    d.setZero();
+    for (Eigen::Index k = 0; k < dims; ++k)
+      d += (ConstRow(b_by_dim + k * m + r.first, width) -
+            static_cast<float>(a(k, static_cast<Eigen::Index>(i))))
+               .square();
+    d = d.sqrt();
+    cur[r.first] = kInf;  // column first - 1 (or the sentinel)
+    double left = kInf;
+    for (std::size_t j = r.first; j <= r.last; ++j) {
+      const double dj = static_cast<double>(dist[j - r.first]);
+      left = std::min(std::min(prev[j + 1] + dj, prev[j] + 2 * dj), left + dj);
+      cur[j + 1] = left;
+    }
+    if (i + 1 == n) return cur[m] / static_cast<double>(n + m);
+    const Band next = band(i + 1, n, m, window);
+    std::fill(cur + r.last + 2, cur + next.last + 2, kInf);  // columns the next row reads
+    std::swap(prev, cur);
+    r = next;
+  }
+  return kInf;  // unreachable: n > 0
 }
 
 }  // namespace
@@ -41,44 +75,20 @@ double dtw(const Eigen::Ref<const Sequence>& a, const Eigen::Ref<const Sequence>
     throw std::invalid_argument("dtw: dimensions differ: " + std::to_string(a.rows()) + " and " +
                                 std::to_string(b.rows()));
   if (a.cols() == 0 || b.cols() == 0) throw std::invalid_argument("dtw: empty sequence");
-  const auto n = static_cast<std::size_t>(a.cols());
   const auto m = static_cast<std::size_t>(b.cols());
-  const Eigen::Index dims = a.rows();
+  const auto dims = static_cast<std::size_t>(b.rows());
   DtwWorkspace local;
   DtwWorkspace& ws = workspace ? *workspace : local;
-  if (ws.previous.size() < m) ws.previous.resize(m);
-  if (ws.current.size() < m) ws.current.resize(m);
-  double* prev = ws.previous.data();
-  double* cur = ws.current.data();
-  const double* bdata = b.data();
-  const Eigen::Index bstride = b.outerStride();
-
-  Band last_band{0, 0};
-  for (std::size_t i = 0; i < n; ++i) {
-    const Band r = band(i, n, m, window);
-    const double* p = a.data() + static_cast<Eigen::Index>(i) * a.outerStride();
-    // Cells outside the band are infinite; only the neighbours of this band need resetting.
-    if (r.first > 0) cur[r.first - 1] = kInf;
-    double left = kInf;  // cur[j - 1]
-    for (std::size_t j = r.first; j <= r.last; ++j) {
-      const double d = distance(p, bdata + static_cast<Eigen::Index>(j) * bstride, dims);
-      double best;
-      if (i == 0) {
-        best = j == 0 ? 2 * d : left + d;
-      } else {
-        const bool up_in = j >= last_band.first && j <= last_band.last;
-        const bool diag_in = j >= 1 && j - 1 >= last_band.first && j - 1 <= last_band.last;
-        const double up = up_in ? prev[j] + d : kInf;
-        const double diag = diag_in ? prev[j - 1] + 2 * d : kInf;
-        best = std::min({up, diag, left + d});
-      }
-      cur[j] = best;
-      left = best;
-    }
-    last_band = r;
-    std::swap(prev, cur);
-  }
-  return prev[m - 1] / static_cast<double>(n + m);
+  if (ws.previous.size() < m + 1) ws.previous.resize(m + 1);
+  if (ws.current.size() < m + 1) ws.current.resize(m + 1);
+  if (ws.distance.size() < m) ws.distance.resize(m);
+  if (ws.b_by_dim.size() < dims * m) ws.b_by_dim.resize(dims * m);
+  for (std::size_t j = 0; j < m; ++j)
+    for (std::size_t k = 0; k < dims; ++k)
+      ws.b_by_dim[k * m + j] =
+          static_cast<float>(b(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)));
+  return dtw_rows(a, m, window, ws.b_by_dim.data(), ws.distance.data(), ws.previous.data(),
+                  ws.current.data());
 }
 
 Eigen::Matrix3Xd hand_path(const Demonstration& demonstration) {

@@ -15,6 +15,7 @@ using Sequence = Eigen::MatrixXd;
 // Scratch rows for dtw(); reused across calls, it allocates only when a longer sequence arrives.
 struct DtwWorkspace {
   std::vector<double> previous, current;
+  std::vector<float> distance, b_by_dim;
 };
 
 inline constexpr std::size_t kNoWindow = 0;

@@ -28,3 +28,31 @@ bool is_valid_condition(int value) { return (value >= 0 && value <= 4) || value 
 bool is_valid_internal(int value) { return value >= 0 && value <= 3; }
 
 }  // namespace cogil
+
+namespace cogil {
+
+Json to_json(const Behavior& b) {
+  Json j = {{"id", b.id},
+            {"name", b.name},
+            {"pre", b.pre},
+            {"post", b.post},
+            {"internal", b.internal},
+            {"prerequisite", b.prerequisite ? Json(*b.prerequisite) : Json(nullptr)},
+            {"demonstrations", b.demonstrations},
+            {"source", b.source},
+            {"created", b.created},
+            {"cost", b.cost}};
+  Json models = Json::object();
+  auto add = [&](const char* key, const std::string& text) {
+    if (text.empty()) return;
+    const Json parsed = Json::parse(text, nullptr, false);
+    models[key] = parsed.is_discarded() ? Json(text) : parsed;
+  };
+  add("original", b.original_model);
+  add("latent", b.latent_model);
+  add("projection", b.projection_matrix);
+  if (!models.empty()) j["models"] = models;
+  return j;
+}
+
+}  // namespace cogil

@@ -52,3 +52,11 @@ struct Behavior {
 };
 
 }  // namespace cogil
+
+#include "core/json_field.h"
+
+namespace cogil {
+// {"id", "name", "pre", "post", "internal", "prerequisite", "demonstrations", "source", "created",
+//  "cost", "models": {"original", "latent", "projection"} (only those present)}
+Json to_json(const Behavior& behavior);
+}  // namespace cogil

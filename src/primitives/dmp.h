@@ -70,7 +70,7 @@ class DmpIntegrator {
   void step(const Vec3& goal_now);  // toward a moved (virtual) goal, eq 73
 
   double time() const { return t_; }
-  double phase() const { return dmp_->phase(t_, tau_); }
+  double phase() const { return phase_at(t_); }
   Vec3 position() const { return state_.row(0).transpose(); }
   Vec3 velocity() const { return state_.row(1).transpose() / tau_; }
   const Vec3& goal() const { return goal_; }
@@ -78,6 +78,7 @@ class DmpIntegrator {
   double dt() const { return exact_.dt(); }
 
  private:
+  double phase_at(double t) const { return dmp_->phase(t, tau_); }
   void forcing(double t, Vec3& f, Vec3& df) const;  // f(t) and df/dt
 
   const Dmp* dmp_;

@@ -90,7 +90,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
       if (res.cost < best.cost) {
         q = trial;
         best = res;
-        lambda = std::max(lambda * 0.3, 1e-7);
+        lambda = std::max(lambda * 0.1, 1e-9);
         improved = true;
       } else {
         lambda *= 10;

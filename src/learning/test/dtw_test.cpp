@@ -1,0 +1,133 @@
+#include "learning/dtw.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace cogil {
+namespace {
+
+// A smooth 3-D curve (cm) sampled at `count` points of its parameter in [0, 1].
+Sequence curve(std::size_t count, double phase = 0) {
+  Sequence p(3, static_cast<Eigen::Index>(count));
+  for (std::size_t i = 0; i < count; ++i) {
+    const double s = count == 1 ? 0 : static_cast<double>(i) / (count - 1.0);
+    p.col(static_cast<Eigen::Index>(i)) << 20 * std::cos(4 * s + phase), 20 * std::sin(4 * s),
+        30 * s;
+  }
+  return p;
+}
+
+Sequence random_walk(std::size_t count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> step(0, 2);
+  Sequence p = Sequence::Zero(3, static_cast<Eigen::Index>(count));
+  for (Eigen::Index i = 1; i < p.cols(); ++i)
+    p.col(i) = p.col(i - 1) + Eigen::Vector3d(step(rng), step(rng), step(rng));
+  return p;
+}
+
+TEST(Dtw, ZeroOnItself) {
+  const Sequence a = random_walk(80, 1);
+  EXPECT_EQ(dtw(a, a), 0.0);
+  EXPECT_EQ(dtw(a, a, 5), 0.0);
+}
+
+TEST(Dtw, SymmetricWithAndWithoutWindow) {
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    const Sequence a = random_walk(40 + seed * 7, seed), b = random_walk(90 - seed * 3, seed + 100);
+    EXPECT_EQ(dtw(a, b), dtw(b, a));
+    EXPECT_EQ(dtw(a, b, 6), dtw(b, a, 6));
+  }
+}
+
+TEST(Dtw, ConstantOffsetIsTheMeanDistance) {
+  Sequence a = Sequence::Zero(3, 50);
+  for (Eigen::Index i = 0; i < a.cols(); ++i) a(0, i) = static_cast<double>(i);
+  Sequence b = a;
+  b.row(1).array() += 3.0;
+  EXPECT_NEAR(dtw(a, b), 3.0, 1e-12);  // every matched pair is 3 cm apart, n + m normalization
+}
+
+TEST(Dtw, InvariantToResamplingInTime) {
+  const Sequence a = curve(100), b = curve(100, 0.5);
+  const double reference = dtw(a, b);
+  const double length = 85.0;  // cm: an 80 cm arc rising 30 cm
+  for (std::size_t count : {37u, 64u, 250u, 400u}) {
+    // The same curve sampled otherwise: only the discretization error of the coarser sampling.
+    const double spacing = length / (static_cast<double>(std::min<std::size_t>(count, 100)) - 1);
+    EXPECT_LT(dtw(a, curve(count)), 0.3 * spacing) << count;
+    EXPECT_LT(dtw(a, curve(count)), 0.15 * reference) << count;
+    EXPECT_NEAR(dtw(curve(count), curve(2 * count + 3, 0.5)), reference, 0.05 * reference)
+        << count;
+  }
+}
+
+TEST(Dtw, WindowNeverBeatsTheUnconstrainedOptimum) {
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    const Sequence a = random_walk(60, seed), b = random_walk(75, seed + 50);
+    const double free = dtw(a, b);
+    double previous = std::numeric_limits<double>::infinity();
+    for (std::size_t w : {1u, 3u, 10u, 30u, 100u}) {
+      const double banded = dtw(a, b, w);
+      EXPECT_GE(banded, free - 1e-12);
+      EXPECT_LE(banded, previous + 1e-12);  // a wider band can only help
+      previous = banded;
+    }
+    EXPECT_NEAR(previous, free, 1e-12);  // a band wider than the sequences is no band
+  }
+}
+
+TEST(Dtw, MatchesABruteForceFullMatrix) {
+  const Sequence a = random_walk(23, 7), b = random_walk(31, 8);
+  const auto n = a.cols(), m = b.cols();
+  Eigen::MatrixXd g(n, m);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double d = (a.col(i) - b.col(j)).norm();
+      if (i == 0 && j == 0) g(i, j) = 2 * d;
+      else {
+        double best = std::numeric_limits<double>::infinity();
+        if (i > 0) best = std::min(best, g(i - 1, j) + d);
+        if (j > 0) best = std::min(best, g(i, j - 1) + d);
+        if (i > 0 && j > 0) best = std::min(best, g(i - 1, j - 1) + 2 * d);
+        g(i, j) = best;
+      }
+    }
+  EXPECT_NEAR(dtw(a, b), g(n - 1, m - 1) / static_cast<double>(n + m), 1e-9);
+}
+
+TEST(Dtw, WorkspaceIsReusedAcrossSizes) {
+  DtwWorkspace ws;
+  const Sequence a = random_walk(50, 3), b = random_walk(70, 4), c = random_walk(20, 5);
+  EXPECT_EQ(dtw(a, b, kNoWindow, &ws), dtw(a, b));
+  EXPECT_EQ(dtw(c, a, 4, &ws), dtw(c, a, 4));
+  EXPECT_EQ(dtw(a, b, kNoWindow, &ws), dtw(a, b));
+}
+
+TEST(Dtw, RejectsMismatchedInput) {
+  EXPECT_THROW(dtw(Sequence(3, 4), Sequence(2, 4)), std::invalid_argument);
+  EXPECT_THROW(dtw(Sequence(3, 0), Sequence(3, 4)), std::invalid_argument);
+}
+
+TEST(Dtw, OneSampleSequences) {
+  Sequence a(3, 1), b(3, 5);
+  a << 0, 0, 0;
+  b.setZero();
+  b.row(0).setConstant(4);
+  EXPECT_NEAR(dtw(a, b), 4.0, 1e-12);
+}
+
+TEST(Resample, UniformInTime) {
+  std::vector<Sample> samples = {{0.0, Vec3(0, 0, 0), 0}, {1.0, Vec3(10, 0, 0), 0},
+                                 {3.0, Vec3(10, 20, 0), 0}};
+  const Eigen::Matrix3Xd p = resample(samples, 4);
+  EXPECT_TRUE(p.col(0).isApprox(Vec3(0, 0, 0)));
+  EXPECT_TRUE(p.col(1).isApprox(Vec3(10, 0, 0)));
+  EXPECT_TRUE(p.col(2).isApprox(Vec3(10, 10, 0)));
+  EXPECT_TRUE(p.col(3).isApprox(Vec3(10, 20, 0)));
+}
+
+}  // namespace
+}  // namespace cogil

@@ -1,0 +1,81 @@
+// Table 5's primitives: the cost of a DMP rollout and of an LWR fit.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "primitives/dmp.h"
+#include "primitives/potential_field.h"
+
+namespace cogil {
+namespace {
+
+Trajectory demo() {
+  Trajectory t;
+  for (int k = 0; k <= 200; ++k) {
+    const double s = k / 200.0, m = s * s * s * (10 - 15 * s + 6 * s * s);
+    const double bump = std::pow(std::sin(std::numbers::pi * s), 2);
+    t.push_back(2.0 * s, Vec3(40, -30, 0) + m * Vec3(20, 40, 20) + Vec3(-8, 0, 12) * bump, 0);
+  }
+  return t;
+}
+
+// 100 steps of a 3-D DMP with 10 basis functions (dmpbbo: 42 us Euler, 208 us RK4).
+void BM_DmpRollout100Steps(benchmark::State& state) {
+  const Dmp dmp = learn_dmp(demo(), {.basis_count = 10});
+  RolloutSpec spec = demonstrated_spec(dmp);
+  spec.dt = spec.tau / 100;
+  for (auto _ : state) {
+    Trajectory out = rollout(dmp, spec);
+    benchmark::DoNotOptimize(out.points.back());
+  }
+}
+BENCHMARK(BM_DmpRollout100Steps)->Unit(benchmark::kMicrosecond);
+
+// The bare integration loop: integrator construction (matrix exponential) and 100 steps.
+void BM_DmpIntegrate100Steps(benchmark::State& state) {
+  const Dmp dmp = learn_dmp(demo(), {.basis_count = 10});
+  for (auto _ : state) {
+    DmpIntegrator integrator(dmp, dmp.start, dmp.goal, dmp.tau, dmp.tau / 100);
+    for (int k = 0; k < 100; ++k) integrator.step();
+    benchmark::DoNotOptimize(integrator.position());
+  }
+}
+BENCHMARK(BM_DmpIntegrate100Steps)->Unit(benchmark::kMicrosecond);
+
+void BM_PotentialFieldDmpRollout100Steps(benchmark::State& state) {
+  const Dmp dmp = learn_dmp(demo(), {.basis_count = 10});
+  RolloutSpec spec = demonstrated_spec(dmp);
+  spec.dt = spec.tau / 50;  // 2 tau: 100 steps
+  const BoxObstacle box{Vec3(46, -10, 22), Vec3(8, 8, 8)};
+  for (auto _ : state) {
+    Trajectory out = rollout_avoiding(dmp, spec, {&box, 1});
+    benchmark::DoNotOptimize(out.points.back());
+  }
+}
+BENCHMARK(BM_PotentialFieldDmpRollout100Steps)->Unit(benchmark::kMicrosecond);
+
+// Learning: finite differences of a 201-point demonstration and the LWR fit.
+void BM_LearnDmp(benchmark::State& state) {
+  const Trajectory t = demo();
+  for (auto _ : state) benchmark::DoNotOptimize(learn_dmp(t, {.basis_count = static_cast<int>(state.range(0))}));
+}
+BENCHMARK(BM_LearnDmp)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
+
+void BM_LwrFit(benchmark::State& state) {
+  std::vector<double> xs;
+  std::vector<Vec3> ys;
+  for (int k = 0; k <= 200; ++k) {
+    xs.push_back(k / 100.0);
+    ys.push_back(Vec3(std::sin(xs.back()), std::cos(xs.back()), xs.back()));
+  }
+  Lwr model = gaussian_basis(static_cast<int>(state.range(0)), 0, 2);
+  for (auto _ : state) {
+    fit_lwr(model, xs, ys);
+    benchmark::DoNotOptimize(model.offsets.data());
+  }
+}
+BENCHMARK(BM_LwrFit)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace cogil

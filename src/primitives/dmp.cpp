@@ -1,0 +1,182 @@
+#include "primitives/dmp.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "core/files.h"
+
+namespace cogil {
+
+Vec3 Dmp::spatial_scale(const Vec3& start_now, const Vec3& goal_now) const {
+  Vec3 k = Vec3::Ones();
+  for (int i = 0; i < 3; ++i)
+    if (amplitude[i] != 0) k[i] = (goal_now[i] - start_now[i]) / amplitude[i];
+  return k;
+}
+
+void Dmp::validate(const std::string& where) const {
+  gains.validate(where);
+  if (!(alpha_x > 0) || !std::isfinite(alpha_x))
+    throw_input_error(where, "alpha_x", std::to_string(alpha_x), "is not positive");
+  if (!(tau > 0) || !std::isfinite(tau))
+    throw_input_error(where, "tau", std::to_string(tau), "is not positive");
+  if (!start.allFinite() || !goal.allFinite() || !amplitude.allFinite())
+    throw_input_error(where, "start/goal/amplitude", "", "are not all finite");
+  if (forcing.kind != BasisKind::gaussian)
+    throw_input_error(where, "forcing.kind", to_string(forcing.kind), "is not gaussian");
+  forcing.validate(where + ": forcing");
+}
+
+Dmp attractor(const SpringDamper& gains, double tau) {
+  Dmp dmp;
+  dmp.gains = gains;
+  dmp.tau = tau;
+  dmp.forcing = basis_with_centers(BasisKind::gaussian, Eigen::VectorXd(0));
+  dmp.validate("attractor");
+  return dmp;
+}
+
+Dmp learn_dmp(const Trajectory& demonstration, const DmpOptions& options) {
+  return learn_dmp(std::span<const Trajectory>(&demonstration, 1), options);
+}
+
+Dmp learn_dmp(std::span<const Trajectory> demonstrations, const DmpOptions& options) {
+  if (demonstrations.empty()) throw_input_error("learn_dmp", "demonstrations", "", "are empty");
+  if (options.basis_count < 1)
+    throw_input_error("learn_dmp", "basis_count", std::to_string(options.basis_count),
+                      "is below 1");
+  Dmp dmp;
+  dmp.gains = options.gains;
+  dmp.alpha_x = options.alpha_x;
+  dmp.tau = 0;
+  Vec3 sign_min = Vec3::Constant(1e300), sign_max = Vec3::Constant(-1e300);
+  for (std::size_t i = 0; i < demonstrations.size(); ++i) {
+    const Trajectory& demo = demonstrations[i];
+    const std::string where = "demonstration " + std::to_string(i);
+    demo.validate(where);
+    if (demo.size() < 3) throw_input_error(where, "points", std::to_string(demo.size()), "< 3");
+    const Vec3 amp = demo.points.back() - demo.points.front();
+    dmp.tau += demo.duration();
+    dmp.start += demo.points.front();
+    dmp.goal += demo.points.back();
+    sign_min = sign_min.cwiseMin(amp);
+    sign_max = sign_max.cwiseMax(amp);
+  }
+  const double count = static_cast<double>(demonstrations.size());
+  dmp.tau /= count;
+  dmp.start /= count;
+  dmp.goal /= count;
+  // A per axis; 0 where some demonstration barely moves or the demonstrations disagree in sign.
+  dmp.amplitude = dmp.goal - dmp.start;
+  for (int d = 0; d < 3; ++d)
+    if (sign_min[d] < options.min_amplitude && sign_max[d] > -options.min_amplitude)
+      dmp.amplitude[d] = 0;
+
+  Eigen::VectorXd centers(options.basis_count);  // evenly spaced in time, eq 69 over the phase
+  for (int j = 0; j < options.basis_count; ++j)
+    centers[j] = options.basis_count == 1 ? dmp.phase(0.5, 1.0)
+                                          : dmp.phase(j / (options.basis_count - 1.0), 1.0);
+  dmp.forcing = basis_with_centers(BasisKind::gaussian, centers, options.overlap);
+  dmp.validate("learn_dmp");
+
+  std::vector<double> xs;
+  std::vector<Vec3> targets, scales;
+  const double ab = dmp.gains.alpha_z * dmp.gains.beta_z;
+  for (const Trajectory& demo : demonstrations) {
+    const Trajectory uniform = resample_uniform(demo, std::max<std::size_t>(demo.size(), 50));
+    const double tau = demo.duration();
+    const double dt = tau / static_cast<double>(uniform.size() - 1);
+    const std::vector<Vec3> yd = differentiate(uniform.points, dt);
+    const std::vector<Vec3> ydd = differentiate(yd, dt);
+    const Vec3 goal = demo.points.back();
+    const Vec3 k = dmp.spatial_scale(demo.points.front(), goal);
+    for (std::size_t n = 0; n < uniform.size(); ++n) {
+      const double x = dmp.phase(uniform.times[n] - uniform.times[0], tau);
+      // Eq 71 solved for f with z = tau y'.
+      const Vec3 f = tau * tau * ydd[n] - ab * (goal - uniform.points[n]) +
+                     dmp.gains.alpha_z * tau * yd[n];
+      xs.push_back(x);
+      targets.push_back(f);
+      scales.push_back(x * k);
+    }
+  }
+  fit_lwr(dmp.forcing, xs, targets, scales, options.regularization);
+  return dmp;
+}
+
+RolloutSpec demonstrated_spec(const Dmp& dmp) {
+  RolloutSpec spec;
+  spec.start = dmp.start;
+  spec.goal = dmp.goal;
+  spec.tau = dmp.tau;
+  return spec;
+}
+
+DmpIntegrator::DmpIntegrator(const Dmp& dmp, const Vec3& start, const Vec3& goal, double tau,
+                             double dt)
+    : dmp_(&dmp), exact_(dmp.gains, tau, dt), goal_(goal), tau_(tau) {
+  state_.row(0) = start.transpose();
+  state_.row(1).setZero();
+  scale_ = dmp.spatial_scale(start, goal);
+  forcing(0, f_, df_);
+}
+
+void DmpIntegrator::forcing(double t, Vec3& f, Vec3& df) const {
+  const double x = phase_at(t);
+  Vec3 value, slope;
+  dmp_->forcing.evaluate(x, value, slope);
+  const double x_dot = -dmp_->alpha_x * x / tau_;
+  f = x * scale_.cwiseProduct(value);
+  df = x_dot * scale_.cwiseProduct(value + x * slope);
+}
+
+void DmpIntegrator::step(const Vec3& goal_now) {
+  Vec3 f1, df1;
+  forcing(t_ + exact_.dt(), f1, df1);
+  exact_.advance(state_, goal_now, f_, df_, f1, df1);
+  f_ = f1;
+  df_ = df1;
+  t_ += exact_.dt();
+}
+
+Trajectory rollout(const Dmp& dmp, const RolloutSpec& spec) {
+  const double duration = spec.duration > 0 ? spec.duration : spec.tau;
+  const auto steps = static_cast<std::size_t>(std::max(1.0, std::round(duration / spec.dt)));
+  DmpIntegrator integrator(dmp, spec.start, spec.goal, spec.tau, spec.dt);
+  Trajectory out;
+  out.reserve(steps + 1);
+  out.push_back(0, spec.start, spec.gripper);
+  for (std::size_t k = 0; k < steps; ++k) {
+    integrator.step();
+    out.push_back(integrator.time(), integrator.position(), spec.gripper);
+  }
+  return out;
+}
+
+Json to_json(const Dmp& dmp) {
+  return {{"type", "dmp"},
+          {"gains", to_json(dmp.gains)},
+          {"alpha_x", dmp.alpha_x},
+          {"tau", dmp.tau},
+          {"start", to_json(dmp.start)},
+          {"goal", to_json(dmp.goal)},
+          {"amplitude", to_json(dmp.amplitude)},
+          {"forcing", to_json(dmp.forcing)}};
+}
+
+Dmp parse_dmp(const JsonField& field) {
+  const JsonField type = field.at("type");
+  if (type.string() != "dmp") type.fail("is not \"dmp\"");
+  Dmp dmp;
+  dmp.gains = parse_spring_damper(field.at("gains"));
+  dmp.alpha_x = field.at("alpha_x").number();
+  dmp.tau = field.at("tau").number();
+  dmp.start = field.at("start").vec3();
+  dmp.goal = field.at("goal").vec3();
+  dmp.amplitude = field.at("amplitude").vec3();
+  dmp.forcing = parse_lwr(field.at("forcing"));
+  dmp.validate(field.file() + (field.path().empty() ? "" : ": " + field.path()));
+  return dmp;
+}
+
+}  // namespace cogil

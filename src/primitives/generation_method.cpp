@@ -1,0 +1,49 @@
+#include "primitives/generation_method.h"
+
+#include <string>
+
+#include "core/error.h"
+
+namespace cogil {
+
+namespace {
+constexpr std::pair<GenerationMethod, const char*> kNames[] = {
+    {GenerationMethod::attractor, "attractor"},
+    {GenerationMethod::potential_field, "potential_field"},
+    {GenerationMethod::close_gripper, "close_gripper"},
+    {GenerationMethod::open_gripper, "open_gripper"},
+    {GenerationMethod::dmp, "dmp"},
+    {GenerationMethod::potential_field_dmp, "potential_field_dmp"},
+    {GenerationMethod::reproduction, "reproduction"},
+    {GenerationMethod::rhythmic_dmp, "rhythmic_dmp"},
+};
+}  // namespace
+
+const char* to_string(GenerationMethod method) {
+  for (const auto& [m, name] : kNames)
+    if (m == method) return name;
+  return "unknown";
+}
+
+std::optional<GenerationMethod> generation_method_from_string(std::string_view text) {
+  for (const auto& [m, name] : kNames)
+    if (text == name) return m;
+  return std::nullopt;
+}
+
+GenerationMethod method_for(int internal, int post, bool obstacles_present) {
+  if (internal < 0 || internal > 3)
+    throw_input_error("Table 5", "internal constraint", std::to_string(internal),
+                      "is not one of 0..3 (Table 1)");
+  if (post < 0 || post > 4)
+    throw_input_error("Table 5", "post-result", std::to_string(post), "is not one of 0..4 (Table 1)");
+  if (internal == 2) return GenerationMethod::reproduction;
+  if (post == 3) return GenerationMethod::close_gripper;
+  if (post == 4) return GenerationMethod::open_gripper;
+  if (internal == 1 && post == 0) return GenerationMethod::rhythmic_dmp;
+  const bool avoid = post == 2 || internal == 3 || obstacles_present;
+  if (internal == 1) return avoid ? GenerationMethod::potential_field_dmp : GenerationMethod::dmp;
+  return avoid ? GenerationMethod::potential_field : GenerationMethod::attractor;
+}
+
+}  // namespace cogil

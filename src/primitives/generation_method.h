@@ -1,0 +1,40 @@
+// primitives: Table 5's choice of a generation method from a behavior's internal constraint and
+// post-result (Table 1 numbering).
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace cogil {
+
+enum class GenerationMethod {
+  attractor,            // eqs 66-67
+  potential_field,      // attractor + impedance field
+  close_gripper,        // Table 1 post-result 3, "grasp the object"
+  open_gripper,         // post-result 4, "release the object"
+  dmp,                  // eqs 71-72
+  potential_field_dmp,  // eq 73, Appendix B
+  reproduction,         // eqs 68-70, "generate the same trajectories"
+  rhythmic_dmp,         // eqs 19-22
+};
+
+const char* to_string(GenerationMethod method);
+std::optional<GenerationMethod> generation_method_from_string(std::string_view text);
+
+// Table 5 as printed, Table 1's post-results read as 0..4 (its "1, 3, 3, 4" is a misprint):
+//   internal 2 (same trajectory)              -> reproduction, whatever the post-result;
+//   post 3 / 4 (grasp / release)              -> close_gripper / open_gripper;
+//   internal 0, post 1                        -> attractor;   internal 1, post 1 -> dmp;
+//   internal 0, post 2                        -> potential_field;
+//   internal 1, post 2                        -> potential_field_dmp.
+// Outside the printed rows:
+//   obstacles_present (the command says avoid obstacles) turns post 1 into the potential-field
+//   row, as post 2 does;
+//   internal 3 ("keep the distance to the obstacle") is the potential-field row of internal 0;
+//   post 0 (no goal to reach): internal 0 -> attractor (toward whatever goal the caller gives),
+//   internal 1 -> rhythmic_dmp: similar dynamics without a goal is the periodic primitive
+//   (Table 4's yo-yo motion, post 0, generated "by DMP" in Experiment 2).
+// InputError for internal outside 0..3 or post outside 0..4.
+GenerationMethod method_for(int internal, int post, bool obstacles_present = false);
+
+}  // namespace cogil

@@ -1,0 +1,164 @@
+#include "primitives/dmp.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/error.h"
+#include "test_demos.h"
+
+namespace cogil {
+namespace {
+
+using testing::max_gap_normalised;
+using testing::reach_demo;
+
+Vec3 random_point(std::mt19937& rng, double range) {
+  std::uniform_real_distribution<double> u(-range, range);
+  return {u(rng), u(rng), u(rng)};
+}
+
+// Reference: classical RK4 on eqs 71-72 with the forcing term evaluated at every stage.
+Vec3 rk4_final(const Dmp& dmp, const RolloutSpec& spec, double dt) {
+  const Vec3 k = dmp.spatial_scale(spec.start, spec.goal);
+  const double ab = dmp.gains.alpha_z * dmp.gains.beta_z, tau = spec.tau;
+  using State = Eigen::Matrix<double, 6, 1>;
+  auto deriv = [&](double t, const State& s) {
+    const double x = dmp.phase(t, tau);
+    const Vec3 f = x * k.cwiseProduct(dmp.forcing(x));
+    State d;
+    d.head<3>() = s.tail<3>() / tau;
+    d.tail<3>() = (ab * (spec.goal - s.head<3>()) - dmp.gains.alpha_z * s.tail<3>() + f) / tau;
+    return d;
+  };
+  State s;
+  s << spec.start, Vec3::Zero();
+  const int steps = static_cast<int>(std::round(spec.duration / dt));
+  for (int i = 0; i < steps; ++i) {
+    const double t = i * dt;
+    const State k1 = deriv(t, s), k2 = deriv(t + dt / 2, s + dt / 2 * k1);
+    const State k3 = deriv(t + dt / 2, s + dt / 2 * k2), k4 = deriv(t + dt, s + dt * k3);
+    s += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return s.head<3>();
+}
+
+TEST(Attractor, ConvergesToAnyGoalWithoutOvershoot) {
+  std::mt19937 rng(7);
+  const Dmp spring = attractor({}, 0.5);
+  for (int trial = 0; trial < 20; ++trial) {
+    RolloutSpec spec;
+    spec.start = random_point(rng, 60);
+    spec.goal = random_point(rng, 60);
+    spec.tau = 0.5;
+    spec.duration = 1.5;
+    const Trajectory out = rollout(spring, spec);
+    EXPECT_LT((out.points.back() - spec.goal).norm(), 1e-3);
+    for (std::size_t i = 1; i < out.size(); ++i)  // critically damped: monotone on every axis
+      for (int d = 0; d < 3; ++d)
+        EXPECT_GE((out.points[i][d] - out.points[i - 1][d]) * (spec.goal[d] - spec.start[d]), -1e-9);
+  }
+}
+
+TEST(Attractor, RejectsUnderDampedGains) {
+  EXPECT_THROW(attractor({25, 10}), InputError);
+  EXPECT_THROW(attractor({-1, 0.1}), InputError);
+  EXPECT_NO_THROW(attractor({40, 5}));  // over-damped
+}
+
+TEST(Dmp, ReproducesItsDemonstration) {
+  const Trajectory demo = reach_demo();
+  const Dmp dmp = learn_dmp(demo);
+  const Trajectory out = rollout(dmp, demonstrated_spec(dmp));
+  EXPECT_NEAR(out.duration(), demo.duration(), 1e-9);
+  EXPECT_LT(max_gap_normalised(out, demo), 1.0);
+  const Dmp fine = learn_dmp(demo, {.basis_count = 30});
+  EXPECT_LT(max_gap_normalised(rollout(fine, demonstrated_spec(fine)), demo), 0.3);
+}
+
+TEST(Dmp, ReproducesAnOutAndBackAxis) {
+  // z goes up 12 cm and back: g - y0 = 0 there, which Ijspeert scaling alone would flatten.
+  const Trajectory demo = reach_demo({40, -30, 0}, {60, 10, 0});
+  const Dmp dmp = learn_dmp(demo, {.basis_count = 20});
+  EXPECT_EQ(dmp.amplitude.z(), 0.0);
+  EXPECT_LT(max_gap_normalised(rollout(dmp, demonstrated_spec(dmp)), demo), 1.0);
+}
+
+TEST(Dmp, ConvergesToTheGoalFromAnyStart) {
+  std::mt19937 rng(11);
+  const Dmp dmp = learn_dmp(reach_demo());
+  for (int trial = 0; trial < 20; ++trial) {
+    RolloutSpec spec = demonstrated_spec(dmp);
+    spec.start = random_point(rng, 60);
+    spec.goal = random_point(rng, 60);
+    spec.duration = 3 * spec.tau;
+    const Trajectory out = rollout(dmp, spec);
+    EXPECT_LT((out.points.back() - spec.goal).norm(), 0.05) << "trial " << trial;
+  }
+}
+
+TEST(Dmp, TauChangesDurationNotShape) {
+  const Dmp dmp = learn_dmp(reach_demo());
+  RolloutSpec spec = demonstrated_spec(dmp);
+  const Trajectory normal = rollout(dmp, spec);
+  spec.tau *= 2.5;
+  spec.dt *= 2.5;
+  const Trajectory slow = rollout(dmp, spec);
+  EXPECT_NEAR(slow.duration(), 2.5 * normal.duration(), 1e-9);
+  EXPECT_LT(max_gap_normalised(slow, normal), 1e-9);
+  spec.dt = 0.01;  // a different step: the same shape up to interpolation
+  EXPECT_LT(max_gap_normalised(rollout(dmp, spec), normal), 1e-3);
+}
+
+TEST(Dmp, NewGoalGivesSmoothTrajectoryEndingThere) {
+  const Trajectory demo = reach_demo();
+  const Dmp dmp = learn_dmp(demo);
+  RolloutSpec spec = demonstrated_spec(dmp);
+  spec.goal += Vec3(-10, 15, 8);
+  spec.duration = 1.5 * spec.tau;
+  const Trajectory out = rollout(dmp, spec);
+  EXPECT_LT((out.points.back() - spec.goal).norm(), 0.2);
+  // Smooth: second differences stay comparable to the demonstration's (no jumps or kinks).
+  auto max_accel = [](const Trajectory& t) {
+    double a = 0;
+    for (std::size_t i = 1; i + 1 < t.size(); ++i) {
+      const double h = t.times[i + 1] - t.times[i];
+      a = std::max(a, (t.points[i + 1] - 2 * t.points[i] + t.points[i - 1]).norm() / (h * h));
+    }
+    return a;
+  };
+  EXPECT_LT(max_accel(out), 2.0 * max_accel(resample_dt(demo, spec.dt)));
+}
+
+TEST(Dmp, LearnsFromSeveralDemonstrations) {
+  std::vector<Trajectory> demos = {reach_demo({40, -30, 0}, {60, 10, 20}, 2.0),
+                                   reach_demo({35, -25, 5}, {65, 15, 25}, 2.2),
+                                   reach_demo({45, -35, -5}, {55, 5, 15}, 1.8)};
+  const Dmp dmp = learn_dmp(demos, {.basis_count = 20});
+  EXPECT_NEAR(dmp.tau, 2.0, 1e-9);
+  for (const Trajectory& demo : demos) {
+    RolloutSpec spec = demonstrated_spec(dmp);
+    spec.start = demo.points.front();
+    spec.goal = demo.points.back();
+    spec.tau = demo.duration();
+    const Trajectory out = rollout(dmp, spec);
+    EXPECT_LT((out.points.back() - spec.goal).norm(), 1.0);
+    EXPECT_LT(max_gap_normalised(out, demo), 4.0);  // the bumps do not scale with the reach
+  }
+}
+
+TEST(Dmp, ExactStepAgreesWithFineRk4) {
+  const Dmp dmp = learn_dmp(reach_demo());
+  RolloutSpec spec = demonstrated_spec(dmp);
+  spec.goal += Vec3(5, -5, 5);
+  spec.duration = spec.tau;
+  const Vec3 reference = rk4_final(dmp, spec, 1e-4);
+  for (double dt : {0.01, 0.001}) {
+    spec.dt = dt;
+    const double error = (rollout(dmp, spec).points.back() - reference).norm();
+    EXPECT_LT(error, dt == 0.01 ? 1e-4 : 1e-7) << "dt " << dt;
+  }
+}
+
+}  // namespace
+}  // namespace cogil
