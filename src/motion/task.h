@@ -1,0 +1,52 @@
+// motion: generating the motion of a behavior sequence (Chapter III, "Motion Trajectories
+// Generation"): each behavior by its Table 5 method, one after another from where the previous
+// one ended, with the task's parameters.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "memory/behavior.h"
+#include "primitives/generation_method.h"
+#include "primitives/trajectory.h"
+
+namespace cogil {
+
+// Unit vector of a push direction in the robot base frame (right = -y, left = +y,
+// forward = +x, backward = -x). InputError for anything else.
+Vec3 direction_vector(const std::string& direction);
+
+// The task parameters θ of eq 52 that generation needs.
+struct Task {
+  Box target;
+  std::string direction;        // "" when the goal has none
+  std::vector<Box> obstacles;
+  bool avoid_obstacles = false;  // the command's "while avoiding obstacles"
+  double push_distance = 10.0;   // cm the hand travels past first contact
+  double clearance = 6.0;        // cm between the hand and the face it will push, before the push
+  Vec3 push_offset = Vec3::Zero();   // coaching (Exp. 1B): push point relative to the face centre
+  Vec3 compensation = Vec3::Zero();  // eq 30: the stored error added to every goal
+  double speed = 25.0;               // cm/s: sets tau from the distance to travel
+  double dt = 0.05;                  // s between via points
+};
+
+// One behavior's share of the motion.
+struct BehaviorMotion {
+  std::string behavior;
+  GenerationMethod method = GenerationMethod::attractor;
+  Trajectory trajectory;
+  bool pushes_target = false;  // the hand may touch the target, which then moves
+  Vec3 push_direction = Vec3::Zero();
+};
+
+// Where the pushing hand touches the target: the centre of the face opposite the direction, at
+// half the target's height, shifted by the coaching offset.
+Vec3 push_contact(const Task& task);
+
+// The motion of `sequence` (its "starting" and "ending" are skipped) for a hand starting at
+// `hand`. Learned models stored with a behavior are used where its method needs them.
+std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequence, const Task& task,
+                                            const Vec3& hand);
+
+}  // namespace cogil

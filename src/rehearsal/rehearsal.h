@@ -1,0 +1,46 @@
+// rehearsal: the Internal Rehearsal System (eqs 74-80): kinematics, working-space test and
+// collision of the arm's links with the target and the obstacles, for every via point and for the
+// swept motion between them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "motion/task.h"
+#include "robot/kinematics.h"
+
+namespace cogil {
+
+// The seed's codes 0 (ok), 1 (physical limitation) and 2 (collision), refined.
+enum class Verdict { ok, out_of_workspace, unreachable, collision_object, collision_obstacle };
+const char* to_string(Verdict verdict);
+std::string describe(Verdict verdict);  // "cannot reach the box" ...
+
+struct RehearsalOptions {
+  double swept_step = 1.0;        // cm: the most any link point moves between two checks
+  double contact_tolerance = 0.5;  // cm: how deep the pushing hand may press into the target
+};
+
+struct Rehearsal {
+  Verdict verdict = Verdict::ok;
+  int via_point = -1;     // first failing via point over the whole sequence, -1 when ok
+  std::string behavior;   // the behavior it belongs to
+  std::string link;       // "link 2", "link 3", "end-effector" for collisions
+  std::string obstacle;   // the box it collides with
+  std::vector<JointVector> joint_path;  // one configuration per via point (up to the failure)
+  Vec3 target_displacement = Vec3::Zero();  // where the rehearsal expects the pushed target to go
+
+  bool ok() const { return verdict == Verdict::ok; }
+};
+
+// Rehearses the motion of one arm in `scene`; `target` is the box the task manipulates.
+Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorMotion>& motion,
+                   const Scene& scene, const Box& target, const RehearsalOptions& options = {});
+
+// Eqs 74-75 as printed, for a point in the base frame.
+bool in_workspace(const WorkspaceParameters& workspace, const Vec3& p);
+// The test the rehearsal applies: eq 74 about this arm's shoulder, eq 75 as printed.
+bool in_arm_workspace(const WorkspaceParameters& workspace, const Vec3& shoulder, const Vec3& p);
+
+}  // namespace cogil
