@@ -1,5 +1,28 @@
 <?xml version="1.0"?>
-<!-- ISAC-like dual-arm humanoid for cogil (see src/robot/robot_model.h). Metres and radians. -->
+<!--
+  ISAC-like dual-arm humanoid for cogil. Metres and radians (URDF standard); cogil converts to cm
+  on load (src/robot/robot_model.h says what the reader expects of this file).
+
+  Base frame (base_link): origin midway between the shoulders, x forward, y to the robot's left,
+  z up; the table top is at z = -0.46. The left arm is the mirror image of the right (y -> -y, joint
+  axes a -> -M a with M = diag(1, -1, 1)), so equal joint angles give mirror-image poses.
+
+  Joint numbering follows eqs 77-80 of the dissertation (P1..P6):
+    1 shoulder pitch  at (0, -+0.20, 0)   P1
+    2 shoulder roll   0.05 further out    P2 = the shoulder, (0, -+0.25, 0)
+    3 elbow           0.44 below P2       P3   Link 2 = upper arm P2 -> P3, radius w2 = 0.06
+    4 wrist roll      0.44 below P3       P4   Link 3 = forearm  P3 -> P4, radius w3 = 0.05
+    5 wrist pitch     at P4               P5
+    6 hand roll       at P4               P6   end-effector = hand P6 -> tool point, 0.18 long,
+                                               radius we = 0.04
+  The tool point (right_tool / left_tool) is the hand's manipulation point; its frame's z axis is
+  the tool axis. At q = 0 the arm hangs straight down and the tool axis points down.
+
+  Calibration (Experiment 3A, Table 6): with the tool axis down and the tool point at half the box
+  height, the right arm reaches boxes at (40, -40), (70, -40), (70, 0); the left arm reaches (40, 0),
+  (40, 25), (40, 50), (70, 25), (70, 50) but not (40, 90); neither arm reaches (70, 90)
+  (src/robot/test/reachability_test.cpp).
+-->
 <robot name="isac">
   <link name="base_link">
     <inertial>
@@ -12,7 +35,7 @@
       <geometry><box size="0.2 0.36 0.5"/></geometry>
     </visual>
   </link>
-  <!-- joint 1: shoulder flexion, positive raises the arm forward -->
+  <!-- joint 1: shoulder pitch (flexion), positive raises the arm forward -->
   <joint name="r_shoulder_pitch" type="revolute">
     <parent link="base_link"/>
     <child link="r_shoulder_link"/>
@@ -35,13 +58,15 @@
       <geometry><cylinder radius="0.06" length="0.05"/></geometry>
     </visual>
   </link>
-  <!-- joint 2: shoulder abduction, positive moves the arm away from the body -->
+  <!-- joint 2: shoulder roll (abduction), positive moves the arm away from the body; adduction
+       across the body is limited to 0.5 rad (29 deg), as ISAC's pneumatic arms could not fold far
+       across the chest: calibrated on Experiment 3A (Table 6), see README -->
   <joint name="r_shoulder_roll" type="revolute">
     <parent link="r_shoulder_link"/>
     <child link="r_upper_arm"/>
     <origin xyz="0 -0.05 0" rpy="0 0 0"/>
     <axis xyz="-1 0 0"/>
-    <limit lower="-0.9" upper="1.9" effort="80" velocity="1.5"/>
+    <limit lower="-0.5" upper="1.9" effort="80" velocity="1.5"/>
   </joint>
   <!-- Link 2 (upper arm, P2 -> P3): radius = w2 of eq 78 -->
   <link name="r_upper_arm">
@@ -59,7 +84,8 @@
       <geometry><cylinder radius="0.06" length="0.44"/></geometry>
     </visual>
   </link>
-  <!-- joint 3: elbow flexion; the upper arm is mounted turned inward by 90 degrees, so at q = 0 the elbow bends the forearm toward the body midline and with the arm abducted the forearm hangs forward-down (the elbow-out posture of a push) -->
+  <!-- joint 3: elbow flexion toward the body midline (upper arm turned inward 90 deg);
+       with the shoulder abducted the forearm hangs forward-down, the elbow-out push posture -->
   <joint name="r_elbow" type="revolute">
     <parent link="r_upper_arm"/>
     <child link="r_forearm"/>
@@ -144,7 +170,7 @@
     <origin xyz="0 0 -0.18" rpy="3.141592653589793 0 0"/>
   </joint>
   <link name="right_tool"/>
-  <!-- joint 1: shoulder flexion, positive raises the arm forward -->
+  <!-- joint 1: shoulder pitch (flexion), positive raises the arm forward -->
   <joint name="l_shoulder_pitch" type="revolute">
     <parent link="base_link"/>
     <child link="l_shoulder_link"/>
@@ -167,13 +193,15 @@
       <geometry><cylinder radius="0.06" length="0.05"/></geometry>
     </visual>
   </link>
-  <!-- joint 2: shoulder abduction, positive moves the arm away from the body -->
+  <!-- joint 2: shoulder roll (abduction), positive moves the arm away from the body; adduction
+       across the body is limited to 0.5 rad (29 deg), as ISAC's pneumatic arms could not fold far
+       across the chest: calibrated on Experiment 3A (Table 6), see README -->
   <joint name="l_shoulder_roll" type="revolute">
     <parent link="l_shoulder_link"/>
     <child link="l_upper_arm"/>
     <origin xyz="0 0.05 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.9" upper="1.9" effort="80" velocity="1.5"/>
+    <limit lower="-0.5" upper="1.9" effort="80" velocity="1.5"/>
   </joint>
   <!-- Link 2 (upper arm, P2 -> P3): radius = w2 of eq 78 -->
   <link name="l_upper_arm">
@@ -191,7 +219,8 @@
       <geometry><cylinder radius="0.06" length="0.44"/></geometry>
     </visual>
   </link>
-  <!-- joint 3: elbow flexion; the upper arm is mounted turned inward by 90 degrees, so at q = 0 the elbow bends the forearm toward the body midline and with the arm abducted the forearm hangs forward-down (the elbow-out posture of a push) -->
+  <!-- joint 3: elbow flexion toward the body midline (upper arm turned inward 90 deg);
+       with the shoulder abducted the forearm hangs forward-down, the elbow-out push posture -->
   <joint name="l_elbow" type="revolute">
     <parent link="l_upper_arm"/>
     <child link="l_forearm"/>

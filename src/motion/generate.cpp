@@ -61,6 +61,24 @@ Trajectory attract(const Vec3& from, const Vec3& to, const Task& task, double gr
   return t;
 }
 
+void append(Trajectory& to, const Trajectory& more) {
+  const double t0 = to.empty() ? 0 : to.times.back();
+  for (std::size_t i = to.empty() ? 0 : 1; i < more.size(); ++i)
+    to.push_back(t0 + more.times[i] - more.times.front(), more.points[i], more.gripper[i]);
+}
+
+// A reach toward a push point beside the target comes in from above the target's top, so the hand
+// does not sweep through the target on its way (the straight attractor of eqs 66-67 would).
+Trajectory reach(const Vec3& from, const Vec3& to, const Task& task, double grip,
+                 GenerationMethod method, bool before_push) {
+  const double above = task.target.max_corner().z() + task.clearance;
+  if (!before_push || to.z() >= above) return attract(from, to, task, grip, method);
+  const Vec3 over(to.x(), to.y(), std::max(above, from.z()));
+  Trajectory t = attract(from, over, task, grip, method);
+  append(t, attract(over, to, task, grip, method));
+  return t;
+}
+
 Trajectory learned_dmp(const Behavior& b, const Vec3& from, const Vec3& to, const Task& task,
                        double grip, bool avoid) {
   const Json json = Json::parse(b.original_model);
@@ -128,7 +146,7 @@ std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequenc
         }
         [[fallthrough]];
       default:
-        m.trajectory = attract(hand, goal, task, grip, m.method);
+        m.trajectory = reach(hand, goal, task, grip, m.method, next && is_push(*next));
     }
     hand = m.trajectory.points.back();
     motions.push_back(std::move(m));

@@ -23,7 +23,8 @@ struct Task {
   std::string direction;        // "" when the goal has none
   std::vector<Box> obstacles;
   bool avoid_obstacles = false;  // the command's "while avoiding obstacles"
-  double push_distance = 10.0;   // cm the hand travels past first contact
+  double push_distance = 3.0;    // cm the tool point travels past the pushed face (the target
+                                 // then moves this plus the hand's radius, about 7 cm)
   double clearance = 6.0;        // cm between the hand and the face it will push, before the push
   Vec3 push_offset = Vec3::Zero();   // coaching (Exp. 1B): push point relative to the face centre
   Vec3 compensation = Vec3::Zero();  // eq 30: the stored error added to every goal

@@ -61,7 +61,7 @@ class Checker {
     moved.centre += displacement_;
     for (const Segment& s : segments) {
       for (std::size_t i = 0; i < obstacles_.size(); ++i)
-        if (segment_hits(obstacles_[i], s.radius, s.a, s.b))
+        if (segment_hits(obstacles_[i], s.radius + options_.obstacle_margin, s.a, s.b))
           return fail(out, Verdict::collision_obstacle, s.link, scene_.obstacles[i].name);
       if (std::min(s.a.z(), s.b.z()) - s.radius < scene_.table_z && s.a.x() > 0)
         return fail(out, Verdict::collision_obstacle, s.link, "table");

@@ -20,6 +20,10 @@ std::string describe(Verdict verdict);  // "cannot reach the box" ...
 struct RehearsalOptions {
   double swept_step = 1.0;        // cm: the most any link point moves between two checks
   double contact_tolerance = 0.5;  // cm: how deep the pushing hand may press into the target
+  // cm kept between every link and an obstacle (Table 1's internal constraint 3, "keep the distance
+  // between the hand and the obstacle larger than a predefined value"): tracking error and
+  // sensing error eat into any smaller gap.
+  double obstacle_margin = 0.0;
 };
 
 struct Rehearsal {

@@ -2,6 +2,9 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <string>
+
+#include "core/error.h"
 
 namespace cogil {
 namespace {
@@ -50,7 +53,8 @@ Residual residual(const KinematicsWorkspace& ws, const ToolTarget& target, doubl
 }
 
 bool converged(const Residual& res, const IkOptions& options) {
-  return res.position_error <= options.position_tolerance && res.axis_error <= options.axis_tolerance;
+  return res.position_error <= options.position_tolerance &&
+         res.axis_error <= options.axis_tolerance;
 }
 
 // Levenberg-Marquardt on the residual [p* - p; w (a* - a)], projected onto the joint limits.
@@ -64,8 +68,10 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
   forward_kinematics(model, arm, q, ws);
   Residual best = residual(ws, target, w);
   double lambda = 1e-2;
+  int stalled = 0;  // consecutive iterations that cut the cost by less than 0.1%
   IkResult result;
-  for (; result.iterations < options.max_iterations && !converged(best, options); ++result.iterations) {
+  for (; result.iterations < options.max_iterations && !converged(best, options);
+       ++result.iterations) {
     tool_jacobian(model, arm, q, ws);
     Eigen::Matrix<double, 6, kArmDof> j;
     j.topRows<3>() = ws.jacobian.topRows<3>();
@@ -74,6 +80,13 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
       for (int k = 0; k < kArmDof; ++k) j.block<3, 1>(3, k) = w * ws.joint_axes[k].cross(axis);
     } else {
       j.bottomRows<3>().setZero();
+    }
+    // Joints held at a limit by the descent direction g = J^T r leave the problem (active set).
+    const JointVector descent = j.transpose() * best.r;
+    for (int k = 0; k < kArmDof; ++k) {
+      if ((q[k] <= a.lower[k] && descent[k] < 0) || (q[k] >= a.upper[k] && descent[k] > 0)) {
+        j.col(k).setZero();
+      }
     }
     const Eigen::Matrix<double, kArmDof, kArmDof> jtj = j.transpose() * j;
     const JointVector g = j.transpose() * best.r;
@@ -88,6 +101,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
       forward_kinematics(model, arm, trial, ws);
       const Residual res = residual(ws, target, w);
       if (res.cost < best.cost) {
+        stalled = res.cost > 0.999 * best.cost ? stalled + 1 : 0;
         q = trial;
         best = res;
         lambda = std::max(lambda * 0.1, 1e-9);
@@ -96,7 +110,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
         lambda *= 10;
       }
     }
-    if (!improved) break;  // a local minimum (often at a joint limit)
+    if (!improved || stalled == 5) break;  // a local minimum (often at a joint limit)
   }
   result.success = converged(best, options);
   result.q = q;
@@ -110,24 +124,26 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
 void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
                         KinematicsWorkspace& ws) {
   const ArmModel& a = model.arm(arm);
-  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();  // X_BJ of the current joint
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();  // orientation of the current frame
+  Vec3 p = Vec3::Zero();                            // its origin
   for (int k = 0; k < kArmDof; ++k) {
     const JointModel& joint = a.joints[k];
-    x = x * joint.origin;
-    ws.joint_positions[k] = x.translation();
-    ws.joint_axes[k] = x.linear() * joint.axis;
-    x.linear() = x.linear() * Eigen::AngleAxisd(q[k], joint.axis).toRotationMatrix();
+    p += r * joint.origin.translation();
+    r = r * joint.origin.linear();
+    ws.joint_positions[k] = p;
+    ws.joint_axes[k] = r * joint.axis;
+    r = r * Eigen::AngleAxisd(q[k], joint.axis).toRotationMatrix();
   }
-  x = x * a.tool;
-  ws.tool_position = x.translation();
-  ws.tool_rotation = x.linear();
+  ws.tool_position = p + r * a.tool.translation();
+  ws.tool_rotation = r * a.tool.linear();
 }
 
 const ArmJacobian& tool_jacobian(const RobotModel& model, Arm arm, const JointVector& q,
                                  KinematicsWorkspace& ws) {
   forward_kinematics(model, arm, q, ws);
   for (int k = 0; k < kArmDof; ++k) {
-    ws.jacobian.block<3, 1>(0, k) = ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
+    ws.jacobian.block<3, 1>(0, k) =
+        ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
     ws.jacobian.block<3, 1>(3, k) = ws.joint_axes[k];
   }
   return ws.jacobian;
@@ -136,6 +152,14 @@ const ArmJacobian& tool_jacobian(const RobotModel& model, Arm arm, const JointVe
 IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& target,
                             const JointVector& seed, KinematicsWorkspace& ws,
                             const IkOptions& options) {
+  if (!target.position.allFinite()) {
+    throw_input_error("inverse_kinematics", "target.position", "", "is not finite");
+  }
+  if (target.constrain_axis && !(std::abs(target.axis.norm() - 1.0) < 1e-6)) {
+    throw_input_error("inverse_kinematics", "target.axis", std::to_string(target.axis.norm()),
+                      "is not a unit vector");
+  }
+  if (!seed.allFinite()) throw_input_error("inverse_kinematics", "seed", "", "is not finite");
   const ArmModel& a = model.arm(arm);
   const auto error = [](const IkResult& r) { return r.position_error + 10.0 * r.axis_error; };
   IkResult best;

@@ -1,6 +1,6 @@
 // robot: forward kinematics, Jacobian and inverse kinematics of one arm (the IRS Kinematics
 // Module, eqs 76-77). Free functions over an immutable RobotModel and a preallocated
-// KinematicsWorkspace: no call allocates on the heap.
+// KinematicsWorkspace: no call allocates on the heap (only the InputError of a bad input does).
 #pragma once
 
 #include <array>
@@ -46,7 +46,7 @@ struct IkOptions {
   double axis_tolerance = 1e-4;      // rad
   double axis_weight = 20.0;         // cm per unit of axis error in the least-squares cost
   int max_iterations = 100;          // per attempt
-  int restarts = 8;                  // deterministic restarts after the seed (home, then spread)
+  int restarts = 12;                 // spread (Halton) starts tried after the seed and home
 };
 
 struct IkResult {
@@ -61,7 +61,8 @@ struct IkResult {
 // Eq 76: joint angles that put the tool point at `target` (damped least squares with the joint
 // limits enforced), starting from `seed` (warm start from the previous via point), then from
 // home and from a fixed spread of configurations until one converges. On failure, the attempt
-// with the smallest error.
+// with the smallest error. InputError for a non-finite target or seed, or an axis not of unit
+// length.
 IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& target,
                             const JointVector& seed, KinematicsWorkspace& ws,
                             const IkOptions& options = {});

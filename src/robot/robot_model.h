@@ -46,9 +46,9 @@ struct ArmModel {
   std::array<JointModel, kArmDof> joints;
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // X_6T: tool frame in joint 6's frame
   std::string tool_link;
-  double upper_arm_radius = 0;  // w2 (cm), Link 2
-  double forearm_radius = 0;    // w3 (cm), Link 3
-  double hand_radius = 0;       // we (cm), end-effector
+  double upper_arm_radius = 0;   // w2 (cm), Link 2
+  double forearm_radius = 0;     // w3 (cm), Link 3
+  double hand_radius = 0;        // we (cm), end-effector
   Vec3 shoulder = Vec3::Zero();  // P2 at q = 0, base frame (cm): where the upper arm starts
   JointVector lower = JointVector::Zero();
   JointVector upper = JointVector::Zero();

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "core/error.h"
-#include "robot/kinematics.h"
 #include "robot/robot_model.h"
 
 namespace cogil {
@@ -50,7 +49,8 @@ class Reader {
   double number(std::string_view text, const std::string& path) const {
     const auto first = text.find_first_not_of(" \t\n\r");
     if (first == std::string_view::npos) fail(path, "''", "is not a number");
-    const std::string_view trimmed = text.substr(first, text.find_last_not_of(" \t\n\r") - first + 1);
+    const std::string_view trimmed =
+        text.substr(first, text.find_last_not_of(" \t\n\r") - first + 1);
     double value = 0;
     const auto [end, ec] = std::from_chars(trimmed.data(), trimmed.data() + trimmed.size(), value);
     if (ec != std::errc() || end != trimmed.data() + trimmed.size() || !std::isfinite(value)) {
@@ -83,9 +83,10 @@ class Reader {
     }
     if (const char* rpy = e->Attribute("rpy")) {
       const Vec3 a = triple(rpy, path + "/origin@rpy");
-      x.linear() = (Eigen::AngleAxisd(a.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), Vec3::UnitY()) *
-                    Eigen::AngleAxisd(a.x(), Vec3::UnitX()))
-                       .toRotationMatrix();
+      x.linear() =
+          (Eigen::AngleAxisd(a.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), Vec3::UnitY()) *
+           Eigen::AngleAxisd(a.x(), Vec3::UnitX()))
+              .toRotationMatrix();
     }
     return x;
   }
@@ -100,7 +101,8 @@ class Reader {
       if (cylinder == nullptr) continue;
       const std::string cpath = path + "/collision/geometry/cylinder@radius";
       link.cylinder_radius = kCmPerMetre * number(attribute(*cylinder, cpath, "radius"), cpath);
-      if (link.cylinder_radius <= 0) fail(cpath, std::to_string(link.cylinder_radius), "is not positive");
+      if (link.cylinder_radius <= 0)
+        fail(cpath, std::to_string(link.cylinder_radius), "is not positive");
     }
     return link;
   }
@@ -145,7 +147,8 @@ class Reader {
 ArmModel build_arm(const Reader& reader, Arm arm, const std::string& tool_link,
                    const std::map<std::string, UrdfJoint>& joint_by_child,
                    const std::map<std::string, UrdfLink>& links, const std::string& root) {
-  if (!links.contains(tool_link)) reader.fail("robot/link", tool_link, "is missing (the tool point)");
+  if (!links.contains(tool_link))
+    reader.fail("robot/link", tool_link, "is missing (the tool point)");
   std::vector<const UrdfJoint*> chain;  // tool -> root
   for (std::string link = tool_link; link != root;) {
     const auto it = joint_by_child.find(link);
@@ -166,9 +169,11 @@ ArmModel build_arm(const Reader& reader, Arm arm, const std::string& tool_link,
     const std::string path = "joint[" + j.name + "]";
     pending = pending * j.origin;
     if (j.type == "fixed") continue;
-    if (j.type != "revolute") reader.fail(path + "@type", j.type, "is not supported (revolute or fixed)");
+    if (j.type != "revolute")
+      reader.fail(path + "@type", j.type, "is not supported (revolute or fixed)");
     if (n == kArmDof) {
-      reader.fail(path, "", "is a 7th revolute joint on the path to '" + tool_link + "' (expected 6)");
+      reader.fail(path, "",
+                  "is a 7th revolute joint on the path to '" + tool_link + "' (expected 6)");
     }
     model.joints[n] = {j.name, pending, j.axis, j.lower, j.upper, j.velocity, j.effort};
     child_links[n] = j.child;
@@ -210,7 +215,8 @@ RobotModel parse_robot_model(std::string_view urdf, const std::string& where) {
   for (auto* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
     UrdfLink link = reader.link(*e);
     const std::string name = link.name;
-    if (!links.emplace(name, std::move(link)).second) reader.fail("robot/link", name, "is defined twice");
+    if (!links.emplace(name, std::move(link)).second)
+      reader.fail("robot/link", name, "is defined twice");
   }
   std::map<std::string, UrdfJoint> joint_by_child;
   for (auto* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
@@ -226,13 +232,15 @@ RobotModel parse_robot_model(std::string_view urdf, const std::string& where) {
   std::string root;
   for (const auto& [name, link] : links) {
     if (joint_by_child.contains(name)) continue;
-    if (!root.empty()) reader.fail("robot/link", name, "is a second root (the first is '" + root + "')");
+    if (!root.empty())
+      reader.fail("robot/link", name, "is a second root (the first is '" + root + "')");
     root = name;
   }
   if (root.empty()) reader.fail("robot", "", "has no root link");
   ArmModel right = build_arm(reader, Arm::right, "right_tool", joint_by_child, links, root);
   ArmModel left = build_arm(reader, Arm::left, "left_tool", joint_by_child, links, root);
-  return RobotModel(reader.attribute(*robot, "robot", "name"), where, std::move(right), std::move(left));
+  return RobotModel(reader.attribute(*robot, "robot", "name"), where, std::move(right),
+                    std::move(left));
 }
 
 }  // namespace cogil

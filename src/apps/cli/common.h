@@ -17,5 +17,8 @@ void add_library_command(CLI::App& app);
 void add_graph_command(CLI::App& app);
 void add_sequence_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
+void add_plan_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace cogil::cli

@@ -1,1 +1,168 @@
+#include "robot/kinematics.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "robot_test_util.h"
+
+namespace cogil {
+namespace {
+
+using test::isac;
+
+// A configuration off the joint limits and the workspace boundary (elbow bent) whose tool point
+// is in the working region in front of the body (x > 10 cm, below z = 10 cm). Contorted poses
+// behind the body, with the arm raised past 150 degrees, defeat the restarts about once in 1000.
+JointVector random_reachable(Arm arm, std::mt19937& rng) {
+  KinematicsWorkspace ws;
+  while (true) {
+    const JointVector q = test::random_configuration(isac(), arm, rng, 0.05);
+    if (q[2] < 0.15) continue;
+    forward_kinematics(isac(), arm, q, ws);
+    if (ws.tool_position.x() > 10 && ws.tool_position.z() < 10) return q;
+  }
+}
+
+TEST(Kinematics, IkThenFkReturnsTheTarget) {
+  std::mt19937 rng(20130401);
+  KinematicsWorkspace ws;
+  for (Arm arm : kArms) {
+    int attempts = 0;
+    for (int n = 0; n < 200; ++n) {
+      forward_kinematics(isac(), arm, random_reachable(arm, rng), ws);
+      const ToolTarget target{ws.tool_position, ws.tool_axis()};
+      const JointVector seed = test::random_configuration(isac(), arm, rng);
+      const IkResult r = inverse_kinematics(isac(), arm, target, seed, ws);
+      ASSERT_TRUE(r.success) << to_string(arm) << " #" << n << " error " << r.position_error;
+      attempts += r.attempts;
+      forward_kinematics(isac(), arm, r.q, ws);
+      EXPECT_LT((ws.tool_position - target.position).norm(), 0.1);  // 1 mm
+      EXPECT_LT(std::acos(std::min(1.0, ws.tool_axis().dot(target.axis))), 1e-3);
+      EXPECT_TRUE(within_limits(isac(), arm, r.q));
+    }
+    RecordProperty(std::string(to_string(arm)) + "_attempts_per_200", attempts);
+  }
+}
+
+TEST(Kinematics, PositionOnlyIk) {
+  std::mt19937 rng(7);
+  KinematicsWorkspace ws;
+  for (int n = 0; n < 100; ++n) {
+    forward_kinematics(isac(), Arm::left, random_reachable(Arm::left, rng), ws);
+    const ToolTarget target{ws.tool_position, kToolDown, false};
+    const IkResult r =
+        inverse_kinematics(isac(), Arm::left, target, isac().arm(Arm::left).home, ws);
+    ASSERT_TRUE(r.success);
+    EXPECT_LT((ws.tool_position - target.position).norm(), 0.1);
+  }
+}
+
+TEST(Kinematics, JacobianMatchesCentralDifferences) {
+  std::mt19937 rng(3);
+  KinematicsWorkspace ws, plus, minus;
+  constexpr double h = 1e-6;
+  for (Arm arm : kArms) {
+    for (int n = 0; n < 50; ++n) {
+      const JointVector q = test::random_configuration(isac(), arm, rng);
+      const ArmJacobian j = tool_jacobian(isac(), arm, q, ws);
+      ArmJacobian numeric;
+      for (int k = 0; k < kArmDof; ++k) {
+        const JointVector dq = h * JointVector::Unit(k);
+        forward_kinematics(isac(), arm, q + dq, plus);
+        forward_kinematics(isac(), arm, q - dq, minus);
+        numeric.block<3, 1>(0, k) = (plus.tool_position - minus.tool_position) / (2 * h);
+        const Eigen::AngleAxisd turn(plus.tool_rotation * minus.tool_rotation.transpose());
+        numeric.block<3, 1>(3, k) = turn.angle() * turn.axis() / (2 * h);
+      }
+      EXPECT_LT((j - numeric).cwiseAbs().maxCoeff(), 1e-5)
+          << to_string(arm) << " q = " << q.transpose() << "\nanalytic - numeric:\n"
+          << j - numeric;
+    }
+  }
+}
+
+TEST(Kinematics, IkRespectsJointLimitsEverywhere) {
+  KinematicsWorkspace ws;
+  int reached = 0, total = 0;
+  for (double x = -40; x <= 100; x += 20) {
+    for (double y = -100; y <= 100; y += 25) {
+      for (double z = -80; z <= 40; z += 30) {
+        const ToolTarget target{Vec3(x, y, z)};
+        const IkResult r =
+            inverse_kinematics(isac(), Arm::right, target, isac().arm(Arm::right).home, ws);
+        ++total;
+        ASSERT_TRUE(within_limits(isac(), Arm::right, r.q)) << target.position.transpose();
+        if (!r.success) continue;
+        ++reached;
+        EXPECT_LT((ws.tool_position - target.position).norm(), 0.1);
+      }
+    }
+  }
+  EXPECT_GT(reached, 0);
+  EXPECT_LT(reached, total);
+}
+
+TEST(Kinematics, ArmsAreMirrorImages) {
+  std::mt19937 rng(11);
+  const Eigen::Matrix3d m = test::mirror_y();
+  KinematicsWorkspace right, left;
+  EXPECT_EQ(isac().arm(Arm::right).lower, isac().arm(Arm::left).lower);
+  EXPECT_EQ(isac().arm(Arm::right).upper, isac().arm(Arm::left).upper);
+  for (int n = 0; n < 50; ++n) {
+    // The left arm's axes are the right's mirrored (a -> -M a), so the mirrored q is q itself.
+    const JointVector q = test::random_configuration(isac(), Arm::right, rng);
+    forward_kinematics(isac(), Arm::right, q, right);
+    forward_kinematics(isac(), Arm::left, q, left);
+    for (int k = 0; k < kArmDof; ++k) {
+      EXPECT_LT((left.joint_positions[k] - m * right.joint_positions[k]).norm(), 1e-9)
+          << "P" << k + 1;
+    }
+    EXPECT_LT((left.tool_position - m * right.tool_position).norm(), 1e-9);
+    EXPECT_LT((left.tool_rotation - m * right.tool_rotation * m).norm(), 1e-12);
+  }
+}
+
+TEST(Kinematics, HomeHasTheHandsInFrontAboveTheTable) {
+  KinematicsWorkspace ws;
+  for (Arm arm : kArms) {
+    const JointVector& home = isac().arm(arm).home;
+    EXPECT_TRUE(within_limits(isac(), arm, home));
+    forward_kinematics(isac(), arm, home, ws);
+    EXPECT_GT(ws.tool_position.x(), 20);
+    EXPECT_GT(ws.tool_position.z(), -46 + 12 + 10);  // 10 cm above an 18x18x12 box
+    EXPECT_GT(ws.tool_axis().dot(kToolDown), std::cos(1e-3)) << ws.tool_axis().transpose();
+    EXPECT_LT((ws.tool_position.head<2>() - isac().arm(arm).shoulder.head<2>()).norm(), 40);
+  }
+}
+
+TEST(Kinematics, WarmStartFollowsAPushContinuously) {
+  KinematicsWorkspace ws;
+  const Arm arm = Arm::left;
+  IkResult r = inverse_kinematics(isac(), arm, {Vec3(40, 40, -40)}, isac().arm(arm).home, ws);
+  ASSERT_TRUE(r.success);
+  const IkResult again = inverse_kinematics(isac(), arm, {Vec3(40, 40, -40)}, r.q, ws);
+  EXPECT_EQ(again.attempts, 1);
+  EXPECT_EQ(again.iterations, 0);
+  for (double y = 39; y >= 19; y -= 1) {  // 1 cm via points toward -y
+    const JointVector previous = r.q;
+    r = inverse_kinematics(isac(), arm, {Vec3(40, y, -40)}, previous, ws);
+    ASSERT_TRUE(r.success) << y;
+    EXPECT_EQ(r.attempts, 1) << y;
+    EXPECT_LT((r.q - previous).cwiseAbs().maxCoeff(), 0.1) << y;
+  }
+}
+
+TEST(Kinematics, RejectsNonFiniteTargets) {
+  KinematicsWorkspace ws;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const JointVector home = isac().arm(Arm::right).home;
+  EXPECT_THROW(inverse_kinematics(isac(), Arm::right, {Vec3(nan, 0, 0)}, home, ws), InputError);
+  EXPECT_THROW(inverse_kinematics(isac(), Arm::right, {Vec3(40, 0, -40), Vec3(0, 0, 2)}, home, ws),
+               InputError);
+}
+
+}  // namespace
+}  // namespace cogil

@@ -1,0 +1,32 @@
+// apps: Experiments 3A and 3B (Chapter IV) re-run from the settings in data/experiments/.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/json_field.h"
+#include "executive/executive.h"
+
+namespace cogil {
+
+// $COGIL_DATA/<relative> when COGIL_DATA is set, else the source tree's data/<relative>.
+std::string data_path(const std::string& relative);
+
+// The library of Experiment 3: Table 4's behaviors with "starting" and "ending".
+std::vector<Behavior> experiment_behaviors();
+
+struct ExperimentTable {
+  std::string id;
+  Json rows = Json::array();
+  std::string markdown;
+  std::string csv;
+  Json summary;
+};
+
+ExperimentTable experiment_3a(const RobotModel& robot);
+ExperimentTable experiment_3b(const RobotModel& robot);
+
+// Writes <dir>/<id>.md and <dir>/<id>.csv.
+void write_tables(const ExperimentTable& table, const std::string& dir);
+
+}  // namespace cogil

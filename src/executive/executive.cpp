@@ -1,0 +1,166 @@
+#include "executive/executive.h"
+
+#include "core/error.h"
+
+namespace cogil {
+
+const char* to_string(Decision d) {
+  switch (d) {
+    case Decision::right: return "right";
+    case Decision::left: return "left";
+    case Decision::both: return "both";
+    case Decision::refuse: return "refuse";
+    case Decision::learn: return "learn";
+  }
+  return "?";
+}
+
+namespace {
+
+const Box& find_target(const Scene& scene, const std::string& scene_file, const Command& command) {
+  if (const Box* box = scene.find_object(command.object)) return *box;
+  // "the object" names the scene's only object.
+  if ((command.object == "object" || command.object.empty()) && scene.objects.size() == 1)
+    return scene.objects.front();
+  std::string names;
+  for (const Box& b : scene.objects) names += (names.empty() ? "" : ", ") + b.name;
+  throw_input_error(scene_file, "objects", "'" + command.object + "'",
+                    "is not in the scene (it has: " + (names.empty() ? "nothing" : names) + ")");
+}
+
+std::vector<Behavior> sequence_behaviors(const std::vector<Behavior>& all,
+                                         const SequenceResult& sequence) {
+  std::vector<Behavior> out;
+  for (const std::string& name : sequence.sequence)
+    for (const Behavior& b : all)
+      if (b.name == name) out.push_back(b);
+  return out;
+}
+
+// The behaviors of a sequence fall into chains: each behavior whose pre-condition is not 0 needs
+// the post-result of the one before it by the same arm (end of Chapter III).
+std::vector<std::vector<Behavior>> chains(const std::vector<Behavior>& sequence) {
+  std::vector<std::vector<Behavior>> out;
+  for (const Behavior& b : sequence) {
+    if (b.is_terminal()) continue;
+    if (out.empty() || b.pre == 0) out.emplace_back();
+    out.back().push_back(b);
+  }
+  return out;
+}
+
+std::string what(const Rehearsal& r) {
+  std::string s = describe(r.verdict);
+  if (r.verdict == Verdict::collision_object || r.verdict == Verdict::collision_obstacle)
+    s += " (" + r.link + " against " + r.obstacle + ")";
+  if (r.via_point >= 0) s += " at via point " + std::to_string(r.via_point) + " of " + r.behavior;
+  return s;
+}
+
+std::string task_words(const Command& c) {
+  std::string s = c.verb.empty() ? c.goal : c.verb + " the " + c.object;
+  if (!c.direction.empty())
+    s += c.direction == "left" || c.direction == "right" ? " to the " + c.direction
+                                                          : " " + c.direction;
+  return s;
+}
+
+}  // namespace
+
+Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right,
+               const Compensation& left, const RobotModel& robot, const Scene& scene,
+               const std::string& scene_file, const Command& command, const PlanOptions& options) {
+  Plan plan;
+  plan.command = command;
+  const Box& target = find_target(scene, scene_file, command);
+  plan.sequence = find_sequence(BehaviorGraph(behaviors), command.goal);
+  if (command.learning || plan.sequence.sequence.empty()) {
+    plan.decision = Decision::learn;
+    plan.missing = command.learning ? std::vector<std::string>{command.goal} : plan.sequence.missing;
+    plan.message = command.learning
+                       ? "Please show me how to do '" + command.goal + "'."
+                       : plan.missing.empty()
+                             ? "I cannot build a behavior sequence: " + plan.sequence.reason + "."
+                             : "I have not learned '" + plan.missing.front() +
+                                   "' yet. Please demonstrate it.";
+    return plan;
+  }
+  const std::vector<Behavior> sequence = sequence_behaviors(behaviors, plan.sequence);
+  Task task = options.task_defaults;
+  task.target = target;
+  task.direction = command.direction;
+  task.obstacles = scene.obstacles;
+  task.avoid_obstacles = command.wants("avoid", "obstacles");
+
+  auto generate_for = [&](Arm arm, const std::vector<Behavior>& part) {
+    Task t = task;
+    if (options.use_compensator) t.compensation = (arm == Arm::right ? right : left).error;
+    KinematicsWorkspace ws;
+    forward_kinematics(robot, arm, robot.arm(arm).home, ws);
+    return generate_motion(part, t, ws.tool_position);
+  };
+
+  for (Arm arm : kArms) {
+    auto motion = generate_for(arm, sequence);
+    Attempt attempt{to_string(arm), rehearse(robot, arm, motion, scene, target, options.rehearsal)};
+    const bool ok = attempt.rehearsal.ok();
+    plan.motion = std::move(motion);
+    plan.motion_arms.assign(plan.motion.size(), arm);
+    plan.joint_path = attempt.rehearsal.joint_path;
+    plan.attempts.push_back(std::move(attempt));
+    if (ok) {
+      plan.decision = arm == Arm::right ? Decision::right : Decision::left;
+      plan.message = "I will " + task_words(command) + " with my " + to_string(arm) + " arm.";
+      if (arm == Arm::left)
+        plan.message = "My right arm " + what(plan.attempts.front().rehearsal) + ", so I will " +
+                       task_words(command) + " with my left arm.";
+      return plan;
+    }
+  }
+
+  // Both arms: each chain of dependent behaviors on whichever arm rehearses it successfully.
+  const auto parts = chains(sequence);
+  if (parts.size() > 1) {
+    std::vector<BehaviorMotion> motion;
+    std::vector<Arm> arms;
+    bool all_ok = true;
+    for (const auto& part : parts) {
+      bool part_ok = false;
+      for (Arm arm : kArms) {
+        auto m = generate_for(arm, part);
+        if (rehearse(robot, arm, m, scene, target, options.rehearsal).ok()) {
+          for (auto& x : m) {
+            motion.push_back(std::move(x));
+            arms.push_back(arm);
+          }
+          part_ok = true;
+          break;
+        }
+      }
+      all_ok = all_ok && part_ok;
+    }
+    Attempt both{"both", {}};
+    both.rehearsal.verdict = all_ok ? Verdict::ok : plan.attempts.back().rehearsal.verdict;
+    plan.attempts.push_back(both);
+    if (all_ok) {
+      plan.decision = Decision::both;
+      plan.motion = std::move(motion);
+      plan.motion_arms = std::move(arms);
+      plan.message = "Neither arm alone can " + task_words(command) + "; I will use both arms.";
+      return plan;
+    }
+  }
+  plan.decision = Decision::refuse;
+  plan.message = "I cannot " + task_words(command) + ". Right arm: " +
+                 what(plan.attempts[0].rehearsal) + ". Left arm: " +
+                 what(plan.attempts[1].rehearsal) + ".";
+  return plan;
+}
+
+Plan plan_task(const BehaviorLibrary& library, const RobotModel& robot, const Scene& scene,
+               const std::string& scene_file, const Command& command, const PlanOptions& options) {
+  return plan_task(library.behaviors(), library.compensation(Arm::right),
+                   library.compensation(Arm::left), robot, scene, scene_file, command, options);
+}
+
+}  // namespace cogil

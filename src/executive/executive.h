@@ -1,0 +1,54 @@
+// executive: the central executive's Decision Making Mechanism (Fig. 38, Experiment 3B's rules):
+// not learned -> ask to be taught; learned -> sequence -> motion -> rehearse with the right arm
+// -> on failure the left arm -> on failure both arms (end of Chapter III) -> on failure refuse.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "language/command.h"
+#include "memory/library.h"
+#include "planning/behavior_graph.h"
+#include "rehearsal/rehearsal.h"
+
+namespace cogil {
+
+enum class Decision { right, left, both, refuse, learn };
+const char* to_string(Decision decision);
+
+struct Attempt {
+  std::string arm;  // right | left | both
+  Rehearsal rehearsal;
+};
+
+struct Plan {
+  Command command;
+  SequenceResult sequence;
+  std::vector<Attempt> attempts;
+  Decision decision = Decision::refuse;
+  std::vector<std::string> missing;
+  std::string message;
+  std::vector<BehaviorMotion> motion;  // of the chosen strategy (or of the last attempt)
+  std::vector<Arm> motion_arms;        // the arm of each behavior motion
+  std::vector<JointVector> joint_path; // rehearsed joint angles of the chosen strategy
+};
+
+struct PlanOptions {
+  Task task_defaults;  // push distance, clearance, speed, dt
+  RehearsalOptions rehearsal;
+  bool use_compensator = true;
+};
+
+// Plans `command` in `scene` (named `scene_file` in errors) with the library's behaviors.
+// InputError when the command names an object the scene lacks.
+Plan plan_task(const BehaviorLibrary& library, const RobotModel& robot, const Scene& scene,
+               const std::string& scene_file, const Command& command,
+               const PlanOptions& options = {});
+
+// The same, with the behaviors already read (the library stays untouched).
+Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right,
+               const Compensation& left, const RobotModel& robot, const Scene& scene,
+               const std::string& scene_file, const Command& command,
+               const PlanOptions& options = {});
+
+}  // namespace cogil

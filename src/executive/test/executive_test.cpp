@@ -1,0 +1,3 @@
+#include <gtest/gtest.h>
+#include "executive/executive.h"
+TEST(Executive, Placeholder) {}

@@ -1,0 +1,31 @@
+// Shared fixtures of the robot tests: the ISAC model and random configurations.
+#pragma once
+
+#include <random>
+
+#include "robot/kinematics.h"
+
+namespace cogil::test {
+
+inline const RobotModel& isac() {
+  static const RobotModel model = read_robot_model(default_robot_urdf());
+  return model;
+}
+
+// Uniform within the joint limits, keeping `margin` (rad) away from each limit.
+inline JointVector random_configuration(const RobotModel& model, Arm arm, std::mt19937& rng,
+                                        double margin = 0) {
+  const ArmModel& a = model.arm(arm);
+  JointVector q;
+  for (int i = 0; i < kArmDof; ++i) {
+    q[i] = std::uniform_real_distribution<double>(a.lower[i] + margin, a.upper[i] - margin)(rng);
+  }
+  return q;
+}
+
+// Reflection y -> -y that maps the right arm onto the left.
+inline Eigen::Matrix3d mirror_y() {
+  return Eigen::Vector3d(1, -1, 1).asDiagonal();
+}
+
+}  // namespace cogil::test
