@@ -37,18 +37,6 @@ std::vector<Behavior> sequence_behaviors(const std::vector<Behavior>& all,
   return out;
 }
 
-// The behaviors of a sequence fall into chains: each behavior whose pre-condition is not 0 needs
-// the post-result of the one before it by the same arm (end of Chapter III).
-std::vector<std::vector<Behavior>> chains(const std::vector<Behavior>& sequence) {
-  std::vector<std::vector<Behavior>> out;
-  for (const Behavior& b : sequence) {
-    if (b.is_terminal()) continue;
-    if (out.empty() || b.pre == 0) out.emplace_back();
-    out.back().push_back(b);
-  }
-  return out;
-}
-
 std::string what(const Rehearsal& r) {
   std::string s = describe(r.verdict);
   if (r.verdict == Verdict::collision_object || r.verdict == Verdict::collision_obstacle)
@@ -66,6 +54,16 @@ std::string task_words(const Command& c) {
 }
 
 }  // namespace
+
+std::vector<std::vector<Behavior>> arm_chains(const std::vector<Behavior>& sequence) {
+  std::vector<std::vector<Behavior>> out;
+  for (const Behavior& b : sequence) {
+    if (b.is_terminal()) continue;
+    if (out.empty() || b.pre == 0) out.emplace_back();
+    out.back().push_back(b);
+  }
+  return out;
+}
 
 Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right,
                const Compensation& left, const RobotModel& robot, const Scene& scene,
@@ -119,7 +117,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   }
 
   // Both arms: each chain of dependent behaviors on whichever arm rehearses it successfully.
-  const auto parts = chains(sequence);
+  const auto parts = arm_chains(sequence);
   if (parts.size() > 1) {
     std::vector<BehaviorMotion> motion;
     std::vector<Arm> arms;

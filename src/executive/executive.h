@@ -39,6 +39,12 @@ struct PlanOptions {
   bool use_compensator = true;
 };
 
+// The dual-arm assignment rule at the end of Chapter III: a behavior whose pre-condition is not 0
+// needs the post-result of the one before it by the same arm, so the sequence falls into chains
+// that must each stay on one arm; a new chain may move to the other arm. ("starting" and
+// "ending" are left out.)
+std::vector<std::vector<Behavior>> arm_chains(const std::vector<Behavior>& sequence);
+
 // Plans `command` in `scene` (named `scene_file` in errors) with the library's behaviors.
 // InputError when the command names an object the scene lacks.
 Plan plan_task(const BehaviorLibrary& library, const RobotModel& robot, const Scene& scene,

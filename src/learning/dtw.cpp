@@ -18,54 +18,103 @@ struct Band {
 
 Band band(std::size_t i, std::size_t n, std::size_t m, std::size_t window) {
   if (window == kNoWindow || n == 1 || m == 1) return {0, m - 1};
-  const double scale = static_cast<double>(std::max(n, m) - 1);
-  const double centre = static_cast<double>(i) * static_cast<double>(m - 1);
-  const double half = static_cast<double>(window) * scale;
-  const double lo = std::ceil((centre - half) / static_cast<double>(n - 1));
-  const double hi = std::floor((centre + half) / static_cast<double>(n - 1));
-  return {static_cast<std::size_t>(std::max(lo, 0.0)),
-          static_cast<std::size_t>(std::min(hi, static_cast<double>(m - 1)))};
+  const auto rows = static_cast<long long>(n - 1), cols = static_cast<long long>(m - 1);
+  const long long centre = static_cast<long long>(i) * cols;
+  const long long half = static_cast<long long>(window) * std::max(rows, cols);
+  const long long lo = centre - half <= 0 ? 0 : (centre - half + rows - 1) / rows;  // ceil
+  const long long hi = (centre + half) / rows;                                      // floor
+  return {static_cast<std::size_t>(lo), static_cast<std::size_t>(std::min(hi, cols))};
+}
+
+// Squared distances from sample i of a to b's samples of band r (b held dimension by dimension,
+// so that the loop is a plain stream the compiler can vectorize).
+void row_costs(const Eigen::Ref<const Sequence>& a, std::size_t i, const double* b_by_dim,
+               std::size_t m, Band r, double* out) {
+  const auto column = static_cast<Eigen::Index>(i);
+  const std::size_t width = r.last - r.first + 1;
+  if (a.rows() == 3) {
+    const double x = a(0, column), y = a(1, column), z = a(2, column);
+    const double* bx = b_by_dim + r.first;
+    const double* by = bx + m;
+    const double* bz = by + m;
+    for (std::size_t j = 0; j < width; ++j)
+      out[j] = (bx[j] - x) * (bx[j] - x) + (by[j] - y) * (by[j] - y) + (bz[j] - z) * (bz[j] - z);
+    return;
+  }
+  std::fill(out, out + width, 0.0);
+  for (Eigen::Index k = 0; k < a.rows(); ++k) {
+    const double p = a(k, column);
+    const double* bk = b_by_dim + static_cast<std::size_t>(k) * m + r.first;
+    for (std::size_t j = 0; j < width; ++j) out[j] += (bk[j] - p) * (bk[j] - p);
+  }
+}
+
+// One cell of the symmetric recurrence: diagonal steps weigh twice.
+inline double step(double up, double diag, double left, double cost) {
+  return std::min(std::min(up + cost, diag + 2 * cost), left + cost);
 }
 
 // Rows are stored shifted by one: row[0] stands for column -1, so that the first column's
-// diagonal predecessor needs no branch. Cells outside the band hold infinity. The distances of a
-// row are computed first, vectorized over b's samples held dimension by dimension, in single
-// precision (1e-7 relative, far below a depth camera's millimetres; four square roots per SSE
-// instruction); the recurrence then adds them in double precision.
-double dtw_rows(const Eigen::Ref<const Sequence>& a, std::size_t m, std::size_t window,
-                const float* b_by_dim, float* dist, double* prev, double* cur) {
-  using Row = Eigen::Map<Eigen::ArrayXf>;
-  using ConstRow = Eigen::Map<const Eigen::ArrayXf>;
-  const auto n = static_cast<std::size_t>(a.cols());
-  const Eigen::Index dims = a.rows();
+// diagonal predecessor needs no branch. Cells outside the band hold infinity. Each row's
+// recurrence is a serial chain (left to right), so rows are computed two at a time, staggered by
+// one column: two independent chains, and every cell still sees exactly the same operands.
+struct Rows {
+  const Eigen::Ref<const Sequence>& a;
+  std::size_t n, m, window;
+  const double* b_by_dim;
+  double* cost0;
+  double* cost1;
 
-  Band r = band(0, n, m, window);
-  prev[0] = 0;  // virtual row -1: only the start cell (-1, -1) is reachable, at zero cost
-  std::fill(prev + 1, prev + r.last + 2, kInf);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto width = static_cast<Eigen::Index>(r.last - r.first + 1);
-    Row d(dist, width);
-    d.setZero();
-    for (Eigen::Index k = 0; k < dims; ++k)
-      d += (ConstRow(b_by_dim + k * m + r.first, width) -
-            static_cast<float>(a(k, static_cast<Eigen::Index>(i))))
-               .square();
-    d = d.sqrt();
-    cur[r.first] = kInf;  // column first - 1 (or the sentinel)
-    double left = kInf;
-    for (std::size_t j = r.first; j <= r.last; ++j) {
-      const double dj = static_cast<double>(dist[j - r.first]);
-      left = std::min(std::min(prev[j + 1] + dj, prev[j] + 2 * dj), left + dj);
-      cur[j + 1] = left;
-    }
-    if (i + 1 == n) return cur[m] / static_cast<double>(n + m);
-    const Band next = band(i + 1, n, m, window);
-    std::fill(cur + r.last + 2, cur + next.last + 2, kInf);  // columns the next row reads
-    std::swap(prev, cur);
-    r = next;
+  // Makes row[last + 2 .. next.last + 1] infinite: the columns the next row reads past this band.
+  void close(double* row, Band r, Band next) const {
+    for (std::size_t j = r.last + 2; j < next.last + 2; ++j) row[j] = kInf;
   }
-  return kInf;  // unreachable: n > 0
-}
+
+  void one(const double* prev, double* cur, std::size_t i, Band r) const {
+    row_costs(a, i, b_by_dim, m, r, cost0);
+    cur[r.first] = kInf;
+    double left = kInf;
+    for (std::size_t j = r.first; j <= r.last; ++j)
+      cur[j + 1] = left = step(prev[j + 1], prev[j], left, cost0[j - r.first]);
+  }
+
+  void two(const double* prev, double* r0, double* r1, std::size_t i, Band b0, Band b1) const {
+    row_costs(a, i, b_by_dim, m, b0, cost0);
+    row_costs(a, i + 1, b_by_dim, m, b1, cost1);
+    r0[b0.first] = kInf;
+    r1[b1.first] = kInf;
+    double left0 = kInf, left1 = kInf;
+    std::size_t j = b0.first;
+    for (; j <= std::min(b1.first, b0.last); ++j)
+      r0[j + 1] = left0 = step(prev[j + 1], prev[j], left0, cost0[j - b0.first]);
+    std::size_t c = b1.first;  // next column of row i + 1
+    for (; j <= b0.last; ++j, ++c) {
+      r0[j + 1] = left0 = step(prev[j + 1], prev[j], left0, cost0[j - b0.first]);
+      r1[c + 1] = left1 = step(r0[c + 1], r0[c], left1, cost1[c - b1.first]);
+    }
+    close(r0, b0, b1);
+    for (; c <= b1.last; ++c)
+      r1[c + 1] = left1 = step(r0[c + 1], r0[c], left1, cost1[c - b1.first]);
+  }
+
+  double run(double* prev, double* cur, double* spare) const {
+    Band r = band(0, n, m, window);
+    prev[0] = 0;  // virtual row -1: only the start cell (-1, -1) is reachable, at zero cost
+    std::fill(prev + 1, prev + r.last + 2, kInf);
+    std::size_t i = 0;
+    for (; i + 1 < n; i += 2) {
+      const Band r1 = band(i + 1, n, m, window);
+      two(prev, cur, spare, i, r, r1);
+      if (i + 2 == n) return spare[m];
+      const Band next = band(i + 2, n, m, window);
+      close(spare, r1, next);
+      std::swap(prev, spare);
+      r = next;
+    }
+    one(prev, cur, i, r);
+    return cur[m];
+  }
+};
 
 }  // namespace
 
@@ -75,20 +124,21 @@ double dtw(const Eigen::Ref<const Sequence>& a, const Eigen::Ref<const Sequence>
     throw std::invalid_argument("dtw: dimensions differ: " + std::to_string(a.rows()) + " and " +
                                 std::to_string(b.rows()));
   if (a.cols() == 0 || b.cols() == 0) throw std::invalid_argument("dtw: empty sequence");
+  const auto n = static_cast<std::size_t>(a.cols());
   const auto m = static_cast<std::size_t>(b.cols());
   const auto dims = static_cast<std::size_t>(b.rows());
   DtwWorkspace local;
   DtwWorkspace& ws = workspace ? *workspace : local;
-  if (ws.previous.size() < m + 1) ws.previous.resize(m + 1);
-  if (ws.current.size() < m + 1) ws.current.resize(m + 1);
-  if (ws.distance.size() < m) ws.distance.resize(m);
+  if (ws.rows.size() < 3 * (m + 1)) ws.rows.resize(3 * (m + 1));
+  if (ws.cost.size() < 2 * m) ws.cost.resize(2 * m);
   if (ws.b_by_dim.size() < dims * m) ws.b_by_dim.resize(dims * m);
   for (std::size_t j = 0; j < m; ++j)
     for (std::size_t k = 0; k < dims; ++k)
-      ws.b_by_dim[k * m + j] =
-          static_cast<float>(b(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)));
-  return dtw_rows(a, m, window, ws.b_by_dim.data(), ws.distance.data(), ws.previous.data(),
-                  ws.current.data());
+      ws.b_by_dim[k * m + j] = b(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j));
+  const Rows rows{a, n, m, window, ws.b_by_dim.data(), ws.cost.data(), ws.cost.data() + m};
+  double* row = ws.rows.data();
+  const double total = rows.run(row, row + (m + 1), row + 2 * (m + 1));
+  return std::sqrt(total / static_cast<double>(n + m));
 }
 
 Eigen::Matrix3Xd hand_path(const Demonstration& demonstration) {

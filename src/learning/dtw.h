@@ -14,18 +14,19 @@ using Sequence = Eigen::MatrixXd;
 
 // Scratch rows for dtw(); reused across calls, it allocates only when a longer sequence arrives.
 struct DtwWorkspace {
-  std::vector<double> previous, current;
-  std::vector<float> distance, b_by_dim;
+  std::vector<double> rows, cost, b_by_dim;
 };
 
 inline constexpr std::size_t kNoWindow = 0;
 
-// Time-normalized DTW of Sakoe and Chiba (1978), symmetric form: the local cost is the Euclidean
-// distance between samples, diagonal steps count twice, and the accumulated cost is divided by
-// n + m. Every warping path then weighs each sample of both sequences equally, so the result is
-// the mean distance between matched samples (in the samples' unit, cm for hand paths) and
+// Time-normalized DTW of Sakoe and Chiba (1978), symmetric form: the local cost is the squared
+// Euclidean distance between samples (as in the UCR suite: no square root per cell), diagonal
+// steps count twice, and the accumulated cost is divided by n + m, the weight of every warping
+// path. The result is the square root of that: the RMS distance between matched samples, in the
+// samples' unit (cm for hand paths). Because each sample of both sequences weighs the same, it
 // approximates a continuous-time integral: resampling either sequence in time (another sample
-// count, the same curve) changes it only by the discretization error.
+// count, the same curve) changes it only by the discretization error, and the feature scores
+// remove even that by resampling every demonstration to one count first.
 // `window` is a Sakoe-Chiba band half-width in samples of the longer sequence, measured around
 // the diagonal joining (0,0) to (n-1,m-1); kNoWindow means unconstrained. Symmetric in a and b,
 // zero for dtw(a, a). Two rolling rows; with a workspace, no heap allocation once it is grown.

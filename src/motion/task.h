@@ -29,7 +29,7 @@ struct Task {
   Vec3 push_offset = Vec3::Zero();   // coaching (Exp. 1B): push point relative to the face centre
   Vec3 compensation = Vec3::Zero();  // eq 30: the stored error added to every goal
   double speed = 25.0;               // cm/s: sets tau from the distance to travel
-  double dt = 0.05;                  // s between via points
+  double dt = 0.1;                   // s between via points
 };
 
 // One behavior's share of the motion.

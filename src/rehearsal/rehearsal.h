@@ -24,6 +24,14 @@ struct RehearsalOptions {
   // between the hand and the obstacle larger than a predefined value"): tracking error and
   // sensing error eat into any smaller gap.
   double obstacle_margin = 0.0;
+  // Eq 76 warm-starts from the previous via point; on a continuous path a failure from there is
+  // nearly always real, so fewer restarts than a cold IK query needs.
+  IkOptions ik = [] {
+    IkOptions o;
+    o.restarts = 4;
+    o.position_tolerance = 0.02;
+    return o;
+  }();
 };
 
 struct Rehearsal {

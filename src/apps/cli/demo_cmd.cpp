@@ -2,7 +2,9 @@
 #include <fstream>
 
 #include "apps/cli/common.h"
+#include "apps/plan_report.h"
 #include "apps/report.h"
+#include "core/files.h"
 #include "memory/library.h"
 
 namespace cogil::cli {
@@ -21,6 +23,32 @@ void show_sequence(const BehaviorGraph& graph, const std::string& text) {
   std::cout << "  sequence (Dijkstra from starting, eq 65):";
   for (const auto& name : result.sequence) std::cout << " " << name;
   std::cout << "\n";
+}
+
+void show_plan(const BehaviorLibrary& library, const RobotModel& robot, const std::string& dir,
+               const std::string& name, const Scene& scene, const std::string& text) {
+  const std::string file = dir + "/" + name + ".json";
+  std::ofstream(file) << to_json(scene).dump(2) << "\n";
+  const Plan plan = plan_task(library, robot, scene, file, parse_command(text));
+  const Vec3& p = scene.objects.front().position;
+  std::cout << "scene " << file << ": box at {" << p.x() << ", " << p.y() << ", " << p.z() << "}";
+  if (!scene.obstacles.empty()) std::cout << ", " << scene.obstacles.size() << " obstacle(s)";
+  std::cout << "\n  command: \"" << text << "\"\n";
+  for (const Attempt& a : plan.attempts) {
+    std::cout << "  rehearsal, " << a.arm << " arm: " << to_string(a.rehearsal.verdict);
+    if (!a.rehearsal.ok())
+      std::cout << " (via point " << a.rehearsal.via_point << " of " << a.rehearsal.behavior
+                << (a.rehearsal.link.empty() ? "" : ", " + a.rehearsal.link) << ")";
+    std::cout << "\n";
+  }
+  std::cout << "  decision: " << to_string(plan.decision) << "\n  robot: \"" << plan.message
+            << "\"\n";
+}
+
+Scene box_scene(double x, double y) {
+  Scene scene;
+  scene.objects.push_back({"box", Vec3(x, y, -46), Vec3(18, 18, 12), "yellow"});
+  return scene;
 }
 
 }  // namespace
@@ -67,6 +95,17 @@ void add_demo_command(CLI::App& app) {
     library.remove("grasping");
     show_sequence(BehaviorGraph(library.behaviors()), "Play the yo-yo");
     show_sequence(BehaviorGraph(library.behaviors()), "shake the toy");
+    say("6. Rehearsal decides which arm (Experiment 3A): right first, then left, else refuse");
+    library.store(table4_behaviors()[8]);  // grasping back
+    const RobotModel robot = read_robot_model(default_robot_urdf());
+    std::cout << "robot: " << robot.source() << " (6 DOF per arm)\n";
+    show_plan(library, robot, *dir, "location1", box_scene(40, -40), "Push the box to the right");
+    show_plan(library, robot, *dir, "location3", box_scene(40, 25), "Push the box to the right");
+    show_plan(library, robot, *dir, "location10", box_scene(70, 90), "Push the box to the right");
+    Scene blocked = box_scene(40, -40);
+    blocked.obstacles.push_back({"obstacle", Vec3(40, -15, -46), Vec3(20, 20, 20), "blue"});
+    show_plan(library, robot, *dir, "obstacle", blocked, "Push the box to the right");
+
     std::cout << "\nDone. Try: build/cogil sequence --library " << path
               << " --command \"push the box forward\" --json\n";
   });

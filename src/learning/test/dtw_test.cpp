@@ -2,8 +2,27 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <random>
+
+// Counts operator new calls program-wide, to check that dtw() with a workspace allocates nothing.
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace cogil {
 namespace {
@@ -47,7 +66,7 @@ TEST(Dtw, ConstantOffsetIsTheMeanDistance) {
   for (Eigen::Index i = 0; i < a.cols(); ++i) a(0, i) = static_cast<double>(i);
   Sequence b = a;
   b.row(1).array() += 3.0;
-  EXPECT_NEAR(dtw(a, b), 3.0, 1e-12);  // every matched pair is 3 cm apart, n + m normalization
+  EXPECT_NEAR(dtw(a, b), 3.0, 1e-12);  // every matched pair is 3 cm apart
 }
 
 TEST(Dtw, InvariantToResamplingInTime) {
@@ -55,12 +74,12 @@ TEST(Dtw, InvariantToResamplingInTime) {
   const double reference = dtw(a, b);
   const double length = 85.0;  // cm: an 80 cm arc rising 30 cm
   for (std::size_t count : {37u, 64u, 250u, 400u}) {
-    // The same curve sampled otherwise: only the discretization error of the coarser sampling.
+    // The same curve sampled otherwise: only the discretization error of the coarser sampling,
+    // about spacing / sqrt(12) (RMS of a uniform offset within half a spacing).
     const double spacing = length / (static_cast<double>(std::min<std::size_t>(count, 100)) - 1);
-    EXPECT_LT(dtw(a, curve(count)), 0.3 * spacing) << count;
-    EXPECT_LT(dtw(a, curve(count)), 0.15 * reference) << count;
-    EXPECT_NEAR(dtw(curve(count), curve(2 * count + 3, 0.5)), reference, 0.05 * reference)
-        << count;
+    EXPECT_LT(dtw(a, curve(count)), 0.35 * spacing) << count;
+    EXPECT_LT(dtw(a, curve(count)), 0.2 * reference) << count;
+    EXPECT_NEAR(dtw(curve(count), curve(2 * count + 3, 0.5)), reference, 0.05 * reference) << count;
   }
 }
 
@@ -79,23 +98,38 @@ TEST(Dtw, WindowNeverBeatsTheUnconstrainedOptimum) {
   }
 }
 
-TEST(Dtw, MatchesABruteForceFullMatrix) {
-  const Sequence a = random_walk(23, 7), b = random_walk(31, 8);
-  const auto n = a.cols(), m = b.cols();
-  Eigen::MatrixXd g(n, m);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const double d = (a.col(i) - b.col(j)).norm();
-      if (i == 0 && j == 0) g(i, j) = 2 * d;
-      else {
-        double best = std::numeric_limits<double>::infinity();
-        if (i > 0) best = std::min(best, g(i - 1, j) + d);
-        if (j > 0) best = std::min(best, g(i, j - 1) + d);
-        if (i > 0 && j > 0) best = std::min(best, g(i - 1, j - 1) + 2 * d);
-        g(i, j) = best;
+// The full-matrix recurrence, restricted to the band |i (m-1) - j (n-1)| <= w max(n-1, m-1).
+double brute_force(const Sequence& a, const Sequence& b, long window) {
+  const long n = a.cols(), m = b.cols();
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::MatrixXd g = Eigen::MatrixXd::Constant(n, m, inf);
+  for (long i = 0; i < n; ++i)
+    for (long j = 0; j < m; ++j) {
+      if (window > 0 && std::abs(i * (m - 1) - j * (n - 1)) > window * std::max(n - 1, m - 1))
+        continue;
+      const double d = (a.col(i) - b.col(j)).squaredNorm();
+      if (i == 0 && j == 0) {
+        g(i, j) = 2 * d;
+        continue;
       }
+      double best = inf;
+      if (i > 0) best = std::min(best, g(i - 1, j) + d);
+      if (j > 0) best = std::min(best, g(i, j - 1) + d);
+      if (i > 0 && j > 0) best = std::min(best, g(i - 1, j - 1) + 2 * d);
+      g(i, j) = best;
     }
-  EXPECT_NEAR(dtw(a, b), g(n - 1, m - 1) / static_cast<double>(n + m), 1e-9);
+  return std::sqrt(g(n - 1, m - 1) / static_cast<double>(n + m));
+}
+
+TEST(Dtw, MatchesABruteForceMatrixWithAndWithoutBand) {
+  const std::size_t sizes[][2] = {{23, 31}, {31, 23}, {40, 40}, {41, 41}, {1, 7}, {2, 2}, {50, 9}};
+  std::uint64_t seed = 7;
+  for (const auto& size : sizes) {
+    const Sequence a = random_walk(size[0], seed++), b = random_walk(size[1], seed++);
+    for (long w : {0L, 1L, 2L, 5L, 60L})
+      EXPECT_NEAR(dtw(a, b, static_cast<std::size_t>(w)), brute_force(a, b, w), 1e-9)
+          << size[0] << "x" << size[1] << " window " << w;
+  }
 }
 
 TEST(Dtw, WorkspaceIsReusedAcrossSizes) {
@@ -104,6 +138,20 @@ TEST(Dtw, WorkspaceIsReusedAcrossSizes) {
   EXPECT_EQ(dtw(a, b, kNoWindow, &ws), dtw(a, b));
   EXPECT_EQ(dtw(c, a, 4, &ws), dtw(c, a, 4));
   EXPECT_EQ(dtw(a, b, kNoWindow, &ws), dtw(a, b));
+}
+
+TEST(Dtw, NoHeapAllocationWithAGrownWorkspace) {
+  const Sequence a = random_walk(100, 1), b = random_walk(100, 2);
+  const Eigen::Matrix3Xd c = random_walk(90, 3);
+  DtwWorkspace ws;
+  dtw(a, b, kNoWindow, &ws);  // grows the workspace
+  const long before = g_allocations.load();
+  double sum = 0;
+  for (int i = 0; i < 10; ++i) sum += dtw(a, b, 10, &ws) + dtw(c, a, kNoWindow, &ws);
+  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_GT(sum, 0);
+  dtw(a, b);  // without a workspace: its own rows (the counter does count)
+  EXPECT_GT(g_allocations.load(), before);
 }
 
 TEST(Dtw, RejectsMismatchedInput) {
@@ -120,8 +168,8 @@ TEST(Dtw, OneSampleSequences) {
 }
 
 TEST(Resample, UniformInTime) {
-  std::vector<Sample> samples = {{0.0, Vec3(0, 0, 0), 0}, {1.0, Vec3(10, 0, 0), 0},
-                                 {3.0, Vec3(10, 20, 0), 0}};
+  std::vector<Sample> samples = {
+      {0.0, Vec3(0, 0, 0), 0}, {1.0, Vec3(10, 0, 0), 0}, {3.0, Vec3(10, 20, 0), 0}};
   const Eigen::Matrix3Xd p = resample(samples, 4);
   EXPECT_TRUE(p.col(0).isApprox(Vec3(0, 0, 0)));
   EXPECT_TRUE(p.col(1).isApprox(Vec3(10, 0, 0)));

@@ -1,0 +1,70 @@
+#include "rehearsal/collision.h"
+
+namespace cogil {
+namespace {
+
+struct Segment {
+  const char* link;
+  Vec3 a, b;
+  double radius;
+  bool is_hand;
+};
+
+bool boxes_overlap(const BoxObstacle& a, const BoxObstacle& b) {
+  return ((a.centre - b.centre).cwiseAbs() - (a.size + b.size) / 2).maxCoeff() < 0;
+}
+
+}  // namespace
+
+CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene& scene,
+                                   const Box& target, const RehearsalOptions& options)
+    : model_(model), arm_(arm), scene_(scene), target_(target), options_(options) {
+  for (const Box& o : scene.obstacles) obstacles_.push_back(box_obstacle(o));
+}
+
+// The pushed face stays just ahead of the hand: the target moves as far as the hand presses.
+void CollisionChecker::advance_target(const Vec3& d, double hand_radius) {
+  const BoxObstacle box = box_obstacle(target_);
+  const double face = box.centre.dot(d) - box.size.cwiseProduct(d).cwiseAbs().sum() / 2;
+  const double press = ws_.tool_position.dot(d) + hand_radius - face;
+  if (press > displacement_.dot(d)) displacement_ = d * press;
+}
+
+Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& d,
+                                CollisionReport& report) {
+  forward_kinematics(model_, arm_, q, ws_);  // eq 77
+  const ArmModel& a = model_.arm(arm_);
+  const auto& p = ws_.joint_positions;
+  const Segment segments[] = {
+      {"link 2", p[1], p[2], a.upper_arm_radius, false},
+      {"link 3", p[2], p[3], a.forearm_radius, false},
+      {"wrist", p[3], p[5], a.forearm_radius, false},
+      {"end-effector", p[5], ws_.tool_position, a.hand_radius, true},
+  };
+  if (pushing) advance_target(d, a.hand_radius);
+  BoxObstacle moved = box_obstacle(target_);
+  moved.centre += displacement_;
+  auto hit = [&](Verdict v, const char* link, const char* box) {
+    report.link = link;
+    report.box = box;
+    return v;
+  };
+  for (const Segment& s : segments) {
+    // Eqs 78-80 with the links' widths and the boxes' real extents.
+    for (std::size_t i = 0; i < obstacles_.size(); ++i)
+      if (segment_hits(obstacles_[i], s.radius + options_.obstacle_margin, s.a, s.b))
+        return hit(Verdict::collision_obstacle, s.link, scene_.obstacles[i].name.c_str());
+    if (std::min(s.a.z(), s.b.z()) - s.radius < scene_.table_z && s.a.x() > 0)
+      return hit(Verdict::collision_obstacle, s.link, "table");
+    const double margin = s.is_hand && pushing ? s.radius - options_.contact_tolerance : s.radius;
+    if (segment_hits(moved, margin, s.a, s.b))
+      return hit(Verdict::collision_object, s.link, target_.name.c_str());
+  }
+  if (!displacement_.isZero())
+    for (std::size_t i = 0; i < obstacles_.size(); ++i)
+      if (boxes_overlap(moved, obstacles_[i]))
+        return hit(Verdict::collision_obstacle, "target", scene_.obstacles[i].name.c_str());
+  return Verdict::ok;
+}
+
+}  // namespace cogil

@@ -1,0 +1,43 @@
+// rehearsal: the Obstacle-Collision Detection Module (eqs 78-80) for one arm configuration, with
+// the target moved as far as the pushing hand has pressed it. Allocates nothing per check.
+#pragma once
+
+#include <vector>
+
+#include "primitives/potential_field.h"
+#include "rehearsal/rehearsal.h"
+
+namespace cogil {
+
+struct CollisionReport {
+  const char* link = "";  // "link 2", "link 3", "wrist", "end-effector" or "target"
+  const char* box = "";   // the name of what it hit (points into the scene or "table")
+};
+
+class CollisionChecker {
+ public:
+  CollisionChecker(const RobotModel& model, Arm arm, const Scene& scene, const Box& target,
+                   const RehearsalOptions& options);
+
+  // Link 2 (P2-P3, w2), link 3 (P3-P4, w3), the wrist (P4-P6) and the end-effector (P6 to the
+  // manipulation point, we) against every obstacle, the table and the target; the hand may touch
+  // the target only while `pushing` along `direction`, and then pushes it.
+  Verdict check(const JointVector& q, bool pushing, const Vec3& direction, CollisionReport& report);
+
+  const Vec3& displacement() const { return displacement_; }
+  KinematicsWorkspace& workspace() { return ws_; }
+
+ private:
+  void advance_target(const Vec3& direction, double hand_radius);
+
+  const RobotModel& model_;
+  Arm arm_;
+  const Scene& scene_;
+  const Box& target_;
+  const RehearsalOptions& options_;
+  std::vector<BoxObstacle> obstacles_;
+  KinematicsWorkspace ws_;
+  Vec3 displacement_ = Vec3::Zero();
+};
+
+}  // namespace cogil
