@@ -78,13 +78,16 @@ TEST(Executive, DecisionsFollowTheRehearsalOnAGrid) {
       const Plan p = plan(box_at(x, y), "push the box to the left");
       ASSERT_FALSE(p.attempts.empty());
       EXPECT_EQ(p.attempts[0].arm, "right");
-      if (p.decision == Decision::right) EXPECT_TRUE(p.attempts[0].rehearsal.ok());
+      if (p.decision == Decision::right) {
+        EXPECT_TRUE(p.attempts[0].rehearsal.ok());
+      }
       if (p.decision == Decision::left) {
         EXPECT_FALSE(p.attempts[0].rehearsal.ok());
         EXPECT_TRUE(p.attempts[1].rehearsal.ok());
       }
-      if (p.decision == Decision::refuse)
+      if (p.decision == Decision::refuse) {
         for (const Attempt& a : p.attempts) EXPECT_FALSE(a.rehearsal.ok());
+      }
     }
 }
 
