@@ -166,7 +166,13 @@ Command parse_command(const std::string& text) {
   }
   if (furthest.fail_at >= words.size())
     throw_input_error(where, "", "", "ends too soon; expected one of: " + join(furthest.expected));
-  throw_input_error(where, "word " + std::to_string(furthest.fail_at + 1),
+  // Report the position among all the words typed, articles included.
+  std::size_t position = 0, seen = 0;
+  for (const auto& w : tokenize(text)) {
+    ++position;
+    if (!is_article(w) && seen++ == furthest.fail_at) break;
+  }
+  throw_input_error(where, "word " + std::to_string(position),
                     "'" + words[furthest.fail_at] + "'",
                     "cannot be placed; expected one of: " + join(furthest.expected));
 }

@@ -59,7 +59,7 @@ TEST(Command, ErrorNamesTheWordAndWhatWouldFit) {
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("'to'"), std::string::npos) << m;
+    EXPECT_NE(m.find("word 4: 'to'"), std::string::npos) << m;
     EXPECT_NE(m.find("to the right"), std::string::npos) << m;
     EXPECT_NE(m.find("while"), std::string::npos) << m;
   }
