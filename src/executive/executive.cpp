@@ -98,23 +98,27 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
     return generate_motion(part, t, ws.tool_position);
   };
 
+  int chosen = -1;  // index into plan.attempts
   for (Arm arm : kArms) {
     auto motion = generate_for(arm, sequence);
-    Attempt attempt{to_string(arm), rehearse(robot, arm, motion, scene, target, options.rehearsal)};
-    const bool ok = attempt.rehearsal.ok();
-    plan.motion = std::move(motion);
-    plan.motion_arms.assign(plan.motion.size(), arm);
-    plan.joint_path = attempt.rehearsal.joint_path;
+    Attempt attempt{to_string(arm), rehearse(robot, arm, motion, scene, target, options.rehearsal),
+                    motion};
     plan.attempts.push_back(std::move(attempt));
-    if (ok) {
+    if (chosen < 0 && plan.attempts.back().rehearsal.ok()) {
+      chosen = static_cast<int>(plan.attempts.size()) - 1;
       plan.decision = arm == Arm::right ? Decision::right : Decision::left;
       plan.message = "I will " + task_words(command) + " with my " + to_string(arm) + " arm.";
       if (arm == Arm::left)
         plan.message = "My right arm " + what(plan.attempts.front().rehearsal) + ", so I will " +
                        task_words(command) + " with my left arm.";
-      return plan;
+      if (!options.rehearse_every_arm) break;
     }
   }
+  const Attempt& used = plan.attempts[chosen < 0 ? plan.attempts.size() - 1 : chosen];
+  plan.motion = used.motion;
+  plan.motion_arms.assign(plan.motion.size(), used.arm == "right" ? Arm::right : Arm::left);
+  plan.joint_path = used.rehearsal.joint_path;
+  if (plan.decision == Decision::right || plan.decision == Decision::left) return plan;
 
   // Both arms: each chain of dependent behaviors on whichever arm rehearses it successfully.
   const auto parts = arm_chains(sequence);
@@ -137,7 +141,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
       }
       all_ok = all_ok && part_ok;
     }
-    Attempt both{"both", {}};
+    Attempt both{"both", {}, {}};
     both.rehearsal.verdict = all_ok ? Verdict::ok : plan.attempts.back().rehearsal.verdict;
     plan.attempts.push_back(both);
     if (all_ok) {

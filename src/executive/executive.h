@@ -19,6 +19,7 @@ const char* to_string(Decision decision);
 struct Attempt {
   std::string arm;  // right | left | both
   Rehearsal rehearsal;
+  std::vector<BehaviorMotion> motion;  // what was rehearsed (single-arm attempts)
 };
 
 struct Plan {
@@ -37,6 +38,9 @@ struct PlanOptions {
   Task task_defaults;  // push distance, clearance, speed, dt
   RehearsalOptions rehearsal;
   bool use_compensator = true;
+  // Rehearse the left arm even when the right one succeeds (to execute a forced arm, or to compare
+  // the rehearsal with physics); the decision is the same.
+  bool rehearse_every_arm = false;
 };
 
 // The dual-arm assignment rule at the end of Chapter III: a behavior whose pre-condition is not 0

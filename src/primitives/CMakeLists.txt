@@ -4,7 +4,8 @@ cogil_module(primitives
   DEPS cogil::core)
 cogil_test(primitives_test
   SOURCES test/trajectory_test.cpp test/lwr_test.cpp test/dmp_test.cpp test/rhythmic_dmp_test.cpp
-          test/potential_field_test.cpp test/generation_method_test.cpp test/json_test.cpp
+          test/potential_field_test.cpp test/reproduction_test.cpp test/generation_method_test.cpp
+          test/json_test.cpp
           test/no_allocation_test.cpp
   DEPS cogil::primitives)
 cogil_benchmark(primitives_bench SOURCES bench/primitives_bench.cpp DEPS cogil::primitives)

@@ -45,6 +45,8 @@ Dmp learn_dmp(std::span<const Trajectory> demonstrations, const DmpOptions& opti
   if (options.basis_count < 1)
     throw_input_error("learn_dmp", "basis_count", std::to_string(options.basis_count),
                       "is below 1");
+  if (!(options.rest >= 0) || !(options.min_amplitude >= 0))
+    throw_input_error("learn_dmp", "rest/min_amplitude", "", "are negative");
   Dmp dmp;
   dmp.gains = options.gains;
   dmp.alpha_x = options.alpha_x;
@@ -72,14 +74,10 @@ Dmp learn_dmp(std::span<const Trajectory> demonstrations, const DmpOptions& opti
     if (sign_min[d] < options.min_amplitude && sign_max[d] > -options.min_amplitude)
       dmp.amplitude[d] = 0;
 
-  Eigen::VectorXd centers(options.basis_count);  // evenly spaced in time, eq 69 over the phase
-  for (int j = 0; j < options.basis_count; ++j)
-    centers[j] = options.basis_count == 1 ? dmp.phase(0.5, 1.0)
-                                          : dmp.phase(j / (options.basis_count - 1.0), 1.0);
-  dmp.forcing = basis_with_centers(BasisKind::gaussian, centers, options.overlap);
+  dmp.forcing = gaussian_basis(options.basis_count, 0, 1, options.overlap);  // eq 69 over u
   dmp.validate("learn_dmp");
 
-  std::vector<double> xs;
+  std::vector<double> us;
   std::vector<Vec3> targets, scales;
   const double ab = dmp.gains.alpha_z * dmp.gains.beta_z;
   for (const Trajectory& demo : demonstrations) {
@@ -91,16 +89,27 @@ Dmp learn_dmp(std::span<const Trajectory> demonstrations, const DmpOptions& opti
     const Vec3 goal = demo.points.back();
     const Vec3 k = dmp.spatial_scale(demo.points.front(), goal);
     for (std::size_t n = 0; n < uniform.size(); ++n) {
-      const double x = dmp.phase(uniform.times[n] - uniform.times[0], tau);
+      const double u = (uniform.times[n] - uniform.times[0]) / tau;
+      const double x = dmp.phase(u, 1.0);
       // Eq 71 solved for f with z = tau y'.
-      const Vec3 f = tau * tau * ydd[n] - ab * (goal - uniform.points[n]) +
-                     dmp.gains.alpha_z * tau * yd[n];
-      xs.push_back(x);
+      const Vec3 f =
+          tau * tau * ydd[n] - ab * (goal - uniform.points[n]) + dmp.gains.alpha_z * tau * yd[n];
+      us.push_back(u);
       targets.push_back(f);
       scales.push_back(x * k);
     }
+    // The demonstration ends at rest at g; continuing that rest teaches F to vanish past the end,
+    // where it would otherwise be extrapolated and pull the arm off the goal it has reached.
+    const auto rest = static_cast<std::size_t>(std::round(options.rest * (uniform.size() - 1)));
+    for (std::size_t n = 1; n <= rest; ++n) {
+      const double u = 1 + static_cast<double>(n) * dt / tau;
+      const double x = dmp.phase(u, 1.0);
+      us.push_back(u);
+      targets.push_back(Vec3::Zero());
+      scales.push_back(x * k);
+    }
   }
-  fit_lwr(dmp.forcing, xs, targets, scales, options.regularization);
+  fit_lwr(dmp.forcing, us, targets, scales, options.fit);
   return dmp;
 }
 
@@ -114,29 +123,28 @@ RolloutSpec demonstrated_spec(const Dmp& dmp) {
 
 DmpIntegrator::DmpIntegrator(const Dmp& dmp, const Vec3& start, const Vec3& goal, double tau,
                              double dt)
-    : dmp_(&dmp), exact_(dmp.gains, tau, dt), goal_(goal), tau_(tau) {
+    : evaluator_(dmp.forcing), exact_(dmp.gains, tau, dt), goal_(goal), tau_(tau) {
   state_.row(0) = start.transpose();
   state_.row(1).setZero();
   scale_ = dmp.spatial_scale(start, goal);
-  forcing(0, f_, df_);
+  decay_ = std::exp(-dmp.alpha_x * dt / tau);
+  for (int i = 0; i < 4; ++i)  // f before t = 0 continues the same formula
+    f_[i] = forcing((i - 1) * dt, std::exp(-dmp.alpha_x * (i - 1) * dt / tau));
 }
 
-void DmpIntegrator::forcing(double t, Vec3& f, Vec3& df) const {
-  const double x = phase_at(t);
-  Vec3 value, slope;
-  dmp_->forcing.evaluate(x, value, slope);
-  const double x_dot = -dmp_->alpha_x * x / tau_;
-  f = x * scale_.cwiseProduct(value);
-  df = x_dot * scale_.cwiseProduct(value + x * slope);
+Vec3 DmpIntegrator::forcing(double t, double x) const {
+  return x * scale_.cwiseProduct(evaluator_(t / tau_));
 }
 
 void DmpIntegrator::step(const Vec3& goal_now) {
-  Vec3 f1, df1;
-  forcing(t_ + exact_.dt(), f1, df1);
-  exact_.advance(state_, goal_now, f_, df_, f1, df1);
-  f_ = f1;
-  df_ = df1;
-  t_ += exact_.dt();
+  const double dt = exact_.dt();
+  exact_.advance(state_, goal_now, f_[0], f_[1], f_[2], f_[3]);
+  t_ += dt;
+  x_ *= decay_;  // the canonical system, solved exactly
+  f_[0] = f_[1];
+  f_[1] = f_[2];
+  f_[2] = f_[3];
+  f_[3] = forcing(t_ + 2 * dt, x_ * decay_ * decay_);
 }
 
 Trajectory rollout(const Dmp& dmp, const RolloutSpec& spec) {

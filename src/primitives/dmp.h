@@ -12,15 +12,18 @@
 namespace cogil {
 
 // Canonical system tau x' = -alpha_x x, x(0) = 1: x(t) = exp(-alpha_x t / tau).
-// Forcing term (Ijspeert scaling): f(x) = x * k .* F(x), F the LWR of eq 68 over the phase and
-// k = (g - y0) ./ A per axis, A the demonstrated g - y0. This is sum psi w / sum psi * x * (g - y0)
-// with w = F / A; storing F in demonstration units keeps it meaningful on an axis whose
-// demonstrated displacement is below `min_amplitude` (an out-and-back yo-yo): such an axis gets
-// A = 0 and k = 1, i.e. the shape is reproduced unscaled instead of vanishing.
+// Forcing term (Ijspeert scaling): f = x * k .* F(u), F the LWR of eq 68, k = (g - y0) ./ A per
+// axis, A the demonstrated g - y0. This is sum psi w / sum psi * x * (g - y0) with w = F / A.
+// - The basis functions (eq 69) are Gaussians in the phase's own time u = -ln(x) / alpha_x
+//   = t / tau, evenly spaced on [0, 1] with one width: Ijspeert's "evenly spaced in time", and
+//   cheap to evaluate (LwrEvaluator's recurrence).
+// - F is kept in demonstration units, so an axis whose demonstrated displacement is below
+//   `min_amplitude` (an out-and-back yo-yo) gets A = 0 and k = 1: its shape is reproduced
+//   unscaled instead of vanishing with g - y0.
 struct Dmp {
   SpringDamper gains;
   double alpha_x = 4.0;
-  Lwr forcing;                    // F(x); no basis functions: the plain attractor of eqs 66-67
+  Lwr forcing;                    // F(u); no basis functions: the plain attractor of eqs 66-67
   double tau = 1.0;               // demonstrated duration, s
   Vec3 start = Vec3::Zero();      // demonstrated y0 (mean over the demonstrations)
   Vec3 goal = Vec3::Zero();       // demonstrated g
@@ -28,6 +31,10 @@ struct Dmp {
 
   double phase(double t, double tau_now) const { return std::exp(-alpha_x * t / tau_now); }
   Vec3 spatial_scale(const Vec3& start_now, const Vec3& goal_now) const;  // k
+  // f at time t for the given tau and k (the integrator's own evaluation is faster).
+  Vec3 forcing_term(double t, double tau_now, const Vec3& k) const {
+    return phase(t, tau_now) * k.cwiseProduct(forcing(t / tau_now));
+  }
   void validate(const std::string& where) const;
 };
 
@@ -36,8 +43,9 @@ struct DmpOptions {
   double alpha_x = 4.0;
   int basis_count = 10;
   double overlap = 0.5;  // neighbouring basis functions cross at this value
-  double regularization = 1e-6;
+  LwrFit fit;
   double min_amplitude = 1.0;  // cm
+  double rest = 0.5;           // fraction of tau: rest at the goal appended to the demonstration
 };
 
 // The attractor of eqs 66-67 as a DMP without forcing term: tau sets its speed.
@@ -60,8 +68,9 @@ struct RolloutSpec {
 // The demonstration's own start, goal and tau.
 RolloutSpec demonstrated_spec(const Dmp& dmp);
 
-// Steps eqs 71-72 (with the phase solved exactly) by ExactStep. Construction precomputes
-// everything; step() never allocates. `dmp` must outlive the integrator.
+// Steps eqs 71-72 by ExactStep, the phase solved exactly, f evaluated once per step (two steps
+// ahead, for the cubic through four values). Construction precomputes everything; step() never
+// allocates. `dmp` must outlive the integrator and stay unchanged; copies share it.
 class DmpIntegrator {
  public:
   DmpIntegrator(const Dmp& dmp, const Vec3& start, const Vec3& goal, double tau, double dt);
@@ -70,7 +79,7 @@ class DmpIntegrator {
   void step(const Vec3& goal_now);  // toward a moved (virtual) goal, eq 73
 
   double time() const { return t_; }
-  double phase() const { return phase_at(t_); }
+  double phase() const { return x_; }
   Vec3 position() const { return state_.row(0).transpose(); }
   Vec3 velocity() const { return state_.row(1).transpose() / tau_; }
   const Vec3& goal() const { return goal_; }
@@ -78,14 +87,15 @@ class DmpIntegrator {
   double dt() const { return exact_.dt(); }
 
  private:
-  double phase_at(double t) const { return dmp_->phase(t, tau_); }
-  void forcing(double t, Vec3& f, Vec3& df) const;  // f(t) and df/dt
+  Vec3 forcing(double t, double x) const;  // f at time t with phase x
 
-  const Dmp* dmp_;
+  LwrEvaluator evaluator_;
   ExactStep exact_;
   SpringState state_;
-  Vec3 goal_, scale_, f_, df_;
+  Vec3 goal_, scale_;
+  Vec3 f_[4];  // f at t - dt, t, t + dt, t + 2 dt
   double tau_, t_ = 0;
+  double x_ = 1, decay_ = 1;  // phase at t and its factor per step, exp(-alpha_x dt / tau)
 };
 
 Trajectory rollout(const Dmp& dmp, const RolloutSpec& spec);

@@ -36,7 +36,8 @@ GenerationMethod method_for(int internal, int post, bool obstacles_present) {
     throw_input_error("Table 5", "internal constraint", std::to_string(internal),
                       "is not one of 0..3 (Table 1)");
   if (post < 0 || post > 4)
-    throw_input_error("Table 5", "post-result", std::to_string(post), "is not one of 0..4 (Table 1)");
+    throw_input_error("Table 5", "post-result", std::to_string(post),
+                      "is not one of 0..4 (Table 1)");
   if (internal == 2) return GenerationMethod::reproduction;
   if (post == 3) return GenerationMethod::close_gripper;
   if (post == 4) return GenerationMethod::open_gripper;

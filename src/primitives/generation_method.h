@@ -31,9 +31,10 @@ std::optional<GenerationMethod> generation_method_from_string(std::string_view t
 //   obstacles_present (the command says avoid obstacles) turns post 1 into the potential-field
 //   row, as post 2 does;
 //   internal 3 ("keep the distance to the obstacle") is the potential-field row of internal 0;
-//   post 0 (no goal to reach): internal 0 -> attractor (toward whatever goal the caller gives),
-//   internal 1 -> rhythmic_dmp: similar dynamics without a goal is the periodic primitive
-//   (Table 4's yo-yo motion, post 0, generated "by DMP" in Experiment 2).
+//   post 0 (no goal to reach): internal 1 -> rhythmic_dmp, whatever the obstacles: similar
+//   dynamics without a goal is the periodic primitive (Table 4's yo-yo motion, post 0, generated
+//   "by DMP" in Experiment 2); internal 0 -> the post-1 row (attractor, or potential_field with
+//   obstacles), toward whatever goal the caller gives.
 // InputError for internal outside 0..3 or post outside 0..4.
 GenerationMethod method_for(int internal, int post, bool obstacles_present = false);
 

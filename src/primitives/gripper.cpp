@@ -8,7 +8,8 @@
 namespace cogil {
 
 Trajectory gripper_motion(const Vec3& position, bool close, double duration, double dt) {
-  if (!(duration > 0)) throw_input_error("gripper", "duration", std::to_string(duration), "is not positive");
+  if (!(duration > 0))
+    throw_input_error("gripper", "duration", std::to_string(duration), "is not positive");
   if (!(dt > 0)) throw_input_error("gripper", "dt", std::to_string(dt), "is not positive");
   const auto steps = static_cast<std::size_t>(std::max(1.0, std::round(duration / dt)));
   Trajectory out;

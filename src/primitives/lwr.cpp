@@ -1,5 +1,7 @@
 #include "primitives/lwr.h"
 
+#include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -63,13 +65,49 @@ Vec3 Lwr::operator()(double x) const {
   return value;
 }
 
+LwrEvaluator::LwrEvaluator(const Lwr& model) : model_(&model) {
+  const int n = model.size();
+  if (model.kind != BasisKind::gaussian || n < 2 || n > kMaxRecurrence || !model.slopes.isZero(0))
+    return;
+  c0_ = model.centers[0];
+  spacing_ = (model.centers[n - 1] - c0_) / (n - 1);
+  const double h = model.widths[0];
+  for (int j = 0; j < n; ++j)
+    if (std::abs(model.centers[j] - c0_ - j * spacing_) > 1e-12 * std::abs(spacing_) ||
+        std::abs(model.widths[j] - h) > 1e-12 * h)
+      return;
+  uniform_ = spacing_ > 0;
+  a_ = 0.5 / (h * h);
+  q_ = std::exp(-2 * a_ * spacing_ * spacing_);
+  for (int j = 0; j < n; ++j)
+    terms_.emplace_back(1.0, model.offsets(j, 0), model.offsets(j, 1), model.offsets(j, 2));
+}
+
+Vec3 LwrEvaluator::operator()(double x) const {
+  if (!uniform_) return (*model_)(x);
+  const int n = static_cast<int>(terms_.size());
+  const double v = (x - c0_) / spacing_;
+  const int nearest = v <= 0 ? 0 : v >= n - 1 ? n - 1 : static_cast<int>(v + 0.5);
+  // psi relative to the nearest centre's (a common factor cancels in eq 68).
+  Eigen::Vector4d sums = terms_[nearest];
+  const double up = std::exp(a_ * spacing_ * (2 * (x - (c0_ + nearest * spacing_)) - spacing_));
+  double psi = 1.0, r = up;  // r = psi_{j+1} / psi_j
+  for (int j = nearest + 1; j < n; ++j, r *= q_) sums += (psi *= r) * terms_[j];
+  psi = 1.0;
+  r = q_ / up;  // psi_{j-1} / psi_j: the two first ratios multiply to q
+  for (int j = nearest - 1; j >= 0; --j, r *= q_) sums += (psi *= r) * terms_[j];
+  return sums.tail<3>() / sums[0];
+}
+
 void Lwr::validate(const std::string& where) const {
   const auto n = static_cast<Eigen::Index>(centers.size());
   const std::string expected = "entries, expected " + std::to_string(n);
-  if (widths.size() != n) throw_input_error(where, "widths", std::to_string(widths.size()), expected);
+  if (widths.size() != n)
+    throw_input_error(where, "widths", std::to_string(widths.size()), expected);
   if (offsets.rows() != n)
     throw_input_error(where, "offsets", std::to_string(offsets.rows()), expected);
-  if (slopes.rows() != n) throw_input_error(where, "slopes", std::to_string(slopes.rows()), expected);
+  if (slopes.rows() != n)
+    throw_input_error(where, "slopes", std::to_string(slopes.rows()), expected);
   for (Eigen::Index j = 0; j < n; ++j)
     if (!(widths[j] > 0) || !std::isfinite(widths[j]))
       throw_input_error(where, "widths[" + std::to_string(j) + "]", std::to_string(widths[j]),
@@ -102,8 +140,8 @@ Lwr basis_with_centers(BasisKind kind, const Eigen::VectorXd& centers, double ov
 Lwr gaussian_basis(int count, double lo, double hi, double overlap) {
   if (count < 1) throw_input_error("basis", "count", std::to_string(count), "is below 1");
   if (!(hi > lo)) throw_input_error("basis", "range", std::to_string(hi - lo), "is not positive");
-  Eigen::VectorXd c = count == 1 ? Eigen::VectorXd::Constant(1, 0.5 * (lo + hi))
-                                 : Eigen::VectorXd::LinSpaced(count, lo, hi);
+  Eigen::VectorXd c = Eigen::VectorXd::LinSpaced(count, lo, hi);
+  if (count == 1) c[0] = 0.5 * (lo + hi);
   Lwr model = basis_with_centers(BasisKind::gaussian, c, overlap);
   if (count == 1) model.widths[0] = hi - lo;
   return model;
@@ -116,16 +154,52 @@ Lwr von_mises_basis(int count, double overlap) {
   return basis_with_centers(BasisKind::von_mises, c, overlap);
 }
 
-void fit_lwr(Lwr& model, std::span<const double> inputs, std::span<const Vec3> targets,
-             std::span<const Vec3> scales, double regularization) {
-  if (inputs.size() != targets.size() || (!scales.empty() && scales.size() != inputs.size()))
-    throw_input_error("fit_lwr", "samples", std::to_string(targets.size()),
-                      "targets do not match " + std::to_string(inputs.size()) + " inputs");
-  if (!(regularization >= 0))
-    throw_input_error("fit_lwr", "regularization", std::to_string(regularization), "is negative");
+namespace {
+
+constexpr double kNoSupport = 1e-12;
+
+void fit_batch(Lwr& model, std::span<const double> inputs, std::span<const Vec3> targets,
+               std::span<const Vec3> scales, double regularization, bool slopes) {
   const int n = model.size();
-  model.offsets = BasisWeights::Zero(n, 3);
-  model.slopes = BasisWeights::Zero(n, 3);
+  const int unknowns = slopes ? 2 * n : n;
+  // Row k of the design matrix: psi_j / sum psi and psi_j d_j / sum psi for every j.
+  Eigen::MatrixXd design(static_cast<Eigen::Index>(inputs.size()), unknowns);
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const auto row = static_cast<Eigen::Index>(k);
+    double e_max = -std::numeric_limits<double>::infinity();
+    for (int j = 0; j < n; ++j)
+      e_max = std::max(e_max, local(model.kind, inputs[k], model.centers[j], model.widths[j]).e);
+    double sum = 0;
+    for (int j = 0; j < n; ++j) {
+      const Local l = local(model.kind, inputs[k], model.centers[j], model.widths[j]);
+      const double psi = std::exp(l.e - e_max);
+      design(row, j) = psi;
+      if (slopes) design(row, n + j) = psi * l.d;
+      sum += psi;
+    }
+    design.row(row) /= sum;
+  }
+  for (int i = 0; i < 3; ++i) {
+    Eigen::MatrixXd scaled = design;
+    Eigen::VectorXd y(design.rows());
+    for (Eigen::Index k = 0; k < design.rows(); ++k) {
+      const double s = scales.empty() ? 1.0 : scales[static_cast<std::size_t>(k)][i];
+      scaled.row(k) *= s;
+      y[k] = targets[static_cast<std::size_t>(k)][i];
+    }
+    Eigen::MatrixXd normal = scaled.transpose() * scaled;
+    const double mean_diagonal = normal.diagonal().mean();
+    normal.diagonal() = normal.diagonal() * (1 + regularization) +
+                        Eigen::VectorXd::Constant(unknowns, kNoSupport * mean_diagonal + 1e-300);
+    const Eigen::VectorXd theta = normal.ldlt().solve(scaled.transpose() * y);
+    model.offsets.col(i) = theta.head(n);
+    if (slopes) model.slopes.col(i) = theta.tail(n);
+  }
+}
+
+void fit_per_field(Lwr& model, std::span<const double> inputs, std::span<const Vec3> targets,
+                   std::span<const Vec3> scales, double regularization, bool slopes) {
+  const int n = model.size();
   for (int j = 0; j < n; ++j) {
     // Normal equations [A00 A01; A01 A11] [w; a] = [b0; b1] per axis.
     Vec3 a00 = Vec3::Zero(), a01 = Vec3::Zero(), a11 = Vec3::Zero();
@@ -143,12 +217,11 @@ void fit_lwr(Lwr& model, std::span<const double> inputs, std::span<const Vec3> t
       b1 += l.d * psy;
     }
     for (int i = 0; i < 3; ++i) {
-      constexpr double kNoSupport = 1e-12;
       if (a00[i] < kNoSupport) continue;  // no data under this field: leave it at zero
       const double m00 = a00[i] * (1 + regularization);
       const double m11 = a11[i] * (1 + regularization);
       const double det = m00 * m11 - a01[i] * a01[i];
-      if (det <= 1e-12 * m00 * m11 || m11 <= 0) {
+      if (!slopes || det <= 1e-12 * m00 * m11 || m11 <= 0) {
         model.offsets(j, i) = b0[i] / m00;  // one input value only: constant model
         continue;
       }
@@ -156,6 +229,25 @@ void fit_lwr(Lwr& model, std::span<const double> inputs, std::span<const Vec3> t
       model.slopes(j, i) = (m00 * b1[i] - a01[i] * b0[i]) / det;
     }
   }
+}
+
+}  // namespace
+
+void fit_lwr(Lwr& model, std::span<const double> inputs, std::span<const Vec3> targets,
+             std::span<const Vec3> scales, const LwrFit& fit) {
+  if (inputs.size() != targets.size() || (!scales.empty() && scales.size() != inputs.size()))
+    throw_input_error("fit_lwr", "samples", std::to_string(targets.size()),
+                      "targets do not match " + std::to_string(inputs.size()) + " inputs");
+  if (!(fit.regularization >= 0))
+    throw_input_error("fit_lwr", "regularization", std::to_string(fit.regularization),
+                      "is negative");
+  model.offsets = BasisWeights::Zero(model.size(), 3);
+  model.slopes = BasisWeights::Zero(model.size(), 3);
+  if (inputs.empty() || model.size() == 0) return;
+  if (fit.solver == LwrFit::Solver::batch)
+    fit_batch(model, inputs, targets, scales, fit.regularization, fit.slopes);
+  else
+    fit_per_field(model, inputs, targets, scales, fit.regularization, fit.slopes);
 }
 
 namespace {
@@ -190,9 +282,12 @@ Lwr parse_lwr(const JsonField& field) {
   Lwr model;
   const JsonField kind = field.at("kind");
   const std::string name = kind.string();
-  if (name == "gaussian") model.kind = BasisKind::gaussian;
-  else if (name == "von_mises") model.kind = BasisKind::von_mises;
-  else kind.fail("is not gaussian or von_mises");
+  if (name == "gaussian")
+    model.kind = BasisKind::gaussian;
+  else if (name == "von_mises")
+    model.kind = BasisKind::von_mises;
+  else
+    kind.fail("is not gaussian or von_mises");
   model.centers = parse_vector(field.at("centers"));
   model.widths = parse_vector(field.at("widths"));
   model.offsets = parse_weights(field.at("offsets"));

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/json_field.h"
 #include "core/types.h"
@@ -20,8 +21,9 @@ const char* to_string(BasisKind kind);
 using BasisWeights = Eigen::Matrix<double, Eigen::Dynamic, 3>;
 
 // Eq 68 with RFWR's local linear models: y(x) = sum_j psi_j(x) (w_j + a_j d_j(x)) / sum_j psi_j(x),
-// with d_j = x - c_j (Gaussian) or sin(x - c_j) (von Mises). With all slopes a_j = 0 this is eq 68
-// exactly; the slopes remove the bias of a kernel smoother at the ends of the data.
+// with d_j = x - c_j (Gaussian) or sin(x - c_j) (von Mises). With all slopes a_j = 0 (the DMP
+// forcing terms) this is eq 68 exactly; the reproduction model fits slopes, which keep the fit
+// accurate up to the ends of the data.
 struct Lwr {
   BasisKind kind = BasisKind::gaussian;
   Eigen::VectorXd centers;  // c_j
@@ -38,6 +40,25 @@ struct Lwr {
   void validate(const std::string& where) const;
 };
 
+// The value of a model like Lwr::operator(); for Gaussians with evenly spaced centres and one
+// width (the DMP's basis) by the Gaussian recurrence psi_{j+1} = psi_j r_j, r_{j+1} = r_j q: one
+// exp() per call instead of one per basis function. Slopes must be zero there (eq 68 exactly);
+// otherwise, or beyond kMaxRecurrence basis functions, it calls Lwr::operator(). `model` must
+// outlive it and keep its basis and weights.
+class LwrEvaluator {
+ public:
+  explicit LwrEvaluator(const Lwr& model);
+  Vec3 operator()(double x) const;  // never allocates
+  bool uses_recurrence() const { return uniform_; }
+  static constexpr int kMaxRecurrence = 256;
+
+ private:
+  const Lwr* model_;
+  bool uniform_ = false;
+  double c0_ = 0, a_ = 0, spacing_ = 0, q_ = 0;  // a = 1 / (2 h^2), q = exp(-2 a spacing^2)
+  std::vector<Eigen::Vector4d> terms_;           // (1, w_j): sum psi and sum psi w together
+};
+
 // `count` centres evenly spaced on [lo, hi]; neighbouring basis functions cross at `overlap`.
 Lwr gaussian_basis(int count, double lo, double hi, double overlap = 0.5);
 // `count` centres 2 pi j / count on the circle, neighbours crossing at `overlap`.
@@ -45,12 +66,28 @@ Lwr von_mises_basis(int count, double overlap = 0.5);
 // Given centres (sorted either way), widths from the spacing so that neighbours cross at `overlap`.
 Lwr basis_with_centers(BasisKind kind, const Eigen::VectorXd& centers, double overlap = 0.5);
 
-// Weighted least squares per receptive field (the locally weighted form of eq 70):
-// for every j and axis, minimise sum_k psi_j(x_k) (y_k - s_k (w_j + a_j d_j(x_k)))^2, with a
-// relative ridge `regularization` on the 2x2 normal equations. `scales` s_k default to 1 (the DMP
-// passes its phase scaling). Keeps the basis, overwrites offsets and slopes.
+struct LwrFit {
+  enum class Solver {
+    // Eq 70 as printed: one least-squares problem over all normalised basis functions (and their
+    // slopes), w = (Psi^T Psi + ridge)^-1 Psi^T t, solved by LDLT. The most accurate.
+    batch,
+    // RFWR / LWR proper: each receptive field j fits its own weighted problem
+    // min sum_k psi_j(x_k) (y_k - s_k (w_j + a_j d_j(x_k)))^2, a 2x2 solve per field; local
+    // and robust, but biased by about f'' h^2 / 2 where the target curves.
+    per_field,
+  };
+  Solver solver = Solver::batch;
+  // Fit the local slopes a_j too (RFWR's local linear models); off, the model is eq 68 exactly.
+  // Slopes sharpen a fit inside the data but extrapolate poorly beyond it.
+  bool slopes = false;
+  // Relative ridge: every diagonal entry of the normal equations grows by this fraction.
+  double regularization = 1e-6;
+};
+
+// Fits targets y_k ~ s_k .* model(x_k) per axis; `scales` s_k default to 1 (the DMP passes its
+// phase scaling). Keeps the basis, overwrites offsets and slopes.
 void fit_lwr(Lwr& model, std::span<const double> inputs, std::span<const Vec3> targets,
-             std::span<const Vec3> scales = {}, double regularization = 1e-6);
+             std::span<const Vec3> scales = {}, const LwrFit& fit = {});
 
 Json to_json(const Lwr& model);
 Lwr parse_lwr(const JsonField& field);

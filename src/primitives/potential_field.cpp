@@ -7,7 +7,9 @@
 
 namespace cogil {
 
-BoxObstacle box_obstacle(const Box& box) { return {box.centre(), box.size}; }
+BoxObstacle box_obstacle(const Box& box) {
+  return {box.centre(), box.size};
+}
 
 double surface_distance(const BoxObstacle& box, const Vec3& p, Vec3* normal) {
   const Vec3 half = box.size / 2;
@@ -55,40 +57,48 @@ void ImpedanceField::validate(const std::string& where) const {
   positive("gamma", gamma);
   if (!(clearance >= 0 && clearance < area))
     throw_input_error(where, "clearance", std::to_string(clearance), "is not in [0, area)");
-  if (!(alpha >= 0) || !(beta >= 0))
-    throw_input_error(where, "alpha/beta", "", "are negative");
+  if (!(lookahead >= 0) || !std::isfinite(lookahead))
+    throw_input_error(where, "lookahead", std::to_string(lookahead), "is negative");
+  if (!(alpha >= 0) || !(beta >= 0)) throw_input_error(where, "alpha/beta", "", "are negative");
 }
 
 namespace {
-// The part of v across the unit normal n, normalised; zero when v is (nearly) along n.
-Vec3 across(const Vec3& v, const Vec3& n) {
+// The part of v across the unit normal n, normalised; zero when it is below `fraction` of |v|.
+Vec3 across(const Vec3& v, const Vec3& n, double fraction) {
   const Vec3 t = v - v.dot(n) * n;
   const double norm = t.norm();
-  return norm > 1e-6 * std::max(1.0, v.norm()) ? Vec3(t / norm) : Vec3::Zero();
+  return norm > fraction * v.norm() && norm > 1e-9 ? Vec3(t / norm) : Vec3::Zero();
 }
 }  // namespace
 
 Vec3 goal_impedance(const ImpedanceField& field, std::span<const BoxObstacle> obstacles,
                     const Vec3& y, const Vec3& velocity, const Vec3& goal) {
   Vec3 shift = Vec3::Zero();
+  const double pull = (goal - y).norm();
   for (const BoxObstacle& box : obstacles) {
     Vec3 n;
-    const double distance = surface_distance(box, y, &n);
+    double distance = surface_distance(box, y, &n);
+    // Where the hand will be `lookahead` seconds on: the spring needs that long to respond.
+    const Vec3 ahead = y + field.lookahead * velocity;
+    if (segment_hits(box, 0, y, ahead)) distance = std::min(distance, 0.0);
+    distance = std::min(
+        {distance, surface_distance(box, 0.5 * (y + ahead)), surface_distance(box, ahead)});
     if (distance >= field.area) continue;  // eq B.20
     // Eq B.21; a goal close to the box must stay reachable, so the margin never exceeds half its
     // distance from the box.
-    const double margin = std::min(field.clearance, 0.5 * std::max(0.0, surface_distance(box, goal)));
+    const double margin =
+        std::min(field.clearance, 0.5 * std::max(0.0, surface_distance(box, goal)));
     if (!segment_hits(box, margin, y, goal)) continue;
-    Vec3 t = across(goal - y, n);
-    if (t.isZero()) t = across(velocity, n);
-    if (t.isZero()) t = across(Vec3::UnitZ(), n);
-    if (t.isZero()) t = across(Vec3::UnitX(), n);
+    Vec3 t = across(velocity, n, 0.02);
+    if (t.isZero()) t = across(goal - y, n, 1e-6);
+    if (t.isZero()) t = across(Vec3::UnitZ(), n, 1e-6);
+    if (t.isZero()) t = across(Vec3::UnitX(), n, 1e-6);
     const double d = std::max(distance, field.min_distance);
     const double strength = 1.0 / (d * d) - 1.0 / (field.area * field.area);
-    shift += field.gamma * strength * (field.alpha * n + field.beta * t);  // eqs B.22-B.25
+    shift += field.gamma * strength * pull * (field.alpha * n + field.beta * t);  // eqs B.22-B.25
   }
-  const double norm = shift.norm();
-  return norm > field.max_shift ? Vec3(shift * (field.max_shift / norm)) : shift;
+  const double norm = shift.norm(), cap = field.max_shift * pull;
+  return norm > cap ? Vec3(shift * (cap / norm)) : shift;
 }
 
 Trajectory rollout_avoiding(const Dmp& dmp, const RolloutSpec& spec,
@@ -117,10 +127,10 @@ Trajectory potential_field(const RolloutSpec& spec, std::span<const BoxObstacle>
 }
 
 Json to_json(const ImpedanceField& field) {
-  return {{"area", field.area},   {"clearance", field.clearance},
-          {"alpha", field.alpha}, {"beta", field.beta},
-          {"gamma", field.gamma}, {"min_distance", field.min_distance},
-          {"max_shift", field.max_shift}};
+  return {{"area", field.area},           {"clearance", field.clearance},
+          {"alpha", field.alpha},         {"beta", field.beta},
+          {"gamma", field.gamma},         {"min_distance", field.min_distance},
+          {"max_shift", field.max_shift}, {"lookahead", field.lookahead}};
 }
 
 ImpedanceField parse_impedance_field(const JsonField& json) {
@@ -132,6 +142,7 @@ ImpedanceField parse_impedance_field(const JsonField& json) {
   field.gamma = json.at("gamma").number();
   field.min_distance = json.at("min_distance").number();
   field.max_shift = json.at("max_shift").number();
+  field.lookahead = json.at("lookahead").number();
   field.validate(json.file() + (json.path().empty() ? "" : ": " + json.path()));
   return field;
 }

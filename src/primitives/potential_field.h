@@ -20,24 +20,34 @@ double surface_distance(const BoxObstacle& box, const Vec3& p, Vec3* normal = nu
 // Does the segment a-b pass through the box grown by `margin` on every side?
 bool segment_hits(const BoxObstacle& box, double margin, const Vec3& a, const Vec3& b);
 
-// Appendix B with a box: d - r becomes the distance D to the box surface.
+// Appendix B with a box: d - r becomes the distance D to the box surface. (Appendix B numbers its
+// equations 19-29 anew; they are B.19-B.29 here.)
 struct ImpedanceField {
-  double area = 12.0;      // cm: the impedance area D < area (eq B.20)
-  double clearance = 4.0;  // cm: the box is "between" y and g when segment y-g passes within it (B.21)
-  double alpha = 400.0;    // centrifugal gain (eq B.23), cm^3
-  double beta = 400.0;     // tangential gain (eq B.24), cm^3
-  double gamma = 1.0;      // g_impedance = gamma F (eq B.25)
+  double area = 12.0;  // cm: the impedance area D < area (eq B.20)
+  // cm: the box is "between" y and g when the segment y-g passes within this of it (eq B.21)
+  double clearance = 4.0;
+  double alpha = 16.0;        // centrifugal gain (eq B.23), cm^2
+  double beta = 16.0;         // tangential gain (eq B.24), cm^2
+  double gamma = 1.0;         // g_impedance = gamma F (eq B.25)
   double min_distance = 0.5;  // cm: floor on D in 1 / D^2
-  double max_shift = 80.0;    // cm: cap on |g_impedance|
+  double max_shift = 3.0;     // cap on |g_impedance| / |g - y|
+  double lookahead = 0.1;     // s: D is the least distance of the path y -> y + lookahead y'
 
   void validate(const std::string& where) const;
 };
 
-// g_impedance (eqs B.19-B.25) summed over the obstacles: for each one with D < area that lies
-// between y and g, F = (alpha n + beta t) (1/D^2 - 1/area^2), n the outward (centrifugal)
-// direction, t the unit tangent toward the goal (the part of g - y across n; if none, of the
-// velocity; if none, of +z, i.e. over the obstacle). Subtracting 1/area^2 makes the field vanish
-// continuously at the edge of the impedance area.
+// g_impedance (eqs B.19-B.25) summed over the obstacles. For each one with D < area (eq B.20)
+// that lies between y and g (eq B.21),
+//   F = (alpha n + beta t) (1/D^2 - 1/area^2) |g - y|,   g_impedance = gamma F,
+// n the outward (centrifugal) direction; t the unit tangent: the part of the velocity across n
+// (keep sliding the way the hand already goes, so the "+-" of eq B.22 cannot flip from step to
+// step), else the part of g - y across n, else of +z (over the obstacle). Three changes to eqs
+// B.20-24, written down here: subtracting 1/area^2 makes the field vanish continuously at the
+// edge of the impedance area; the factor |g - y| keeps the deflection in proportion to the
+// spring's pull toward g, so one set of gains serves reaches of any length (the centrifugal part
+// balances the pull at D = 1 / sqrt(1/alpha + 1/area^2), 3.8 cm by default); D is the least
+// distance along the predicted path y -> y + lookahead y', because the moved goal acts through
+// the spring with a delay and a fast hand must be deflected earlier.
 Vec3 goal_impedance(const ImpedanceField& field, std::span<const BoxObstacle> obstacles,
                     const Vec3& y, const Vec3& velocity, const Vec3& goal);
 

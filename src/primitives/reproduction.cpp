@@ -38,7 +38,7 @@ Reproduction learn_reproduction(std::span<const Trajectory> demonstrations,
       points.push_back(demo.points[k]);
     }
   }
-  fit_lwr(model.position, times, points, {}, options.regularization);  // eq 70, per field
+  fit_lwr(model.position, times, points, {}, options.fit);  // eq 70
   return model;
 }
 

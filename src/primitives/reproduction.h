@@ -20,7 +20,7 @@ struct Reproduction {
 struct ReproductionOptions {
   int basis_count = 30;
   double overlap = 0.5;
-  double regularization = 1e-6;
+  LwrFit fit{LwrFit::Solver::batch, true};  // local slopes: exact up to the ends of the motion
 };
 
 // Several demonstrations are stacked in normalised time (each stretched to the mean duration).

@@ -52,7 +52,7 @@ RhythmicDmp learn_rhythmic_dmp(const Trajectory& one_cycle, const RhythmicOption
     targets[k] = tau * tau * ydd[k] - ab * (dmp.anchor - uniform.points[k]) +
                  dmp.gains.alpha_z * tau * yd[k];
   }
-  fit_lwr(dmp.forcing, phases, targets, {}, options.regularization);
+  fit_lwr(dmp.forcing, phases, targets, {}, options.fit);
   dmp.start_offset = uniform.points[0] - dmp.anchor;
   dmp.start_z = tau * yd[0];
   return dmp;
@@ -77,23 +77,19 @@ Trajectory rollout(const RhythmicDmp& dmp, const RhythmicSpec& spec) {
   SpringState state;
   state.row(0) = (spec.anchor + r * dmp.start_offset).transpose();
   state.row(1) = (r * dmp.start_z).transpose();
-  auto forcing = [&](double t, Vec3& f, Vec3& df) {
-    Vec3 value, slope;
-    dmp.forcing.evaluate(t / tau, value, slope);  // eq 22's mod(phi, 2 pi) is implicit
-    f = r * value;
-    df = r * slope / tau;
-  };
-  Vec3 f0, df0, f1, df1;
-  forcing(0, f0, df0);
+  const LwrEvaluator evaluator(dmp.forcing);
+  auto forcing = [&](double t) { return Vec3(r * evaluator(t / tau)); };  // mod 2 pi: implicit
+  Vec3 f[4] = {forcing(-spec.dt), forcing(0), forcing(spec.dt), forcing(2 * spec.dt)};
   Trajectory out;
   out.reserve(steps + 1);
   out.push_back(0, state.row(0).transpose(), spec.gripper);
   for (std::size_t k = 1; k <= steps; ++k) {
     const double t = static_cast<double>(k) * spec.dt;
-    forcing(t, f1, df1);
-    exact.advance(state, spec.anchor, f0, df0, f1, df1);
-    f0 = f1;
-    df0 = df1;
+    exact.advance(state, spec.anchor, f[0], f[1], f[2], f[3]);
+    f[0] = f[1];
+    f[1] = f[2];
+    f[2] = f[3];
+    f[3] = forcing(t + 2 * spec.dt);
     out.push_back(t, state.row(0).transpose(), spec.gripper);
   }
   return out;

@@ -14,9 +14,9 @@ namespace cogil {
 // oscillation about the anchor.
 struct RhythmicDmp {
   SpringDamper gains;
-  Lwr forcing;                     // F(phi), von Mises
-  double period = 1.0;             // demonstrated period, s
-  Vec3 anchor = Vec3::Zero();      // demonstrated y_m: the cycle's mean
+  Lwr forcing;                       // F(phi), von Mises
+  double period = 1.0;               // demonstrated period, s
+  Vec3 anchor = Vec3::Zero();        // demonstrated y_m: the cycle's mean
   Vec3 start_offset = Vec3::Zero();  // demonstrated y(0) - y_m
   Vec3 start_z = Vec3::Zero();       // demonstrated z(0) = dy/dphi at phi = 0
 
@@ -27,7 +27,7 @@ struct RhythmicOptions {
   SpringDamper gains;
   int basis_count = 25;
   double overlap = 0.5;
-  double regularization = 1e-6;
+  LwrFit fit;
 };
 
 // From one cycle of a periodic demonstration: its last point closes the cycle (equals the first).

@@ -23,23 +23,23 @@ struct SpringDamper {
 using SpringState = Eigen::Matrix<double, 2, 3>;
 
 // The exact transition of the linear system above over one step dt, for a goal held constant over
-// the step and a forcing term equal to the cubic Hermite interpolant of its values and time
-// derivatives at both ends. Error O(dt^4) in f only (RK4-like order), none in the spring itself.
+// the step and a forcing term equal to the cubic through its values one step before, at both
+// ends, and one step after. Error O(dt^4) in f only (RK4's order), none in the spring itself.
 class ExactStep {
  public:
   ExactStep() = default;
   ExactStep(const SpringDamper& gains, double tau, double dt);
 
   double dt() const { return dt_; }
-  // Never allocates.
-  void advance(SpringState& state, const Vec3& goal, const Vec3& f0, const Vec3& df0,
-               const Vec3& f1, const Vec3& df1) const;
+  // From t to t + dt, given f at t - dt, t, t + dt, t + 2 dt. Never allocates.
+  void advance(SpringState& state, const Vec3& goal, const Vec3& f_before, const Vec3& f0,
+               const Vec3& f1, const Vec3& f_after) const;
 
  private:
   Eigen::Matrix2d phi_ = Eigen::Matrix2d::Identity();
-  Eigen::Matrix<double, 2, 4> gamma_ = Eigen::Matrix<double, 2, 4>::Zero();  // responses to s^i
+  // Responses to the goal and to the four values of f (columns).
+  Eigen::Matrix<double, 2, 5> gamma_ = Eigen::Matrix<double, 2, 5>::Zero();
   double dt_ = 0;
-  double alpha_beta_ = 0;
 };
 
 Json to_json(const SpringDamper& gains);

@@ -19,7 +19,9 @@ void Trajectory::push_back(double t, const Vec3& p, double grip) {
   gripper.push_back(grip);
 }
 
-double Trajectory::duration() const { return times.size() < 2 ? 0.0 : times.back() - times.front(); }
+double Trajectory::duration() const {
+  return times.size() < 2 ? 0.0 : times.back() - times.front();
+}
 
 double Trajectory::path_length() const {
   double length = 0;
@@ -83,7 +85,8 @@ Trajectory resample_uniform(const Trajectory& trajectory, std::size_t count) {
 
 Trajectory resample_dt(const Trajectory& trajectory, double dt) {
   if (!(dt > 0)) throw_input_error("resample", "dt", std::to_string(dt), "is not positive");
-  const auto intervals = static_cast<std::size_t>(std::max(1.0, std::round(trajectory.duration() / dt)));
+  const auto intervals =
+      static_cast<std::size_t>(std::max(1.0, std::round(trajectory.duration() / dt)));
   return resample_uniform(trajectory, intervals + 1);
 }
 

@@ -3,6 +3,7 @@
 
 #include "apps/cli/common.h"
 #include "apps/experiments.h"
+#include "core/files.h"
 #include "language/command.h"
 
 namespace cogil::cli {
@@ -54,9 +55,24 @@ void add_bench_command(CLI::App& app) {
       irs[i] = median_us([&] { rehearse(robot, arm, motion[i], scene, task.target); }, n);
     }
     const double plan = median_us([&] { plan_task(behaviors, {}, {}, robot, scene, "bench", command); }, n);
+    // All 128 cases of Experiment 3B, both arms each where needed.
+    const Json cases = read_json_file(data_path("experiments/3b.json")).at("cases");
+    std::vector<Scene> scenes;
+    for (const Json& c : cases) {
+      Scene s;
+      const JsonField f(c, "3b.json", c.at("id").get<std::string>());
+      s.objects.push_back({"box", f.at("box_position").vec3(), Vec3(18, 18, 12), "yellow"});
+      s.obstacles.push_back({"obstacle", f.at("obstacle").at("position").vec3(),
+                             f.at("obstacle").at("size").vec3(), "blue"});
+      scenes.push_back(s);
+    }
+    const double all_3b = median_us([&] {
+      for (const Scene& s : scenes) plan_task(behaviors, {}, {}, robot, s, "bench", command);
+    }, 5);
     const double dissertation_ms = 24.5251;
     const Json report = {{"bsg_us", bsg},          {"bg_right_us", bg[0]}, {"bg_left_us", bg[1]},
                          {"irs_right_us", irs[0]}, {"irs_left_us", irs[1]}, {"plan_us", plan},
+                         {"experiment_3b_all_cases_ms", all_3b / 1000},
                          {"dissertation_total_ms", dissertation_ms},
                          {"speedup_vs_dissertation", dissertation_ms * 1000 / plan}};
     if (*json) return print_json(report);

@@ -20,5 +20,6 @@ void add_demo_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_execute_command(CLI::App& app);
 
 }  // namespace cogil::cli

@@ -1,6 +1,7 @@
 #include "apps/cli/common.h"
 #include "apps/experiments.h"
 #include "core/error.h"
+#include "execution/compensator.h"
 
 namespace cogil::cli {
 
@@ -21,9 +22,33 @@ void add_experiment_command(CLI::App& app) {
       table = experiment_3a(robot);
     } else if (options->id == "3b") {
       table = experiment_3b(robot);
+    } else if (options->id == "1c") {
+      const CompensatorExperiment e = experiment_1c(robot);
+      table.id = "1c";
+      table.rows = to_json(e)["rows"];
+      table.summary = {{"mean_without_cm", e.mean_without}, {"mean_with_cm", e.mean_with},
+                       {"error_left", e.ratio()}};
+      table.markdown = "# Experiment 1C: the compensator (eqs 29-30, Table 16)\n\n"
+                       "| case | arm | error without (cm) | error with (cm) | left |\n|---|---|---|---|---|\n";
+      table.csv = "case,arm,error_without_cm,error_with_cm,ratio\n";
+      for (const CompensatorCase& c : e.cases) {
+        char line[200];
+        std::snprintf(line, sizeof line, "| %s | %s | %.2f | %.2f | %.1f %% |\n", c.id.c_str(),
+                      to_string(c.arm), c.error_without, c.error_with, 100 * c.ratio());
+        table.markdown += line;
+        std::snprintf(line, sizeof line, "%s,%s,%.4f,%.4f,%.4f\n", c.id.c_str(), to_string(c.arm),
+                      c.error_without, c.error_with, c.ratio());
+        table.csv += line;
+      }
+      char total[160];
+      std::snprintf(total, sizeof total,
+                    "\nMean error %.2f cm without, %.2f cm with the compensator: %.1f %% left "
+                    "(the dissertation: 19.9 %%).\n",
+                    e.mean_without, e.mean_with, 100 * e.ratio());
+      table.markdown += total;
     } else {
       throw_input_error("experiment", "id", "'" + options->id + "'",
-                        "is not an experiment this build re-runs (3a, 3b)");
+                        "is not an experiment this build re-runs (1c, 3a, 3b)");
     }
     write_tables(table, options->out);
     if (options->json)

@@ -126,3 +126,35 @@ TEST(BenchCli, ReportsEveryStage) {
 
 }  // namespace
 }  // namespace cogil::test
+
+namespace cogil::test {
+namespace {
+
+TEST(ExecuteCli, PushMovesTheBoxInPhysicsAndAForcedArmRuns) {
+  TempDir dir("execute");
+  const std::string db = dir / "lib.db";
+  run_cogil("library --library " + db + " --add reaching --pre 0 --internal 0 --post 1");
+  run_cogil("library --library " + db + " --add \"pushing right\" --pre 1 --internal 0 --post 1");
+  const std::string scene = dir / "s.json";
+  write_file(scene, R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}]})");
+  CliRun r = run_cogil("execute --library " + db + " --scene " + scene +
+                       " --command \"push the box to the right\" --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["decision"], "right");
+  EXPECT_EQ(j["execution"]["arm"], "right");
+  EXPECT_TRUE(j["execution"]["success"]);
+  EXPECT_LT(j["execution"]["target_displacement"][1].get<double>(), -5.0);
+  EXPECT_FALSE(j["execution"]["obstacle_contact"]);
+  r = run_cogil("execute --library " + db + " --scene " + scene +
+                " --command \"push the box to the right\" --arm left --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["decision"], "right");
+  EXPECT_EQ(j["execution"]["arm"], "left");
+  EXPECT_EQ(run_cogil("execute --library " + db + " --scene " + scene +
+                      " --command \"push the box to the right\" --arm middle").status, 2);
+}
+
+}  // namespace
+}  // namespace cogil::test

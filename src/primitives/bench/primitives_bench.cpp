@@ -10,6 +10,12 @@
 namespace cogil {
 namespace {
 
+DmpOptions with_basis(int count) {
+  DmpOptions options;
+  options.basis_count = count;
+  return options;
+}
+
 Trajectory demo() {
   Trajectory t;
   for (int k = 0; k <= 200; ++k) {
@@ -22,7 +28,7 @@ Trajectory demo() {
 
 // 100 steps of a 3-D DMP with 10 basis functions (dmpbbo: 42 us Euler, 208 us RK4).
 void BM_DmpRollout100Steps(benchmark::State& state) {
-  const Dmp dmp = learn_dmp(demo(), {.basis_count = 10});
+  const Dmp dmp = learn_dmp(demo(), with_basis(10));
   RolloutSpec spec = demonstrated_spec(dmp);
   spec.dt = spec.tau / 100;
   for (auto _ : state) {
@@ -34,7 +40,7 @@ BENCHMARK(BM_DmpRollout100Steps)->Unit(benchmark::kMicrosecond);
 
 // The bare integration loop: integrator construction (matrix exponential) and 100 steps.
 void BM_DmpIntegrate100Steps(benchmark::State& state) {
-  const Dmp dmp = learn_dmp(demo(), {.basis_count = 10});
+  const Dmp dmp = learn_dmp(demo(), with_basis(10));
   for (auto _ : state) {
     DmpIntegrator integrator(dmp, dmp.start, dmp.goal, dmp.tau, dmp.tau / 100);
     for (int k = 0; k < 100; ++k) integrator.step();
@@ -44,7 +50,7 @@ void BM_DmpIntegrate100Steps(benchmark::State& state) {
 BENCHMARK(BM_DmpIntegrate100Steps)->Unit(benchmark::kMicrosecond);
 
 void BM_PotentialFieldDmpRollout100Steps(benchmark::State& state) {
-  const Dmp dmp = learn_dmp(demo(), {.basis_count = 10});
+  const Dmp dmp = learn_dmp(demo(), with_basis(10));
   RolloutSpec spec = demonstrated_spec(dmp);
   spec.dt = spec.tau / 50;  // 2 tau: 100 steps
   const BoxObstacle box{Vec3(46, -10, 22), Vec3(8, 8, 8)};
@@ -58,7 +64,8 @@ BENCHMARK(BM_PotentialFieldDmpRollout100Steps)->Unit(benchmark::kMicrosecond);
 // Learning: finite differences of a 201-point demonstration and the LWR fit.
 void BM_LearnDmp(benchmark::State& state) {
   const Trajectory t = demo();
-  for (auto _ : state) benchmark::DoNotOptimize(learn_dmp(t, {.basis_count = static_cast<int>(state.range(0))}));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(learn_dmp(t, with_basis(static_cast<int>(state.range(0)))));
 }
 BENCHMARK(BM_LearnDmp)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond);
 

@@ -12,6 +12,7 @@ namespace {
 
 using testing::max_gap_normalised;
 using testing::reach_demo;
+using testing::with_basis;
 
 Vec3 random_point(std::mt19937& rng, double range) {
   std::uniform_real_distribution<double> u(-range, range);
@@ -24,8 +25,7 @@ Vec3 rk4_final(const Dmp& dmp, const RolloutSpec& spec, double dt) {
   const double ab = dmp.gains.alpha_z * dmp.gains.beta_z, tau = spec.tau;
   using State = Eigen::Matrix<double, 6, 1>;
   auto deriv = [&](double t, const State& s) {
-    const double x = dmp.phase(t, tau);
-    const Vec3 f = x * k.cwiseProduct(dmp.forcing(x));
+    const Vec3 f = dmp.forcing_term(t, tau, k);
     State d;
     d.head<3>() = s.tail<3>() / tau;
     d.tail<3>() = (ab * (spec.goal - s.head<3>()) - dmp.gains.alpha_z * s.tail<3>() + f) / tau;
@@ -56,7 +56,28 @@ TEST(Attractor, ConvergesToAnyGoalWithoutOvershoot) {
     EXPECT_LT((out.points.back() - spec.goal).norm(), 1e-3);
     for (std::size_t i = 1; i < out.size(); ++i)  // critically damped: monotone on every axis
       for (int d = 0; d < 3; ++d)
-        EXPECT_GE((out.points[i][d] - out.points[i - 1][d]) * (spec.goal[d] - spec.start[d]), -1e-9);
+        EXPECT_GE((out.points[i][d] - out.points[i - 1][d]) * (spec.goal[d] - spec.start[d]),
+                  -1e-9);
+  }
+}
+
+TEST(Attractor, MatchesTheClosedFormForSmallAndLargeSteps) {
+  // Critically damped: y = g + (y0 - g)(1 + w t) exp(-w t), w = alpha_z / (2 tau).
+  const Dmp spring = attractor({}, 0.4);
+  const double w = 25.0 / (2 * 0.4);
+  for (double dt : {0.001, 0.01, 0.1}) {  // the last one takes the matrix-exponential path
+    RolloutSpec spec;
+    spec.start = {10, -20, 5};
+    spec.goal = {-5, 15, 30};
+    spec.tau = 0.4;
+    spec.dt = dt;
+    spec.duration = 1.0;
+    const Trajectory out = rollout(spring, spec);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const double t = out.times[i];
+      const Vec3 expected = spec.goal + (spec.start - spec.goal) * (1 + w * t) * std::exp(-w * t);
+      EXPECT_LT((out.points[i] - expected).norm(), 1e-9) << "dt " << dt << " t " << t;
+    }
   }
 }
 
@@ -72,14 +93,14 @@ TEST(Dmp, ReproducesItsDemonstration) {
   const Trajectory out = rollout(dmp, demonstrated_spec(dmp));
   EXPECT_NEAR(out.duration(), demo.duration(), 1e-9);
   EXPECT_LT(max_gap_normalised(out, demo), 1.0);
-  const Dmp fine = learn_dmp(demo, {.basis_count = 30});
+  const Dmp fine = learn_dmp(demo, with_basis(30));
   EXPECT_LT(max_gap_normalised(rollout(fine, demonstrated_spec(fine)), demo), 0.3);
 }
 
 TEST(Dmp, ReproducesAnOutAndBackAxis) {
   // z goes up 12 cm and back: g - y0 = 0 there, which Ijspeert scaling alone would flatten.
   const Trajectory demo = reach_demo({40, -30, 0}, {60, 10, 0});
-  const Dmp dmp = learn_dmp(demo, {.basis_count = 20});
+  const Dmp dmp = learn_dmp(demo, with_basis(20));
   EXPECT_EQ(dmp.amplitude.z(), 0.0);
   EXPECT_LT(max_gap_normalised(rollout(dmp, demonstrated_spec(dmp)), demo), 1.0);
 }
@@ -115,9 +136,9 @@ TEST(Dmp, NewGoalGivesSmoothTrajectoryEndingThere) {
   const Dmp dmp = learn_dmp(demo);
   RolloutSpec spec = demonstrated_spec(dmp);
   spec.goal += Vec3(-10, 15, 8);
-  spec.duration = 1.5 * spec.tau;
+  spec.duration = 2 * spec.tau;
   const Trajectory out = rollout(dmp, spec);
-  EXPECT_LT((out.points.back() - spec.goal).norm(), 0.2);
+  EXPECT_LT((out.points.back() - spec.goal).norm(), 0.1);
   // Smooth: second differences stay comparable to the demonstration's (no jumps or kinks).
   auto max_accel = [](const Trajectory& t) {
     double a = 0;
@@ -130,11 +151,21 @@ TEST(Dmp, NewGoalGivesSmoothTrajectoryEndingThere) {
   EXPECT_LT(max_accel(out), 2.0 * max_accel(resample_dt(demo, spec.dt)));
 }
 
+// The demonstration stretched in time and, per axis, in space about its start: the invariances
+// of eqs 71-72 with Ijspeert scaling.
+Trajectory scaled(const Trajectory& demo, const Vec3& start, const Vec3& k, double time) {
+  Trajectory out;
+  for (std::size_t i = 0; i < demo.size(); ++i)
+    out.push_back(demo.times[i] * time, start + k.cwiseProduct(demo.points[i] - demo.points[0]), 0);
+  return out;
+}
+
 TEST(Dmp, LearnsFromSeveralDemonstrations) {
-  std::vector<Trajectory> demos = {reach_demo({40, -30, 0}, {60, 10, 20}, 2.0),
-                                   reach_demo({35, -25, 5}, {65, 15, 25}, 2.2),
-                                   reach_demo({45, -35, -5}, {55, 5, 15}, 1.8)};
-  const Dmp dmp = learn_dmp(demos, {.basis_count = 20});
+  const Trajectory base = reach_demo();
+  const std::vector<Trajectory> demos = {scaled(base, {40, -30, 0}, {1, 1, 1}, 1.0),
+                                         scaled(base, {30, -20, 5}, {1.5, 0.8, 1.2}, 1.1),
+                                         scaled(base, {45, -35, -5}, {0.7, 1.2, 0.9}, 0.9)};
+  const Dmp dmp = learn_dmp(demos, with_basis(20));
   EXPECT_NEAR(dmp.tau, 2.0, 1e-9);
   for (const Trajectory& demo : demos) {
     RolloutSpec spec = demonstrated_spec(dmp);
@@ -142,9 +173,20 @@ TEST(Dmp, LearnsFromSeveralDemonstrations) {
     spec.goal = demo.points.back();
     spec.tau = demo.duration();
     const Trajectory out = rollout(dmp, spec);
-    EXPECT_LT((out.points.back() - spec.goal).norm(), 1.0);
-    EXPECT_LT(max_gap_normalised(out, demo), 4.0);  // the bumps do not scale with the reach
+    EXPECT_LT(max_gap_normalised(out, demo), 1.0);
   }
+}
+
+TEST(Dmp, RejectsBadDemonstrations) {
+  EXPECT_THROW(learn_dmp(std::vector<Trajectory>{}), InputError);
+  Trajectory two;
+  two.push_back(0, Vec3::Zero(), 0);
+  two.push_back(1, Vec3::Ones(), 0);
+  EXPECT_THROW(learn_dmp(two), InputError);
+  Trajectory backwards = reach_demo();
+  backwards.times[5] = backwards.times[4];
+  EXPECT_THROW(learn_dmp(backwards), InputError);
+  EXPECT_THROW(learn_dmp(reach_demo(), with_basis(0)), InputError);
 }
 
 TEST(Dmp, ExactStepAgreesWithFineRk4) {

@@ -10,7 +10,9 @@ namespace cogil {
 namespace {
 
 // Through text, as the behavior library stores models.
-Json through_text(const Json& json) { return Json::parse(json.dump()); }
+Json through_text(const Json& json) {
+  return Json::parse(json.dump());
+}
 
 void expect_same(const Trajectory& a, const Trajectory& b) {
   ASSERT_EQ(a.size(), b.size());
@@ -34,8 +36,19 @@ TEST(Json, DmpRoundTripGivesIdenticalRollouts) {
   spec.goal += Vec3(3, 4, 5);
   expect_same(rollout(dmp, spec), rollout(back, spec));
   const BoxObstacle box{position_at(testing::reach_demo(), 1.0), {8, 8, 8}};
-  const ImpedanceField field = parse_impedance_field(JsonField(through_text(to_json(ImpedanceField{})), "f"));
-  expect_same(rollout_avoiding(dmp, spec, {&box, 1}), rollout_avoiding(back, spec, {&box, 1}, field));
+  const ImpedanceField field =
+      parse_impedance_field(JsonField(through_text(to_json(ImpedanceField{})), "f"));
+  expect_same(rollout_avoiding(dmp, spec, {&box, 1}),
+              rollout_avoiding(back, spec, {&box, 1}, field));
+}
+
+TEST(Json, AttractorRoundTrip) {
+  const Dmp spring = attractor({30, 7}, 0.5);
+  const Dmp back = parse_dmp(JsonField(through_text(to_json(spring)), "library"));
+  RolloutSpec spec;
+  spec.goal = {10, 20, 30};
+  spec.tau = 0.5;
+  expect_same(rollout(spring, spec), rollout(back, spec));
 }
 
 TEST(Json, RhythmicAndReproductionRoundTrip) {
@@ -74,12 +87,10 @@ TEST(Json, ErrorsNameTheField) {
             std::string::npos);
   bad = good;
   bad["type"] = "rhythmic_dmp";
-  EXPECT_NE(error_of([&] { parse_dmp(JsonField(bad, "lib.db")); }).find("type"),
-            std::string::npos);
+  EXPECT_NE(error_of([&] { parse_dmp(JsonField(bad, "lib.db")); }).find("type"), std::string::npos);
   bad = good;
   bad["forcing"]["kind"] = "box";
-  EXPECT_NE(error_of([&] { parse_dmp(JsonField(bad, "lib.db")); }).find("kind"),
-            std::string::npos);
+  EXPECT_NE(error_of([&] { parse_dmp(JsonField(bad, "lib.db")); }).find("kind"), std::string::npos);
 }
 
 }  // namespace

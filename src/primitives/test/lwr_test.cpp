@@ -4,26 +4,42 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "core/error.h"
 
 namespace cogil {
 namespace {
 
-Vec3 smooth(double t) { return {std::sin(2 * t), std::exp(-t) * 10, t * t - 3 * t}; }
+Vec3 smooth(double t) {
+  return {std::sin(2 * t), std::exp(-t) * 10, t * t - 3 * t};
+}
 
-TEST(Lwr, FitsASmoothFunction) {
+double worst_fit_error(LwrFit::Solver solver, int basis_count, bool slopes) {
   std::vector<double> xs;
   std::vector<Vec3> ys;
   for (int k = 0; k <= 400; ++k) {
     xs.push_back(3.0 * k / 400);
     ys.push_back(smooth(xs.back()));
   }
-  Lwr model = gaussian_basis(20, 0, 3);
-  fit_lwr(model, xs, ys);
+  Lwr model = gaussian_basis(basis_count, 0, 3);
+  fit_lwr(model, xs, ys, {}, {solver, slopes, 1e-6});
   double worst = 0;
   for (double x = 0; x <= 3; x += 0.01) worst = std::max(worst, (model(x) - smooth(x)).norm());
-  EXPECT_LT(worst, 5e-3);
+  return worst;
+}
+
+TEST(Lwr, FitsASmoothFunction) {
+  using S = LwrFit::Solver;
+  // Eq 70 over local linear models: accurate up to the ends of the data.
+  EXPECT_LT(worst_fit_error(S::batch, 10, true), 5e-3);
+  EXPECT_LT(worst_fit_error(S::batch, 20, true), 2e-3);
+  // Eq 68 exactly (constant models): flattens at the ends, improves with more basis functions.
+  EXPECT_LT(worst_fit_error(S::batch, 40, false), 0.05);
+  EXPECT_LT(worst_fit_error(S::batch, 40, false), worst_fit_error(S::batch, 10, false) / 4);
+  // Per-field fits carry the f'' h^2 / 2 bias of local regression, shrinking with narrow fields.
+  EXPECT_LT(worst_fit_error(S::per_field, 40, true), 0.05);
+  EXPECT_LT(worst_fit_error(S::per_field, 40, true), worst_fit_error(S::per_field, 10, true) / 4);
 }
 
 TEST(Lwr, WithoutSlopesItIsEquation68) {
@@ -57,6 +73,27 @@ TEST(Lwr, DerivativeMatchesFiniteDifferences) {
   }
 }
 
+TEST(Lwr, RecurrenceAgreesWithDirectEvaluation) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> weight(0, 100);
+  for (int n : {2, 10, 31}) {
+    Lwr model = gaussian_basis(n, 0, 1);
+    for (int j = 0; j < n; ++j)
+      model.offsets.row(j) = Vec3(weight(rng), weight(rng), weight(rng)).transpose();
+    const LwrEvaluator fast(model);
+    ASSERT_TRUE(fast.uses_recurrence());
+    for (double x = -0.5; x <= 3.0; x += 0.0173) {
+      const Vec3 direct = model(x);
+      EXPECT_LT((fast(x) - direct).norm(), 1e-10 * (1 + direct.norm())) << n << " " << x;
+    }
+    model.slopes(0, 0) = 1;  // local slopes: the direct path
+    EXPECT_FALSE(LwrEvaluator(model).uses_recurrence());
+    EXPECT_EQ(LwrEvaluator(model)(0.3), model(0.3));
+  }
+  Lwr uneven = basis_with_centers(BasisKind::gaussian, Eigen::Vector3d(0, 0.1, 0.5));
+  EXPECT_FALSE(LwrEvaluator(uneven).uses_recurrence());
+}
+
 TEST(Lwr, StaysFiniteFarFromTheCentres) {
   Lwr model = gaussian_basis(10, 0, 1);
   model.offsets.setOnes();
@@ -75,7 +112,7 @@ TEST(Lwr, VonMisesFitIsPeriodic) {
   }
   Lwr model = von_mises_basis(25);
   fit_lwr(model, xs, ys);
-  for (std::size_t k = 0; k < xs.size(); ++k) EXPECT_LT((model(xs[k]) - ys[k]).norm(), 2e-2);
+  for (std::size_t k = 0; k < xs.size(); ++k) EXPECT_LT((model(xs[k]) - ys[k]).norm(), 1e-3);
   EXPECT_LT((model(0.4) - model(0.4 + 2 * std::numbers::pi)).norm(), 1e-9);
 }
 

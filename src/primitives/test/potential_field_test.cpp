@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "test_demos.h"
 
 namespace cogil {
@@ -63,13 +65,31 @@ TEST(PotentialField, GoesAroundAHeadOnBoxAndReachesTheGoal) {
   RolloutSpec spec;
   spec.start = {30, -30, 0};
   spec.goal = {30, 30, 0};
-  spec.tau = 0.6;
-  spec.duration = 3.0;
-  for (const Vec3& size : {Vec3(10, 10, 10), Vec3(20, 6, 8)}) {
-    const BoxObstacle box{{30, 0, 0}, size};
-    const Trajectory out = potential_field(spec, {&box, 1});
-    EXPECT_GT(min_clearance(out, box), 2.0) << size.transpose();
-    EXPECT_LT((out.points.back() - spec.goal).norm(), 0.5) << size.transpose();
+  for (double tau : {0.6, 1.5}) {  // peak speeds of about 350 and 140 cm/s
+    spec.tau = tau;
+    spec.duration = 4 * tau;
+    for (const Vec3& size : {Vec3(10, 10, 10), Vec3(20, 6, 8), Vec3(30, 4, 30)}) {
+      const BoxObstacle box{{30, 0, 0}, size};
+      const Trajectory out = potential_field(spec, {&box, 1});
+      EXPECT_GT(min_clearance(out, box), 2.0) << "tau " << tau << " size " << size.transpose();
+      EXPECT_LT((out.points.back() - spec.goal).norm(), 0.5) << "tau " << tau;
+    }
+  }
+}
+
+TEST(PotentialFieldDmp, RandomBoxesOnThePath) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> along(0.25, 0.75), side(4, 14), jitter(-2, 2);
+  const Trajectory demo = reach_demo();
+  const Dmp dmp = learn_dmp(demo);
+  for (int trial = 0; trial < 30; ++trial) {
+    const Vec3 centre = position_at(demo, along(rng) * demo.duration()) +
+                        Vec3(jitter(rng), jitter(rng), jitter(rng));
+    const BoxObstacle box{centre, Vec3(side(rng), side(rng), side(rng))};
+    if (surface_distance(box, dmp.start) < 6 || surface_distance(box, dmp.goal) < 6) continue;
+    const Trajectory out = rollout_avoiding(dmp, demonstrated_spec(dmp), {&box, 1});
+    EXPECT_GT(min_clearance(out, box), 2.0) << "trial " << trial;
+    EXPECT_LT((out.points.back() - dmp.goal).norm(), 0.5) << "trial " << trial;
   }
 }
 

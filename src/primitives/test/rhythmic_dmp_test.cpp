@@ -14,7 +14,8 @@ double measured_period(const Trajectory& out, int axis, double anchor) {
   std::vector<double> crossings;
   for (std::size_t i = 1; i < out.size(); ++i) {
     const double a = out.points[i - 1][axis] - anchor, b = out.points[i][axis] - anchor;
-    if (a < 0 && b >= 0) crossings.push_back(out.times[i - 1] + (out.times[i] - out.times[i - 1]) * a / (a - b));
+    if (a < 0 && b >= 0)
+      crossings.push_back(out.times[i - 1] + (out.times[i] - out.times[i - 1]) * a / (a - b));
   }
   if (crossings.size() < 2) return 0;
   return (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
@@ -49,10 +50,16 @@ TEST(RhythmicDmp, FrequencyAndAmplitudeParameters) {
   spec.duration = 10 * spec.period;
   const Trajectory out = rollout(dmp, spec);
   EXPECT_NEAR(measured_period(out, 2, spec.anchor.z()), 0.5, 0.5e-2);
-  double lo = 1e9, hi = -1e9;
-  for (const Vec3& p : out.points) lo = std::min(lo, p.z()), hi = std::max(hi, p.z());
-  EXPECT_NEAR(hi - lo, 2.0 * 22.0, 2.0);  // demonstrated peak-to-peak about 22 cm in z
-  EXPECT_NEAR((hi + lo) / 2, spec.anchor.z(), 2.0);
+  auto range_z = [](const Trajectory& t) {
+    double lo = 1e9, hi = -1e9;
+    for (const Vec3& p : t.points) lo = std::min(lo, p.z()), hi = std::max(hi, p.z());
+    return std::pair(lo, hi);
+  };
+  const auto [demo_lo, demo_hi] = range_z(cycle_demo(0.8));
+  const auto [lo, hi] = range_z(out);
+  EXPECT_NEAR(hi - lo, 2.0 * (demo_hi - demo_lo), 0.5);
+  EXPECT_NEAR(hi - dmp.anchor.z() - spec.anchor.z() + dmp.anchor.z(),
+              2.0 * (demo_hi - dmp.anchor.z()), 0.5);
 }
 
 }  // namespace

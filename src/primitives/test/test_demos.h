@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "primitives/trajectory.h"
+#include "primitives/dmp.h"
 
 namespace cogil::testing {
 
@@ -34,6 +34,12 @@ inline Trajectory cycle_demo(double period = 0.8, int samples = 161) {
     demo.push_back(period * k / (samples - 1), p, 1.0);
   }
   return demo;
+}
+
+inline DmpOptions with_basis(int count) {
+  DmpOptions options;
+  options.basis_count = count;
+  return options;
 }
 
 // Largest distance between two trajectories compared at the same normalised time.

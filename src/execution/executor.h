@@ -1,0 +1,101 @@
+// execution: the executor. Drives the simulated body (execution/world.h) through a plan's via
+// points with joint-level PID control (execution/controller.h) and reports what physics did: how
+// far the target moved, what the arm touched, how close the hand came to the commanded point.
+//
+// Timing: each behavior's via points keep their times; after a behavior's last via point the
+// controller holds it for `settle_time` (the seed's arm control waits at a goal) before the next
+// behavior starts, and holds the end for `final_time` more.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/json_field.h"
+#include "execution/world.h"
+#include "executive/executive.h"
+
+namespace cogil {
+
+struct ExecutionOptions {
+  WorldOptions world;
+  double control_bandwidth_hz = 3.0;  // each joint's closed loop (controller.h's pid_gains)
+  double settle_time = 0.5;           // s held at the end of each behavior
+  double final_time = 0.5;            // s after the last behavior: the pushed target comes to rest
+  // The body's systematic error (Experiment 1C): encoder reading minus true angle per joint, in
+  // degrees. Zero is a perfectly calibrated arm.
+  JointVector encoder_offset_right_deg = JointVector::Zero();
+  JointVector encoder_offset_left_deg = JointVector::Zero();
+  double success_distance = 5.0;  // cm the target must move along the commanded direction
+  double reach_threshold = 12.0;  // cm: the seed's error threshold (success of a push-less motion)
+  double record_dt = 0.02;        // s between recorded samples; 0 records none
+
+  JointVector& encoder_offset_deg(Arm arm) {
+    return arm == Arm::right ? encoder_offset_right_deg : encoder_offset_left_deg;
+  }
+  const JointVector& encoder_offset_deg(Arm arm) const {
+    return arm == Arm::right ? encoder_offset_right_deg : encoder_offset_left_deg;
+  }
+};
+
+// One recorded instant of the arm running the current behavior.
+struct ExecutionSample {
+  double t = 0;  // s
+  Arm arm = Arm::right;
+  JointVector q = JointVector::Zero();  // true joint angles, degrees
+  Vec3 hand = Vec3::Zero();             // actual tool point, cm
+  Vec3 commanded = Vec3::Zero();        // the via points' hand path at t, cm
+  Vec3 target = Vec3::Zero();           // target footprint centre, cm
+};
+
+struct ExecutionResult {
+  std::string arm;  // right | left | both
+  // A push: target moved >= success_distance along the push direction, no obstacle contact, no
+  // early target contact. No push: no contact of either kind and reach_error <= reach_threshold.
+  bool success = false;
+  Vec3 target_displacement = Vec3::Zero();  // cm
+  double displacement_along = 0;            // cm along the commanded push direction
+  bool obstacle_contact = false;            // any robot geom touched an obstacle
+  bool early_target_contact = false;        // the arm touched the target before the push began
+  bool table_contact = false;               // reported, not part of success
+  bool target_obstacle_contact = false;     // the pushed target ran into an obstacle
+  std::string contact_link;                 // first obstacle contact: "right link 3" ...
+  std::string contact_with;                 // ... and the obstacle's name
+  double contact_time = -1;                 // s, -1 when none
+  // Eq 29's quantities at the end of the reaching behavior (after its settle time).
+  std::string reach_behavior;
+  Vec3 reach_commanded = Vec3::Zero();  // cm: the behavior's last via point
+  Vec3 reach_actual = Vec3::Zero();     // cm: the simulated tool point
+  double reach_error = 0;               // cm: |commanded - actual|
+  double sim_time = 0;                  // s simulated
+  double wall_time = 0;                 // s of computation
+  std::vector<ExecutionSample> samples;
+};
+
+// The CONTRACT's "execution" object (arm, success, target_displacement, obstacle_contact,
+// early_target_contact, reach_error) plus the details above; "trajectory" when asked for.
+Json to_json(const ExecutionResult& result, bool with_trajectory = true);
+
+// Runs `motion` with one arm. `joint_path` gives the commanded joint angles (rad) of the first
+// via points, one per via point over the whole motion (a Rehearsal's joint_path); via points
+// beyond it are solved by IK (tool axis down, warm-started). InputError for a bad scene (see
+// validate_scene), an empty motion, a non-finite via point or joint angle, or a joint path longer
+// than the motion.
+ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& target, Arm arm,
+                        const std::vector<BehaviorMotion>& motion,
+                        const std::vector<JointVector>& joint_path,
+                        const ExecutionOptions& options = {});
+
+// The same with an arm per behavior (a "both" plan); `joint_path` is used only when every
+// behavior runs on the same arm (a both-arm Plan's joint_path belongs to its last single-arm
+// attempt), otherwise every via point is solved by IK.
+ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& target,
+                        const std::vector<BehaviorMotion>& motion, const std::vector<Arm>& arms,
+                        const std::vector<JointVector>& joint_path,
+                        const ExecutionOptions& options = {});
+
+// A plan's chosen motion (plan.motion, plan.motion_arms, plan.joint_path). InputError when the
+// plan has no motion (decision learn).
+ExecutionResult execute_plan(const RobotModel& robot, const Scene& scene, const Box& target,
+                             const Plan& plan, const ExecutionOptions& options = {});
+
+}  // namespace cogil
