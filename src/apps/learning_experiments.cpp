@@ -1,0 +1,427 @@
+#include "apps/learning_experiments.h"
+
+#include <cstdio>
+#include <random>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "learning/cycles.h"
+#include "learning/dtw.h"
+#include "primitives/dmp.h"
+
+namespace cogil {
+
+namespace {
+
+std::string num(double v, int digits = 4) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+std::string str(const Features& f) {
+  return "{" + std::to_string(f.pre) + ", " + std::to_string(f.internal) + ", " +
+         std::to_string(f.post) + "}";
+}
+
+std::string vec(const Vec3& v, int digits = 2) {
+  return "{" + num(v.x(), digits) + ", " + num(v.y(), digits) + ", " + num(v.z(), digits) + "}";
+}
+
+Json features_json(const Features& f) {
+  return {{"pre", f.pre}, {"internal", f.internal}, {"post", f.post}};
+}
+
+template <std::size_t N>
+std::string list(const std::array<double, N>& a, std::size_t n = N, const char* sep = " ") {
+  std::string s;
+  for (std::size_t i = 0; i < n; ++i) s += (i ? sep : "") + num(a[i]);
+  return s;
+}
+
+Json attempts_json(const Plan& plan) {
+  Json out = Json::array();
+  for (const Attempt& a : plan.attempts) {
+    Json j = {{"arm", a.arm}, {"verdict", to_string(a.rehearsal.verdict)}};
+    if (!a.rehearsal.ok()) j["via_point"] = a.rehearsal.via_point;
+    out.push_back(j);
+  }
+  return out;
+}
+
+std::string verdicts(const Plan& plan) {
+  std::string s;
+  for (const Attempt& a : plan.attempts)
+    s += (s.empty() ? "" : "; ") + a.arm + ": " + to_string(a.rehearsal.verdict);
+  return s;
+}
+
+Scene scene_with(const Box& object) {
+  Scene scene;
+  scene.objects.push_back(object);
+  return scene;
+}
+
+std::vector<Behavior> with_terminals(std::vector<Behavior> learned) {
+  const std::vector<Behavior> table4 = experiment_behaviors();
+  std::vector<Behavior> all(table4.begin(), table4.begin() + 2);  // "starting", "ending"
+  for (Behavior& b : learned) all.push_back(std::move(b));
+  return all;
+}
+
+Trajectory trajectory_of(const Demonstration& d) {
+  Trajectory t;
+  for (const Sample& s : d.samples) t.push_back(s.t - d.samples.front().t, s.hand, s.grip);
+  return t;
+}
+
+const Vec3 kPushLocations[] = {{45, -20, -46}, {40, 0, -46}, {50, 12, -46}, {38, -35, -46}};
+const Vec3 kBoxSize(18, 18, 12);
+
+}  // namespace
+
+const DemoSet& bundled_set(const std::vector<DemoSet>& sets, const std::string& name) {
+  for (const DemoSet& s : sets)
+    if (s.name == name) return s;
+  throw_input_error(data_path("demos/index.json"), "sets", "'" + name + "'", "is missing");
+}
+
+std::vector<DemonstrationFile> set_files(const DemoSet& set) {
+  std::vector<DemonstrationFile> files;
+  for (std::size_t i = 0; i < set.demonstrations.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/%02zu.json", i + 1);
+    files.push_back({"data/demos/" + set.name + name, set.demonstrations[i]});
+  }
+  return files;
+}
+
+ExperimentTable experiment_1a(const RobotModel& robot) {
+  const std::vector<DemoSet> sets = read_demo_sets(data_path("demos"));
+  struct Printed {
+    const char* set;
+    const char* arm;  // "" = both
+    const char* label;
+    const char* table;
+    std::array<double, 4> pre;
+    std::array<double, 3> internal;
+    std::array<double, 4> post;
+  };
+  const Printed printed[] = {
+      {"reaching", "left", "reaching, left arm", "25", {0.0442, 0.0717, 0, 0}, {0.1250, 0.0748, 0}, {0.9559, 0.0406, 0, 0}},
+      {"reaching", "right", "reaching, right arm", "25", {0.0475, 0.0807, 0, 0}, {0.1250, 0.0520, 0}, {0.9476, 0.0360, 0, 0}},
+      {"reaching_coaching", "", "reaching, coaching", "25", {0.2477, 0.0337, 0, 0}, {0.2498, 0.0058, 0}, {0.9989, 0, 0, 0}},
+      {"pushing_left", "", "pushing left", "26", {0.8514, 0, 0, 0}, {0.1111, 0.0238, 0}, {0.8965, 0, 0, 0}},
+      {"pushing_right", "", "pushing right", "26", {0.7450, 0, 0, 0}, {0.1111, 0.1897, 0}, {0.9909, 0, 0, 0}},
+      {"pushing_left_coaching", "", "pushing left, coaching", "26", {0.9475, 0, 0, 0}, {0.2496, 0.1372, 0}, {0.9984, 0, 0, 0}},
+      {"pushing_right_coaching", "", "pushing right, coaching", "26", {0.9444, 0, 0, 0}, {0.2498, 0.1158, 0}, {0.9989, 0, 0, 0}},
+  };
+  ExperimentTable t;
+  t.id = "1a";
+  t.markdown =
+      "# Experiment 1A: generalization (Figs 53-56, Tables 25-27) and pushing at four locations\n\n"
+      "| set | n | pre F1-F4 | internal F1-F3 | post F1-F4 | features | Table 27 | dissertation pre / internal / post |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  t.csv = "part,name,n,pre1,pre2,pre3,pre4,int1,int2,int3,post1,post2,post3,post4,features,expected,decision,attempts\n";
+  int agree = 0;
+  for (const Printed& p : printed) {
+    const DemoSet& set = bundled_set(sets, p.set);
+    std::vector<Demonstration> demos;
+    for (const Demonstration& d : set.demonstrations)
+      if (!*p.arm || to_string(d.arm) == std::string(p.arm)) demos.push_back(d);
+    const FeatureScores s = score(demos);
+    const Features f = generalize(s);
+    agree += f == set.expected;
+    t.rows.push_back({{"part", "generalization"}, {"set", p.label}, {"demonstrations", demos.size()},
+                      {"scores", scores_json(s)}, {"features", features_json(f)},
+                      {"table27", features_json(set.expected)}, {"agrees", f == set.expected},
+                      {"dissertation", {{"table", p.table}, {"pre", p.pre}, {"internal", p.internal}, {"post", p.post}}}});
+    t.markdown += "| " + std::string(p.label) + " | " + std::to_string(demos.size()) + " | " +
+                  list(s.pre) + " | " + list(s.internal) + " | " + list(s.post) + " | " + str(f) +
+                  " | " + str(set.expected) + " | " + list(p.pre) + " / " + list(p.internal, 2) +
+                  " / " + list(p.post) + " |\n";
+    t.csv += "generalization,\"" + std::string(p.label) + "\"," + std::to_string(demos.size()) + "," +
+             list(s.pre, 4, ",") + "," + list(s.internal, 3, ",") + "," + list(s.post, 4, ",") +
+             ",\"" + str(f) + "\",\"" + str(set.expected) + "\",,\n";
+  }
+  // Generation: the behaviors just learned, the box at the four locations of the pushing sets.
+  const std::vector<Behavior> behaviors = with_terminals(
+      {learn_behavior("reaching", set_files(bundled_set(sets, "reaching")), {}).behavior,
+       learn_behavior("pushing left", set_files(bundled_set(sets, "pushing_left")), {}).behavior,
+       learn_behavior("pushing right", set_files(bundled_set(sets, "pushing_right")), {}).behavior});
+  t.markdown += "\n| location | box | command | sequence | decision | attempts | box moves |\n|---|---|---|---|---|---|---|\n";
+  int feasible = 0, n = 0;
+  for (const char* dir : {"left", "right"})
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Box box{"box", kPushLocations[i], kBoxSize, "yellow"};
+      const std::string command = std::string("push the box to the ") + dir;
+      const Plan plan = plan_task(behaviors, {}, {}, robot, scene_with(box), "experiment 1a",
+                                  parse_command(command));
+      const bool ok = plan.decision == Decision::right || plan.decision == Decision::left;
+      Vec3 moved = Vec3::Zero();
+      if (ok) moved = plan.attempts.back().rehearsal.target_displacement;
+      feasible += ok;
+      ++n;
+      std::string seq;
+      for (const auto& b : plan.sequence.sequence) seq += (seq.empty() ? "" : ", ") + b;
+      t.rows.push_back({{"part", "generation"}, {"location", i + 1}, {"position", to_json(box.position)},
+                        {"command", command}, {"sequence", plan.sequence.sequence},
+                        {"decision", to_string(plan.decision)}, {"attempts", attempts_json(plan)},
+                        {"target_displacement", to_json(moved)}, {"message", plan.message}});
+      t.markdown += "| " + std::to_string(i + 1) + " | " + vec(box.position, 0) + " | " + command +
+                    " | " + seq + " | " + to_string(plan.decision) + " | " + verdicts(plan) + " | " +
+                    vec(moved, 1) + " |\n";
+      t.csv += "generation,\"" + command + " @" + std::to_string(i + 1) + "\",,,,,,,,,,,,,\"" + seq +
+               "\",," + to_string(plan.decision) + ",\"" + verdicts(plan) + "\"\n";
+    }
+  t.summary = {{"sets", std::size(printed)}, {"features_agree_with_table27", agree},
+               {"pushes", n}, {"pushes_planned", feasible}};
+  t.markdown += "\nStored features agree with Table 27 for " + std::to_string(agree) + " of " +
+                std::to_string(std::size(printed)) + " sets; " + std::to_string(feasible) + " of " +
+                std::to_string(n) + " pushes planned with one arm.\n";
+  return t;
+}
+
+namespace {
+
+// A coaching session on Fig 62's box (taller than long and wide) at Exp 1B's {560, 100, -460}
+// mm: the teacher pushes it to the left at points spread over its right face. The session is
+// synthetic; a push succeeds (the box slides instead of tipping or turning, the quasi-static
+// pushing rule) below the tipping height (depth / 2) / mu and within a quarter of the face's
+// width of its middle. mu = 0.3: a cardboard box on a laminate table.
+constexpr double kTableFriction = 0.3;
+struct CoachingSession {
+  Box box{"box", Vec3(56, 10, -46), Vec3(10, 10, 20), "yellow"};
+  std::vector<PushAttempt> attempts;
+};
+
+CoachingSession coaching_session() {
+  CoachingSession s;
+  std::mt19937_64 rng(kBundledSeed);
+  std::normal_distribution<double> jitter(0, 0.3);
+  const Vec3 size = s.box.size;
+  const double tip = size.y() / 2 / kTableFriction, half_width = size.x() / 4;
+  for (double lateral = -4.5; lateral <= 4.51; lateral += 1.5)
+    for (double height = 1; height <= 19.01; height += 2) {
+      const Vec3 rel(lateral + jitter(rng), -size.y() / 2, height + jitter(rng));
+      const Vec3 point = s.box.position + rel;
+      s.attempts.push_back({point, rel.z() < tip && std::abs(rel.x()) <= half_width});
+    }
+  return s;
+}
+
+// Fig 64 as printed (mm): mean {588.27, -475.20} over (x, z), the box's centre {560, 100, -460}.
+const double kPrintedMean[2] = {58.827 - 56.0, -47.520 + 46.0};  // cm from the centre
+const double kPrintedCov[3] = {15.108, -2.433232, 12.648};        // cm^2: xx, xz, zz
+
+}  // namespace
+
+ExperimentTable experiment_1b(const RobotModel& robot) {
+  const std::vector<DemoSet> sets = read_demo_sets(data_path("demos"));
+  ExperimentTable t;
+  t.id = "1b";
+  const CoachingSession session = coaching_session();
+  const PushPointModel model = fit_push_points(session.attempts, session.box);
+  for (const PushAttempt& a : session.attempts)
+    t.rows.push_back({{"part", "attempt"}, {"point", to_json(a.point)}, {"success", a.success}});
+  const Eigen::Matrix3d& c = model.covariance;
+  t.markdown =
+      "# Experiment 1B: push points from physical coaching (Figs 63-64)\n\n"
+      "Coaching session (synthetic, box 10 x 10 x 20 cm at {56, 10, -46}): " +
+      std::to_string(model.successes) + " successful and " + std::to_string(model.failures) +
+      " failed pushes.\n\n| | mean x - xc | mean z - zc | var x | cov xz | var z |\n|---|---|---|---|---|---|\n"
+      "| this run | " + num(model.offset.x(), 2) + " | " + num(model.offset.z(), 2) + " | " +
+      num(c(0, 0), 2) + " | " + num(c(0, 2), 2) + " | " + num(c(2, 2), 2) + " |\n| Fig 64 | " +
+      num(kPrintedMean[0], 2) + " | " + num(kPrintedMean[1], 2) + " | " + num(kPrintedCov[0], 2) +
+      " | " + num(kPrintedCov[1], 2) + " | " + num(kPrintedCov[2], 2) + " |\n\n";
+  t.csv = "part,name,x,y,z,success\n";
+  for (const PushAttempt& a : session.attempts)
+    t.csv += "attempt,," + num(a.point.x(), 2) + "," + num(a.point.y(), 2) + "," +
+             num(a.point.z(), 2) + "," + (a.success ? "1" : "0") + "\n";
+  // The bundled coaching sets: every coached push is an attempt (teach's coaching model).
+  t.markdown += "| coached set | pushes | successes | mean from centre | push offset from face |\n|---|---|---|---|---|\n";
+  std::vector<Behavior> learned = {
+      learn_behavior("reaching", set_files(bundled_set(sets, "reaching_coaching")), {}).behavior};
+  for (const char* name : {"pushing_left_coaching", "pushing_right_coaching"}) {
+    const DemoSet& set = bundled_set(sets, name);
+    const Lesson lesson = learn_behavior(set.behavior, set_files(set), {});
+    learned.push_back(lesson.behavior);
+    const Json coaching = Json::parse(lesson.behavior.original_model).value("coaching", Json());
+    t.rows.push_back({{"part", "coached set"}, {"set", name}, {"coaching", coaching}});
+    if (!lesson.coaching) continue;
+    const Vec3 face = JsonField(coaching, name, "coaching").at("push_offset").vec3();
+    t.markdown += "| " + std::string(name) + " | " + std::to_string(set.demonstrations.size()) +
+                  " | " + std::to_string(lesson.coaching->successes) + " | " +
+                  vec(lesson.coaching->offset) + " | " + vec(face) + " |\n";
+    t.csv += "coached set," + std::string(name) + "," + num(face.x(), 2) + "," + num(face.y(), 2) +
+             "," + num(face.z(), 2) + "," + std::to_string(lesson.coaching->successes) + "\n";
+  }
+  // Generation (Fig 65): push at the session's mean, as an offset from the pushed face's centre.
+  PlanOptions options;
+  options.task_defaults.push_offset = model.offset + Vec3(0, session.box.size.y() / 2, 0);
+  options.task_defaults.direction = "left";
+  const Plan plan = plan_task(with_terminals(learned), {}, {}, robot, scene_with(session.box),
+                              "experiment 1b", parse_command("push the box to the left"), options);
+  Task task = options.task_defaults;
+  task.target = session.box;
+  const Vec3 contact = push_contact(task);
+  t.rows.push_back({{"part", "generation"}, {"decision", to_string(plan.decision)},
+                    {"attempts", attempts_json(plan)}, {"push_point", to_json(contact)},
+                    {"message", plan.message}});
+  t.markdown += "\nPush to the left at the learned point " + vec(contact) + " (centre " +
+                vec(session.box.centre()) + "): " + to_string(plan.decision) + " (" +
+                verdicts(plan) + ").\n";
+  Json cov = Json::array();
+  for (int r = 0; r < 3; ++r) cov.push_back({c(r, 0), c(r, 1), c(r, 2)});
+  t.summary = {{"successes", model.successes}, {"failures", model.failures},
+               {"mean", to_json(model.mean)}, {"offset_from_centre", to_json(model.offset)},
+               {"covariance", cov}, {"push_point", to_json(contact)},
+               {"decision", to_string(plan.decision)},
+               {"fig64", {{"offset_xz", {kPrintedMean[0], kPrintedMean[1]}},
+                          {"covariance_xz", {kPrintedCov[0], kPrintedCov[1], kPrintedCov[2]}}}}};
+  return t;
+}
+
+namespace {
+
+double path_length(const Eigen::Matrix3Xd& p) {
+  double sum = 0;
+  for (Eigen::Index i = 1; i < p.cols(); ++i) sum += (p.col(i) - p.col(i - 1)).norm();
+  return sum;
+}
+
+Eigen::Matrix3Xd points_of(const Trajectory& t, std::size_t count) {
+  const Trajectory u = resample_uniform(t, count);
+  Eigen::Matrix3Xd p(3, static_cast<Eigen::Index>(count));
+  for (std::size_t i = 0; i < count; ++i) p.col(static_cast<Eigen::Index>(i)) = u.points[i];
+  return p;
+}
+
+struct Similarity {
+  double dtw = 0, length = 0;
+  double ratio() const { return dtw / length; }
+};
+
+// The lesson's DMP from each example's start to its end, against the example: DTW distance (the
+// RMS distance of matched samples) over the generated path's length.
+std::vector<Similarity> against_dmp(const Lesson& lesson) {
+  const Json model = Json::parse(lesson.behavior.original_model);
+  const Dmp dmp = parse_dmp(JsonField(model.at("dmp"), lesson.behavior.name, "original_model.dmp"));
+  std::vector<Similarity> out;
+  for (const Demonstration& e : lesson.examples) {
+    const Trajectory demo = trajectory_of(e);
+    const Trajectory r =
+        rollout(dmp, {demo.points.front(), demo.points.back(), demo.duration(), 0.01, 0, 0});
+    const Eigen::Matrix3Xd g = points_of(r, generalization::kShapeSamples);
+    out.push_back({dtw(g, points_of(demo, generalization::kShapeSamples)), path_length(g)});
+  }
+  return out;
+}
+
+void similarity_rows(ExperimentTable& t, const std::string& part, const std::string& label,
+                     const std::vector<Similarity>& rows, const char* table, const char* unit) {
+  t.markdown += "\n| " + std::string(table) + " | DTW distance | path length | ratio | < 2 % |\n|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Similarity& s = rows[i];
+    const bool pass = s.ratio() < experiment2::kCriterion;
+    const std::string name = label + " " + std::to_string(i + 1);
+    t.rows.push_back({{"part", part}, {"name", name}, {"dtw", s.dtw}, {"path_length", s.length}, {"unit", unit},
+                      {"ratio", s.ratio()}, {"similar", pass}});
+    t.markdown += "| " + name + " | " + num(s.dtw, 3) + " " + unit + " | " + num(s.length, 2) + " " + unit + " | " +
+                  num(100 * s.ratio(), 2) + " % | " + (pass ? "yes" : "no") + " |\n";
+    t.csv += part + "," + name + ",,," + num(s.dtw, 3) + "," + num(s.length, 2) + "," +
+             num(s.ratio(), 5) + "," + (pass ? "1" : "0") + "\n";
+  }
+}
+
+}  // namespace
+
+ExperimentTable experiment_2(const RobotModel& robot) {
+  const std::vector<DemoSet> sets = read_demo_sets(data_path("demos"));
+  ExperimentTable t;
+  t.id = "2";
+  Behavior grasping;  // added by the teacher, as in the dissertation
+  grasping.name = "grasping";
+  grasping.pre = 1;
+  grasping.post = 3;
+  std::vector<Behavior> library = with_terminals(
+      {learn_behavior("reaching", set_files(bundled_set(sets, "reaching")), {}).behavior, grasping});
+  const Lesson yoyo = learn_behavior("yo-yo motion", set_files(bundled_set(sets, "yoyo_playing")), library);
+  library.push_back(yoyo.behavior);
+  t.markdown = "# Experiment 2: yo-yo playing (Figs 69-73, Tables 17-18)\n\n| segment | features | recognised as |\n|---|---|---|\n";
+  t.csv = "part,name,features,matches,dtw,path_length,ratio,similar\n";
+  int recognised = 0;
+  for (std::size_t i = 0; i < yoyo.segments.size(); ++i) {
+    const SegmentSummary& s = yoyo.segments[i];
+    std::string m;
+    for (const auto& x : s.matches) m += (m.empty() ? "" : ", ") + x;
+    recognised += !s.matches.empty();
+    if (m.empty()) m = "new: yo-yo motion";
+    t.rows.push_back({{"part", "segmentation"}, {"segment", i + 1}, {"features", features_json(s.features)},
+                      {"matches", s.matches}});
+    t.markdown += "| " + std::to_string(i + 1) + " | " + str(s.features) + " | " + m + " |\n";
+    t.csv += "segmentation," + std::to_string(i + 1) + ",\"" + str(s.features) + "\",\"" + m + "\",,,,\n";
+  }
+  // Generation (Figs 72-73): the graph's sequence, planned at three of the yo-yo's locations.
+  const Command play = parse_command("play the yo-yo");
+  std::string seq;
+  t.markdown += "\n| yo-yo at | sequence | methods | decision |\n|---|---|---|---|\n";
+  for (const Vec3& at : {Vec3(35, -30, -46), Vec3(42, -22, -46), Vec3(48, -35, -46)}) {
+    const Box box{"yo-yo", at, Vec3(6, 4, 6), "yellow"};
+    const Plan plan = plan_task(library, {}, {}, robot, scene_with(box), "experiment 2", play);
+    seq.clear();
+    for (const auto& b : plan.sequence.sequence) seq += (seq.empty() ? "" : ", ") + b;
+    std::string methods;
+    for (const BehaviorMotion& m : plan.motion) methods += (methods.empty() ? "" : ", ") + std::string(to_string(m.method));
+    t.rows.push_back({{"part", "generation"}, {"position", to_json(at)}, {"sequence", plan.sequence.sequence},
+                      {"decision", to_string(plan.decision)}, {"attempts", attempts_json(plan)}});
+    t.markdown += "| " + vec(at, 0) + " | " + seq + " | " + methods + " | " + to_string(plan.decision) + " |\n";
+  }
+  // Table 17: the learned DMP from each demonstration's start to its end, against it.
+  const std::vector<Similarity> generated = against_dmp(yoyo);
+  similarity_rows(t, "table17", "generated trajectory", generated, "Table 17", "cm");
+  // Table 18: the cyclic demonstration's five yo-yo motions normalized as Fig 96 (start-
+  // subtracted, divided by their amplitude) against their mean, the generalized motion.
+  const Demonstration& cyclic = bundled_set(sets, "yoyo_cyclic").demonstrations.at(0);
+  const std::vector<Cycle> cycles = split_cycles(cyclic);
+  const Eigen::Matrix3Xd mean = mean_cycle(cycles);
+  std::vector<Similarity> cyclic_rows;
+  for (const Cycle& c : cycles) cyclic_rows.push_back({dtw(c.normalized, mean), path_length(mean)});
+  const Lesson cyclic_lesson =
+      learn_behavior("yo-yo motion", {{"data/demos/yoyo_cyclic/01.json", cyclic}}, {});
+  similarity_rows(t, "table18", "yo-yo motion", cyclic_rows, "Table 18", "amplitudes");
+
+  double worst = 0;
+  int similar = 0, at_goal = 0;
+  for (const Similarity& s : generated) {
+    worst = std::max(worst, s.ratio());
+    similar += s.ratio() < experiment2::kCriterion;
+    at_goal += s.ratio() < experiment2::kGoal;
+  }
+  int cyclic_similar = 0;
+  for (const Similarity& s : cyclic_rows) cyclic_similar += s.ratio() < experiment2::kCriterion;
+  const int known_segments = static_cast<int>(yoyo.segments.size()) - 1;
+  t.summary = {{"recognised", recognised}, {"known_segments", known_segments},
+               {"yoyo_features", features_json(yoyo.features)},
+               {"cyclic_features", features_json(cyclic_lesson.features)}, {"cycles", cyclic_lesson.examples.size()},
+               {"worst_ratio", worst}, {"similar", similar}, {"within_goal", at_goal},
+               {"generated", generated.size()}, {"dmp_rms_cm", yoyo.dmp_rms},
+               {"cyclic_similar", cyclic_similar}};
+  t.summary["sequence"] = Json::array();
+  for (const Json& row : t.rows)
+    if (row["part"] == "generation") {
+      t.summary["sequence"] = row["sequence"];
+      break;
+    }
+  t.markdown += "\nSearching the library recognised " + std::to_string(recognised) + " of " +
+                std::to_string(known_segments) + " known segments; yo-yo motion learned as " +
+                str(yoyo.features) + " (cyclic demonstration: " + str(cyclic_lesson.features) +
+                " from " + std::to_string(cyclic_lesson.examples.size()) + " cycles); " + std::to_string(similar) +
+                " of " + std::to_string(generated.size()) + " generated yo-yo motions within 2 % (worst " +
+                num(100 * worst, 2) + " %), " + std::to_string(at_goal) + " within 0.2 %; " +
+                std::to_string(cyclic_similar) + " of " + std::to_string(cyclic_rows.size()) +
+                " cyclic yo-yo motions within 2 % of their mean.\n";
+  return t;
+}
+
+}  // namespace cogil

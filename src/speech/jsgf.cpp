@@ -1,0 +1,112 @@
+#include "speech/jsgf.h"
+
+#include <set>
+#include <sstream>
+
+#include "language/grammar.h"
+
+namespace cogil {
+namespace {
+
+// CMUdict writes the toy as one word.
+constexpr std::pair<const char*, const char*> kSpellings[] = {{"yo-yo", "yoyo"}};
+
+std::vector<std::string> split(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+std::string spoken(const std::string& phrase) {
+  std::string out;
+  for (const std::string& w : split(phrase)) out += (out.empty() ? "" : " ") + dictionary_spelling(w);
+  return out;
+}
+
+std::string rule_name(Slot slot) {
+  switch (slot) {
+    case Slot::polite: return "polite";
+    case Slot::verb1: return "verb1";
+    case Slot::object: return "object";
+    case Slot::direction: return "direction";
+    case Slot::while_: return "while";
+    case Slot::verb2: return "verb2";
+    case Slot::parameter3: return "parameter3";
+    case Slot::conjunct: return "conjunct";
+    case Slot::learn: return "learn";
+    case Slot::behavior: return "behavior";
+    case Slot::behavior_word: return "behavior_word";
+  }
+  return "unknown";
+}
+
+std::vector<Slot> all_slots() {
+  std::vector<Slot> slots;
+  for (int s = 0; s <= static_cast<int>(Slot::behavior_word); ++s) slots.push_back(static_cast<Slot>(s));
+  return slots;
+}
+
+}  // namespace
+
+std::string dictionary_spelling(const std::string& word) {
+  for (const auto& [written, dict] : kSpellings)
+    if (word == written) return dict;
+  return word;
+}
+
+std::string written_spelling(const std::string& word) {
+  for (const auto& [written, dict] : kSpellings)
+    if (word == dict) return written;
+  return word;
+}
+
+std::string written_text(const std::string& hypothesis) {
+  std::string out;
+  for (const std::string& w : split(hypothesis)) out += (out.empty() ? "" : " ") + written_spelling(w);
+  return out;
+}
+
+std::string command_jsgf() {
+  std::ostringstream g;
+  g << "#JSGF V1.0;\ngrammar cogil;\n";
+  for (Slot slot : all_slots()) {
+    std::set<std::string> alternatives;  // several values may share one spoken form
+    for (const Phrase& p : phrases(slot)) alternatives.insert(spoken(p.spoken));
+    g << "<" << rule_name(slot) << "> =";
+    const char* bar = " ";
+    for (const std::string& a : alternatives) {
+      g << bar << a;
+      bar = " | ";
+    }
+    g << ";\n";
+  }
+  std::string command;
+  for (const Form& form : forms()) {
+    std::string body;
+    for (const FormStep& step : form.steps) {
+      // eq 52: each conjunct brings one more subordinated goal, any number of times.
+      std::string item = step.slot == Slot::conjunct
+                             ? "(<conjunct> <verb2> <parameter3>)*"
+                             : "<" + rule_name(step.slot) + ">";
+      if (step.optional && step.slot != Slot::conjunct) item = "[" + item + "]";
+      body += (body.empty() ? "" : " ") + item;
+    }
+    g << "<form" << form.equation << "> = " << body << ";\n";
+    command += (command.empty() ? "" : " | ") + ("<form" + form.equation + ">");
+  }
+  g << "public <command> = " << command << ";\n";
+  return g.str();
+}
+
+std::vector<std::string> grammar_words() {
+  std::set<std::string> seen;
+  std::vector<std::string> words;
+  for (Slot slot : all_slots())
+    for (const Phrase& p : phrases(slot))
+      for (const std::string& w : split(spoken(p.spoken)))
+        if (seen.insert(w).second) words.push_back(w);
+  return words;
+}
+
+}  // namespace cogil

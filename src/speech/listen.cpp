@@ -1,0 +1,90 @@
+#include "speech/listen.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "speech/jsgf.h"
+
+namespace cogil {
+
+Levels measure_levels(const Audio& audio) {
+  const std::size_t frame = static_cast<std::size_t>(audio.sample_rate / 100);
+  std::vector<double> db;
+  for (std::size_t at = 0; at + frame <= audio.samples.size(); at += frame) {
+    double energy = 0;
+    for (std::size_t i = at; i < at + frame; ++i) energy += double(audio.samples[i]) * audio.samples[i];
+    db.push_back(10 * std::log10(energy / frame / (32768.0 * 32768.0) + 1e-12));
+  }
+  Levels levels;
+  if (db.empty()) return levels;
+  std::sort(db.begin(), db.end());
+  auto percentile = [&db](double p) { return db[static_cast<std::size_t>(p * (db.size() - 1))]; };
+  levels.loudest_dbfs = percentile(0.98);
+  levels.floor_dbfs = percentile(0.10);
+  return levels;
+}
+
+const char* to_string(Rejection rejection) {
+  switch (rejection) {
+    case Rejection::none: return "none";
+    case Rejection::silence: return "silence";
+    case Rejection::steady_noise: return "steady_noise";
+    case Rejection::no_sentence: return "no_sentence";
+    case Rejection::off_grammar: return "off_grammar";
+    case Rejection::unparsable: return "unparsable";
+  }
+  return "?";
+}
+
+ListenResult understand(Recognizer& recognizer, const Audio& audio, const ListenOptions& options) {
+  ListenResult r;
+  r.levels = measure_levels(audio);
+  auto reject = [&r](Rejection why, std::string reason) {
+    r.rejection = why;
+    r.reason = std::move(reason);
+    return r;
+  };
+  if (r.levels.loudest_dbfs < options.min_loudest_dbfs)
+    return reject(Rejection::silence, "nothing was said (the recording is silent)");
+  if (r.levels.loudest_dbfs - r.levels.floor_dbfs < options.min_contrast_db)
+    return reject(Rejection::steady_noise, "nothing was said (only steady background noise)");
+  r.decoding = recognizer.decode(audio.samples);
+  r.text = written_text(r.decoding.hypothesis);
+  if (r.text.empty())
+    return reject(Rejection::no_sentence, "no command of the grammar fits what was said");
+  if (r.decoding.gap_per_frame() > options.max_gap_per_frame)
+    return reject(Rejection::off_grammar, "what was said does not sound like \"" + r.text + "\"");
+  try {
+    r.command = parse_command(r.text);
+  } catch (const InputError& e) {
+    return reject(Rejection::unparsable, e.what());
+  }
+  return r;
+}
+
+ListenResult listen(const std::string& wav_path, const ListenOptions& options) {
+  static Recognizer recognizer;
+  return understand(recognizer, read_utterance(wav_path), options);
+}
+
+Json to_json(const ListenResult& r) {
+  const Decoding& d = r.decoding;
+  return {{"text", r.text},
+          {"understood", r.understood()},
+          {"parsed", r.command ? to_json(*r.command) : Json()},
+          {"rejection", to_string(r.rejection)},
+          {"reason", r.reason},
+          {"scores",
+           {{"gap_per_frame", d.gap_per_frame()},
+            {"grammar", d.grammar_score},
+            {"phone_loop", d.phone_loop_score},
+            {"frames", d.frames},
+            {"word_frames", d.word_frames()},
+            {"worst_word_gap", d.worst_word_gap()},
+            {"decode_ms", d.decode_ms},
+            {"loudest_dbfs", r.levels.loudest_dbfs},
+            {"floor_dbfs", r.levels.floor_dbfs}}}};
+}
+
+}  // namespace cogil

@@ -1,0 +1,54 @@
+// speech: from a recorded utterance to a parsed command (CONTRACT.md's `cogil listen`), with
+// "not understood" for silence, noise and speech that is not a command of the grammar.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/json_field.h"
+#include "language/command.h"
+#include "speech/recognizer.h"
+#include "speech/wav.h"
+
+namespace cogil {
+
+// Loudness of the 10 ms frames of an utterance, in dB relative to full scale.
+struct Levels {
+  double loudest_dbfs = -120;  // the 98th-percentile frame: speech if there is any
+  double floor_dbfs = -120;    // the 10th-percentile frame: the background
+};
+Levels measure_levels(const Audio& audio);
+
+struct ListenOptions {
+  double min_loudest_dbfs = -50;  // quieter than this is silence
+  double min_contrast_db = 10;    // loudest minus floor: less is steady noise, not speech
+  double max_gap_per_frame = 0.5; // Decoding::gap_per_frame above this: not a grammar sentence
+};
+
+enum class Rejection { none, silence, steady_noise, no_sentence, off_grammar, unparsable };
+const char* to_string(Rejection rejection);
+
+struct ListenResult {
+  std::string text;                // the decoded sentence in written spelling ("yo-yo")
+  std::optional<Command> command;  // set exactly when understood()
+  Rejection rejection = Rejection::none;
+  std::string reason;              // why not understood, one sentence
+  Decoding decoding;
+  Levels levels;
+  bool understood() const { return command.has_value(); }
+};
+
+// Decodes 16 kHz audio with `recognizer` and decides whether it was a command.
+ListenResult understand(Recognizer& recognizer, const Audio& audio_16k,
+                        const ListenOptions& options = {});
+
+// Reads the WAV (read_utterance: throws InputError for bad files) and understands it with a
+// recogniser built on first use and kept for later calls (not thread-safe).
+ListenResult listen(const std::string& wav_path, const ListenOptions& options = {});
+
+// {"text", "understood", "parsed" (to_json(Command) or null), "rejection", "reason",
+//  "scores": {"gap_per_frame", "grammar", "phone_loop", "frames", "word_frames", "decode_ms",
+//             "loudest_dbfs", "floor_dbfs"}}
+Json to_json(const ListenResult& result);
+
+}  // namespace cogil

@@ -1,0 +1,255 @@
+#include "speech/recognizer.h"
+
+#include <pocketsphinx.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+#include <unordered_set>
+
+#include "speech/jsgf.h"
+
+namespace cogil {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kGrammarSearch = "commands";
+constexpr const char* kPhoneSearch = "phones";
+// PocketSphinx keeps path scores shifted right by SENSCR_SHIFT (10 bits, its hmm.h).
+constexpr double kScoreScale = 1 << 10;
+
+struct Segment {
+  std::string word;
+  int first = 0, last = 0;
+  double score = 0;  // nats
+};
+
+bool is_word(const std::string& w) {  // not silence, a filler or a null transition
+  return !w.empty() && w[0] != '<' && w[0] != '[' && w[0] != '+' && w != "(NULL)";
+}
+
+std::string_view base_word(std::string_view entry) {  // "the(2) DH IY" -> "the"
+  entry = entry.substr(0, entry.find_first_of(" \t"));
+  const auto paren = entry.find('(');
+  return paren == 0 || paren == std::string_view::npos ? entry : entry.substr(0, paren);
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string() + " (install pocketsphinx-en-us)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Calls `entry(base word, whole line)` for every line of a CMUdict-format dictionary.
+template <typename F>
+void for_each_entry(const std::string& dict_text, F entry) {
+  std::string_view text = dict_text;
+  while (!text.empty()) {
+    const auto end = std::min(text.find('\n'), text.size());
+    const std::string_view line = text.substr(0, end);
+    if (!line.empty()) entry(base_word(line), line);
+    text.remove_prefix(std::min(end + 1, text.size()));
+  }
+}
+
+// A file removed when this goes out of scope.
+struct TemporaryFile {
+  fs::path path;
+  explicit TemporaryFile(fs::path p) : path(std::move(p)) {}
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  ~TemporaryFile() {
+    std::error_code ignored;
+    fs::remove(path, ignored);
+  }
+};
+
+// The grammar's words (every pronunciation) in a temporary dictionary: PocketSphinx then loads
+// 60 entries instead of 135 000. Throws naming the first word the full dictionary lacks.
+fs::path small_dictionary(const fs::path& full_dict, const std::vector<std::string>& words) {
+  const std::unordered_set<std::string_view> wanted(words.begin(), words.end());
+  std::unordered_set<std::string_view> found;
+  std::string text;
+  const std::string full = read_file(full_dict);
+  for_each_entry(full, [&](std::string_view word, std::string_view line) {
+    if (wanted.count(word)) {
+      found.insert(word);
+      (text += line) += '\n';
+    }
+  });
+  for (const std::string& w : words)
+    if (!found.count(w))
+      throw std::runtime_error("the dictionary " + full_dict.string() + " does not know '" + w + "'");
+  static std::atomic<int> counter{0};
+  const fs::path path = fs::temp_directory_path() / ("cogil-" + std::to_string(getpid()) + "-" +
+                                                     std::to_string(counter++) + ".dict");
+  std::ofstream out(path);
+  if (!(out << text)) throw std::runtime_error("cannot write " + path.string());
+  return path;
+}
+
+ps_decoder_t* make_decoder(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  cmd_ln_t* config =
+      cmd_ln_parse_r(nullptr, ps_args(), static_cast<int>(argv.size()), argv.data(), TRUE);
+  if (!config) throw std::runtime_error("PocketSphinx rejected its options");
+  ps_decoder_t* ps = ps_init(config);
+  cmd_ln_free_r(config);
+  if (!ps) throw std::runtime_error("PocketSphinx could not load its model");
+  return ps;
+}
+
+// Exact digital silence (synthetic speech has it between words) gives log(0) frame energies
+// that upset the front end; one bit of triangular dither, seeded per utterance so that decoding
+// stays deterministic, keeps every frame finite.
+std::vector<std::int16_t> dithered(std::span<const std::int16_t> samples) {
+  std::vector<std::int16_t> out(samples.begin(), samples.end());
+  std::minstd_rand rng(1);
+  std::uniform_int_distribution<int> bit(0, 1);
+  for (std::int16_t& s : out)
+    s = static_cast<std::int16_t>(std::clamp(s + bit(rng) - bit(rng), -32768, 32767));
+  return out;
+}
+
+// The phone loop's score over frames [first, last], sharing each phone's score by frames.
+double score_within(const std::vector<Segment>& phones, int first, int last) {
+  double score = 0;
+  for (const Segment& p : phones) {
+    const int overlap = std::min(last, p.last) - std::max(first, p.first) + 1;
+    if (overlap > 0) score += p.score * overlap / (p.last - p.first + 1);
+  }
+  return score;
+}
+
+// Runs `search` over the whole utterance; returns its best path's hypothesis and segments.
+std::string run_pass(ps_decoder_t* ps, const char* search, std::span<const std::int16_t> audio,
+                     std::vector<Segment>& segments) {
+  if (ps_set_search(ps, search) < 0 || ps_start_utt(ps) < 0 ||
+      ps_process_raw(ps, audio.data(), audio.size(), FALSE, TRUE) < 0 || ps_end_utt(ps) < 0)
+    throw std::runtime_error(std::string("PocketSphinx failed decoding with search ") + search);
+  logmath_t* lmath = ps_get_logmath(ps);
+  segments.clear();
+  for (ps_seg_t* seg = ps_seg_iter(ps); seg; seg = ps_seg_next(seg)) {
+    Segment s;
+    s.word = base_word(ps_seg_word(seg));
+    ps_seg_frames(seg, &s.first, &s.last);
+    std::int32_t ascr = 0, lscr = 0, lback = 0;
+    ps_seg_prob(seg, &ascr, &lscr, &lback);
+    s.score = logmath_log_to_ln(lmath, ascr) * kScoreScale;
+    segments.push_back(std::move(s));
+  }
+  std::int32_t best = 0;
+  const char* hyp = ps_get_hyp(ps, &best);
+  return hyp ? hyp : "";
+}
+
+}  // namespace
+
+std::string default_model_dir() { return COGIL_SPHINX_MODELDIR "/en-us"; }
+
+int Decoding::word_frames() const {
+  int n = 0;
+  for (const WordScore& w : words) n += w.frames();
+  return n;
+}
+
+double Decoding::gap_per_frame() const {
+  double grammar = 0, phones = 0;
+  for (const WordScore& w : words) grammar += w.grammar_score, phones += w.phone_loop_score;
+  return words.empty() ? 0.0 : (phones - grammar) / word_frames();
+}
+
+double Decoding::worst_word_gap() const {
+  double worst = 0;
+  for (const WordScore& w : words) worst = std::max(worst, w.gap_per_frame());
+  return worst;
+}
+
+// Two decoders on the same acoustic model, so that the two passes can run at the same time.
+struct Recognizer::Decoder {
+  ps_decoder_t* grammar = nullptr;
+  ps_decoder_t* phones = nullptr;
+  ~Decoder() {
+    if (grammar) ps_free(grammar);
+    if (phones) ps_free(phones);
+  }
+};
+
+Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<Decoder>()) {
+  const fs::path dir = options.model_dir;
+  const fs::path hmm = dir / "en-us", full_dict = dir / "cmudict-en-us.dict";
+  if (!fs::exists(hmm / "mdef"))
+    throw std::runtime_error("no acoustic model in " + hmm.string() +
+                             " (install pocketsphinx-en-us)");
+  std::optional<TemporaryFile> dict;
+  if (options.jsgf.empty()) {
+    options.jsgf = command_jsgf();
+    dict.emplace(small_dictionary(full_dict, grammar_words()));
+  }
+  const std::string dict_path = dict ? dict->path.string() : full_dict.string();
+  std::vector<std::string> args = {"-hmm", hmm.string(), "-dict", dict_path, "-logfn", "/dev/null"};
+  args.insert(args.end(), options.extra_args.begin(), options.extra_args.end());
+  decoder_->grammar = make_decoder(args);
+  if (ps_set_jsgf_string(decoder_->grammar, kGrammarSearch, options.jsgf.c_str()) < 0)
+    throw std::runtime_error("PocketSphinx rejected the command grammar");
+  // Context-independent phones, no phone language model: every phone may follow every other.
+  args.insert(args.end(), {"-allphone_ci", "yes"});
+  decoder_->phones = make_decoder(args);
+  if (ps_set_allphone(decoder_->phones, kPhoneSearch, nullptr) < 0)
+    throw std::runtime_error("PocketSphinx could not build the phone loop");
+}
+
+Recognizer::~Recognizer() = default;
+Recognizer::Recognizer(Recognizer&&) noexcept = default;
+Recognizer& Recognizer::operator=(Recognizer&&) noexcept = default;
+
+Decoding Recognizer::decode(std::span<const std::int16_t> samples) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<std::int16_t> audio = dithered(samples);
+  Decoding d;
+  std::vector<Segment> words, phones;
+  // The phone loop runs beside the grammar, over the whole utterance so that both passes
+  // normalise the cepstra alike.
+  auto phone_pass = std::async(std::launch::async, [&] {
+    run_pass(decoder_->phones, kPhoneSearch, audio, phones);
+  });
+  d.hypothesis = run_pass(decoder_->grammar, kGrammarSearch, audio, words);
+  d.frames = ps_get_n_frames(decoder_->grammar);
+  phone_pass.get();
+  if (!d.hypothesis.empty()) {  // else no sentence fits: nothing to compare
+    for (const Segment& s : words) d.grammar_score += s.score;
+    for (const Segment& p : phones) d.phone_loop_score += p.score;
+    for (const Segment& s : words)
+      if (is_word(s.word))
+        d.words.push_back({s.word, s.first, s.last, s.score, score_within(phones, s.first, s.last)});
+  }
+  d.decode_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return d;
+}
+
+std::vector<std::string> missing_words(const std::string& dict_path,
+                                       const std::vector<std::string>& words) {
+  const std::string text = read_file(dict_path);
+  std::unordered_set<std::string_view> known;
+  for_each_entry(text, [&](std::string_view word, std::string_view) { known.insert(word); });
+  std::vector<std::string> missing;
+  for (const std::string& w : words)
+    if (!known.count(w)) missing.push_back(w);
+  return missing;
+}
+
+}  // namespace cogil

@@ -1,0 +1,73 @@
+// speech: PocketSphinx decoding of 16 kHz audio with the command grammar, plus an unconstrained
+// phone-loop pass over the same audio whose score tells fitting speech from speech the grammar
+// merely forces into some sentence. PocketSphinx's headers stay inside recognizer.cpp.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace cogil {
+
+// PocketSphinx's model folder for US English (acoustic model "en-us", cmudict-en-us.dict);
+// from pkg-config at build time.
+std::string default_model_dir();
+
+struct RecognizerOptions {
+  std::string model_dir = default_model_dir();
+  std::string jsgf;                     // empty: command_jsgf()
+  std::vector<std::string> extra_args;  // more PocketSphinx options: {"-beam", "1e-40"}
+};
+
+// One word of the grammar's best sentence. Scores are acoustic log-likelihoods in nats.
+struct WordScore {
+  std::string word;  // dictionary spelling
+  int first_frame = 0, last_frame = 0;  // 10 ms frames, inclusive
+  double grammar_score = 0;     // of the word's phones on the grammar's path
+  double phone_loop_score = 0;  // of the phone loop's best phones over the same frames
+  int frames() const { return last_frame - first_frame + 1; }
+  double gap_per_frame() const { return (phone_loop_score - grammar_score) / frames(); }
+};
+
+struct Decoding {
+  std::string hypothesis;  // the grammar's best sentence, dictionary spelling; "" if none
+  std::vector<WordScore> words;
+  int frames = 0;  // frames decoded
+  double grammar_score = 0;     // the grammar's whole best path (silences included)
+  double phone_loop_score = 0;  // the best phone sequence, any phones, same frames
+  double decode_ms = 0;         // wall time of both passes
+
+  int word_frames() const;
+  // How much worse than free phones the grammar explains the frames of its words, per frame:
+  // near 0 for a sentence of the grammar, large for off-task speech forced into a sentence.
+  double gap_per_frame() const;
+  // The same for the word that fits worst (one wrong word in an otherwise fitting sentence).
+  double worst_word_gap() const;
+};
+
+// Owns one decoder; not thread-safe (use one per thread). Movable, not copyable.
+class Recognizer {
+ public:
+  // Throws std::runtime_error naming what is missing: the model files, a grammar word the
+  // dictionary does not know, or a grammar PocketSphinx rejects.
+  explicit Recognizer(RecognizerOptions options = {});
+  ~Recognizer();
+  Recognizer(Recognizer&&) noexcept;
+  Recognizer& operator=(Recognizer&&) noexcept;
+  Recognizer(const Recognizer&) = delete;
+  Recognizer& operator=(const Recognizer&) = delete;
+
+  Decoding decode(std::span<const std::int16_t> samples_16k);
+
+ private:
+  struct Decoder;
+  std::unique_ptr<Decoder> decoder_;
+};
+
+// The words of `words` that the pronunciation dictionary at `dict_path` does not list.
+std::vector<std::string> missing_words(const std::string& dict_path,
+                                       const std::vector<std::string>& words);
+
+}  // namespace cogil

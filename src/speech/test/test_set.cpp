@@ -1,0 +1,183 @@
+#include "test_set.h"
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace cogil::speech_test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
+  std::ostringstream out;
+  out << std::hex << h;
+  return out.str();
+}
+
+std::set<std::string> words_of(const std::string& text) {
+  std::istringstream in(text);
+  std::set<std::string> words;
+  for (std::string w; in >> w;) words.insert(w);
+  return words;
+}
+
+void run(const std::vector<std::string>& argv) {
+  if (run_program(argv) != 0) throw std::runtime_error("failed: " + argv[0] + " ... " + argv.back());
+}
+
+// Threads may make the same file at once: each writes its own and renames it into place.
+std::string unique_name(const std::string& path) {
+  std::ostringstream name;
+  name << path << "." << std::this_thread::get_id() << ".tmp.wav";
+  return name.str();
+}
+
+const std::string& room_noise() {  // 30 s of pink noise, made once
+  static const std::string path = [] {
+    const std::string p = scratch_dir() + "/pink_noise.wav";
+    if (!fs::exists(p))
+      run({"sox", "-R", "-n", "-r", "22050", "-c", "1", "-b", "16", p, "synth", "30", "pinknoise"});
+    return p;
+  }();
+  return path;
+}
+
+}  // namespace
+
+std::string scratch_dir() {
+  const std::string dir = std::string(COGIL_BINARY_DIR) + "/speech_test_audio";
+  fs::create_directories(dir);
+  return dir;
+}
+
+const std::vector<Voice>& test_voices() {
+  static const std::vector<Voice> voices = {{"en-us+klatt", 150, 35},
+                                            {"en-us+klatt3", 135, 80},
+                                            {"en-us+klatt4", 170, 55},
+                                            {"en-us+klatt5", 190, 70}};
+  return voices;
+}
+
+std::vector<Sentence> covering_sentences() {
+  std::map<std::string, std::vector<Sentence>> by_form;
+  for (Sentence& s : generate_sentences()) by_form[s.parts.form].push_back(std::move(s));
+  std::vector<Sentence> chosen;
+  for (auto& [form, sentences] : by_form) {
+    std::set<std::string> uncovered;
+    for (const Sentence& s : sentences)
+      for (const std::string& w : words_of(s.text)) uncovered.insert(w);
+    while (!uncovered.empty()) {  // greedy set cover
+      std::size_t best = 0, best_gain = 0;
+      for (std::size_t i = 0; i < sentences.size(); ++i) {
+        std::size_t gain = 0;
+        for (const std::string& w : words_of(sentences[i].text)) gain += uncovered.count(w);
+        if (gain > best_gain) best = i, best_gain = gain;
+      }
+      for (const std::string& w : words_of(sentences[best].text)) uncovered.erase(w);
+      chosen.push_back(sentences[best]);
+    }
+    chosen.push_back(sentences.front());  // the form's shortest way, optional parts left out
+  }
+  return chosen;
+}
+
+const std::vector<std::string>& off_task_sentences() {
+  static const std::vector<std::string> sentences = {
+      "what time is it",
+      "turn on the lights in the kitchen",
+      "the weather is nice today",
+      "bring me a cup of coffee",
+      "how are you doing",
+      "open the door",
+      "my name is peter",
+      "set an alarm for seven",
+      "I would like a sandwich",
+      "tell me a joke",
+      "where did you put my keys",
+      "call my mother tonight",
+      "the train leaves at noon",
+      "please close the window",
+      "can you hear me",
+      "sing a song for the children",
+      "good morning everybody",
+      "what is the capital of france",
+      "clean the table after dinner",
+      "walk the dog to the park"};
+  return sentences;
+}
+
+std::string spoken_wav(const std::string& text, const Voice& voice, bool noisy) {
+  const std::string key = voice.name + "|" + std::to_string(voice.words_per_minute) + "|" +
+                          std::to_string(voice.pitch) + "|" + text;
+  const std::string clean = scratch_dir() + "/" + fnv1a(key) + ".wav";
+  if (!fs::exists(clean)) {
+    const std::string tmp = unique_name(clean);
+    speak(text, tmp, voice);
+    fs::rename(tmp, clean);
+  }
+  if (!noisy) return clean;
+  const std::string out = scratch_dir() + "/" + fnv1a(key) + "-noisy.wav";
+  if (!fs::exists(out)) {
+    // A small room's echo, then pink noise mixed in at -26 dBFS, cut to the speech's length.
+    const std::string echo = unique_name(out) + ".echo.wav", tmp = unique_name(out);
+    run({"sox", "-R", "-V1", "-v", "0.8", clean, "-b", "16", echo, "reverb", "40", "50", "60"});
+    run({"sox", "-R", "-V1", "-m", "-v", "1", echo, "-v", "0.05", room_noise(), "-b", "16", tmp,
+         "trim", "0", std::to_string(fs::file_size(echo) / 2 / 22050.0)});
+    fs::remove(echo);
+    fs::rename(tmp, out);
+  }
+  return out;
+}
+
+std::vector<std::string> silence_wavs() {
+  const std::string dir = scratch_dir();
+  const std::vector<std::pair<std::string, std::vector<std::string>>> recipes = {
+      {"silence", {"trim", "0", "2"}},
+      {"faint_noise", {"synth", "2", "pinknoise", "vol", "0.01"}},
+      {"room_noise", {"synth", "3", "pinknoise", "vol", "0.05"}},
+      {"loud_noise", {"synth", "2", "brownnoise", "vol", "0.2"}},
+      {"hum", {"synth", "2", "sine", "50", "vol", "0.1"}},
+      {"fan", {"synth", "2.5", "whitenoise", "vol", "0.03", "lowpass", "400"}}};
+  std::vector<std::string> paths;
+  for (const auto& [name, effects] : recipes) {
+    const std::string path = dir + "/" + name + ".wav";
+    if (!fs::exists(path)) {
+      std::vector<std::string> argv = {"sox", "-R", "-n", "-r", "16000", "-c", "1", "-b", "16", path};
+      argv.insert(argv.end(), effects.begin(), effects.end());
+      run(argv);
+    }
+    paths.push_back(path);
+  }
+  return paths;
+}
+
+void parallel_for(std::size_t n, int threads,
+                  const std::function<void(std::size_t, int)>& work) {
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] {
+      try {
+        for (std::size_t i; (i = next++) < n;) work(i, t);
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = n;
+      }
+    });
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace cogil::speech_test
