@@ -28,7 +28,7 @@ struct RehearsalOptions {
   // nearly always real, so fewer restarts than a cold IK query needs.
   IkOptions ik = [] {
     IkOptions o;
-    o.restarts = 2;
+    o.restarts = 0;
     o.position_tolerance = 0.02;
     return o;
   }();
