@@ -3,6 +3,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPHINX REQUIRED pocketsphinx sphinxbase)
 list(FILTER SPHINX_INCLUDE_DIRS EXCLUDE REGEX "^/usr/include/sphinxbase$")
 pkg_get_variable(SPHINX_MODELDIR pocketsphinx modeldir)
+find_package(Threads REQUIRED)
 
 cogil_module(speech SOURCES jsgf.cpp wav.cpp resample.cpp recognizer.cpp listen.cpp speaker.cpp
              DEPS cogil::language)
@@ -10,16 +11,16 @@ cogil_module(speech SOURCES jsgf.cpp wav.cpp resample.cpp recognizer.cpp listen.
 set_source_files_properties(recognizer.cpp PROPERTIES
   INCLUDE_DIRECTORIES "${SPHINX_INCLUDE_DIRS}"
   COMPILE_DEFINITIONS "COGIL_SPHINX_MODELDIR=\"${SPHINX_MODELDIR}\"")
-target_link_directories(cogil_speech PRIVATE ${SPHINX_LIBRARY_DIRS})
-target_link_libraries(cogil_speech PRIVATE ${SPHINX_LIBRARIES})
+target_link_libraries(cogil_speech PRIVATE ${SPHINX_LINK_LIBRARIES} Threads::Threads)
 
-find_package(Threads REQUIRED)
+cogil_test(speech_test
+           SOURCES test/jsgf_test.cpp test/wav_test.cpp test/speaker_test.cpp test/listen_test.cpp
+                   test/test_set.cpp
+           DEPS cogil::speech Threads::Threads)
+cogil_benchmark(speech_bench SOURCES bench/speech_bench.cpp DEPS cogil::speech)
+
 add_executable(speech_probe probe.cpp test/test_set.cpp)
 target_link_libraries(speech_probe PRIVATE cogil::speech Threads::Threads)
 target_compile_definitions(speech_probe PRIVATE COGIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_executable(speech_probe2 probe2.cpp)
 target_link_libraries(speech_probe2 PRIVATE cogil::speech)
-add_executable(speech_probe3 probe3.cpp test/test_set.cpp)
-target_link_libraries(speech_probe3 PRIVATE cogil::speech Threads::Threads)
-target_compile_definitions(speech_probe3 PRIVATE COGIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
-cogil_benchmark(speech_bench SOURCES bench/speech_bench.cpp DEPS cogil::speech)

@@ -41,6 +41,11 @@ std::string rule_name(Slot slot) {
   return "unknown";
 }
 
+// The parser skips articles; a speaker puts one before a behavior's name as before any noun
+// (Appendix E: "I will show you how to use the reaching the object behavior"). Objects carry
+// their article in the lexicon already.
+bool takes_optional_article(Slot slot) { return slot == Slot::behavior; }
+
 std::vector<Slot> all_slots() {
   std::vector<Slot> slots;
   for (int s = 0; s <= static_cast<int>(Slot::behavior_word); ++s) slots.push_back(static_cast<Slot>(s));
@@ -89,6 +94,7 @@ std::string command_jsgf() {
       std::string item = step.slot == Slot::conjunct
                              ? "(<conjunct> <verb2> <parameter3>)*"
                              : "<" + rule_name(step.slot) + ">";
+      if (takes_optional_article(step.slot)) item = "[the] " + item;
       if (step.optional && step.slot != Slot::conjunct) item = "[" + item + "]";
       body += (body.empty() ? "" : " ") + item;
     }
@@ -102,10 +108,12 @@ std::string command_jsgf() {
 std::vector<std::string> grammar_words() {
   std::set<std::string> seen;
   std::vector<std::string> words;
-  for (Slot slot : all_slots())
+  for (Slot slot : all_slots()) {
+    if (takes_optional_article(slot) && seen.insert("the").second) words.push_back("the");
     for (const Phrase& p : phrases(slot))
       for (const std::string& w : split(spoken(p.spoken)))
         if (seen.insert(w).second) words.push_back(w);
+  }
   return words;
 }
 

@@ -22,7 +22,7 @@ Levels measure_levels(const Audio& audio);
 struct ListenOptions {
   double min_loudest_dbfs = -50;  // quieter than this is silence
   double min_contrast_db = 10;    // loudest minus floor: less is steady noise, not speech
-  double max_gap_per_frame = 0.5; // Decoding::gap_per_frame above this: not a grammar sentence
+  double max_gap_per_frame = 1.8; // Decoding::gap_per_frame above this: not a grammar sentence
 };
 
 enum class Rejection { none, silence, steady_noise, no_sentence, off_grammar, unparsable };

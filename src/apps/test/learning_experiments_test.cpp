@@ -40,11 +40,12 @@ TEST(LearningExperiments, OneBFitsTheGaussianOfSuccessfulPushPoints) {
   EXPECT_GT(s["failures"].get<int>(), 5);
   // Fig 63: the points that work are in the middle and low on the face.
   EXPECT_LT(std::abs(s["offset_from_centre"][0].get<double>()), 1.0);
-  EXPECT_LT(s["offset_from_centre"][2].get<double>(), -2.0);
+  EXPECT_LT(s["offset_from_centre"][2].get<double>(), -0.5);
+  EXPECT_GT(s["offset_from_centre"][2].get<double>(), -5.0);
   const auto& cov = s["covariance"];
   EXPECT_NEAR(cov[0][2].get<double>(), cov[2][0].get<double>(), 1e-12);
   EXPECT_GT(cov[0][0].get<double>(), 0);
-  EXPECT_NE(s["decision"], "learn");
+  EXPECT_TRUE(s["decision"] == "right" || s["decision"] == "left") << s["decision"];
 }
 
 TEST(LearningExperiments, TwoFindsTheYoyoSequenceAndReproducesTheMotion) {

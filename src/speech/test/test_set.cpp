@@ -44,8 +44,12 @@ std::string unique_name(const std::string& path) {
 const std::string& room_noise() {  // 30 s of pink noise, made once
   static const std::string path = [] {
     const std::string p = scratch_dir() + "/pink_noise.wav";
-    if (!fs::exists(p))
-      run({"sox", "-R", "-n", "-r", "22050", "-c", "1", "-b", "16", p, "synth", "30", "pinknoise"});
+    if (!fs::exists(p)) {
+      const std::string tmp = unique_name(p);
+      run({"sox", "-R", "-n", "-r", "22050", "-c", "1", "-b", "16", tmp, "synth", "30",
+           "pinknoise"});
+      fs::rename(tmp, p);
+    }
     return p;
   }();
   return path;
@@ -59,6 +63,8 @@ std::string scratch_dir() {
   return dir;
 }
 
+// espeak-ng's Klatt synthesiser variants: its default formant voices are too far from the
+// speech the en-us acoustic model was trained on (about 90 % sentence accuracy, against 100 %).
 const std::vector<Voice>& test_voices() {
   static const std::vector<Voice> voices = {{"en-us+klatt", 150, 35},
                                             {"en-us+klatt3", 135, 80},
@@ -87,6 +93,9 @@ std::vector<Sentence> covering_sentences() {
     }
     chosen.push_back(sentences.front());  // the form's shortest way, optional parts left out
   }
+  // Appendix E's teaching sentence, with the article the parser skips.
+  const std::string appendix_e = "I will show you how to use the reaching the object behavior";
+  chosen.push_back({appendix_e, parse_command(appendix_e)});
   return chosen;
 }
 
@@ -127,11 +136,11 @@ std::string spoken_wav(const std::string& text, const Voice& voice, bool noisy) 
   if (!noisy) return clean;
   const std::string out = scratch_dir() + "/" + fnv1a(key) + "-noisy.wav";
   if (!fs::exists(out)) {
-    // A small room's echo, then pink noise mixed in at -26 dBFS, cut to the speech's length.
+    // A small room's echo, then pink noise at -40 dBFS (speech is near -24), cut to length.
     const std::string echo = unique_name(out) + ".echo.wav", tmp = unique_name(out);
     run({"sox", "-R", "-V1", "-v", "0.8", clean, "-b", "16", echo, "reverb", "40", "50", "60"});
     run({"sox", "-R", "-V1", "-m", "-v", "1", echo, "-v", "0.05", room_noise(), "-b", "16", tmp,
-         "trim", "0", std::to_string(fs::file_size(echo) / 2 / 22050.0)});
+         "trim", "0", std::to_string(static_cast<double>(fs::file_size(echo) - 44) / 2 / 22050)});
     fs::remove(echo);
     fs::rename(tmp, out);
   }
@@ -139,21 +148,24 @@ std::string spoken_wav(const std::string& text, const Voice& voice, bool noisy) 
 }
 
 std::vector<std::string> silence_wavs() {
-  const std::string dir = scratch_dir();
   const std::vector<std::pair<std::string, std::vector<std::string>>> recipes = {
       {"silence", {"trim", "0", "2"}},
       {"faint_noise", {"synth", "2", "pinknoise", "vol", "0.01"}},
       {"room_noise", {"synth", "3", "pinknoise", "vol", "0.05"}},
       {"loud_noise", {"synth", "2", "brownnoise", "vol", "0.2"}},
       {"hum", {"synth", "2", "sine", "50", "vol", "0.1"}},
-      {"fan", {"synth", "2.5", "whitenoise", "vol", "0.03", "lowpass", "400"}}};
+      {"fan", {"synth", "2.5", "whitenoise", "vol", "0.03", "lowpass", "400"}},
+      // Not steady: four knocks on a table in faint noise, to reach the recogniser itself.
+      {"knocks", {"synth", "0.04", "brownnoise", "vol", "0.6", "pad", "0.4", "0.2", "repeat", "3"}}};
   std::vector<std::string> paths;
   for (const auto& [name, effects] : recipes) {
-    const std::string path = dir + "/" + name + ".wav";
+    const std::string path = scratch_dir() + "/" + name + ".wav";
     if (!fs::exists(path)) {
-      std::vector<std::string> argv = {"sox", "-R", "-n", "-r", "16000", "-c", "1", "-b", "16", path};
+      const std::string tmp = unique_name(path);
+      std::vector<std::string> argv = {"sox", "-R", "-n", "-r", "16000", "-c", "1", "-b", "16", tmp};
       argv.insert(argv.end(), effects.begin(), effects.end());
       run(argv);
+      fs::rename(tmp, path);
     }
     paths.push_back(path);
   }

@@ -25,7 +25,7 @@ const std::vector<std::string>& off_task_sentences();
 // SNR), synthesized on first use.
 std::string spoken_wav(const std::string& text, const Voice& voice, bool noisy);
 
-// Recordings with no speech: digital silence, faint and loud room noise, a hum, a click.
+// Recordings with no speech: digital silence, faint and loud noise, a hum, a fan, knocks.
 std::vector<std::string> silence_wavs();
 
 // Calls `work(i, thread)` for i in [0, n) on threads numbered 0 .. threads - 1; the first

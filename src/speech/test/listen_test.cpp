@@ -1,0 +1,155 @@
+// Spoken commands synthesized by espeak-ng: every sentence form in four voices, clean and in
+// room noise, must be understood; off-task speech and silence must not be.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "core/error.h"
+#include "language/grammar.h"
+#include "speech/listen.h"
+#include "test_set.h"
+
+namespace cogil {
+namespace {
+
+using namespace speech_test;
+
+struct Case {
+  std::string text;
+  std::optional<Command> expected;  // none: must be rejected
+  std::string voice;
+  bool noisy = false;
+  std::string path;
+  ListenResult result;
+};
+
+// Synthesizes (once) and decodes every case on two threads, one recogniser each.
+void decode_all(std::vector<Case>& cases) {
+  parallel_for(cases.size(), 2, [&](std::size_t i, int) {
+    if (!cases[i].path.empty()) return;
+    for (const Voice& v : test_voices())
+      if (v.name == cases[i].voice) cases[i].path = spoken_wav(cases[i].text, v, cases[i].noisy);
+  });
+  std::vector<Recognizer> recognizers(2);
+  parallel_for(cases.size(), 2, [&](std::size_t i, int thread) {
+    cases[i].result = understand(recognizers[thread], read_utterance(cases[i].path));
+  });
+}
+
+std::vector<Case> spoken(const std::vector<std::pair<std::string, std::optional<Command>>>& what) {
+  std::vector<Case> cases;
+  for (const auto& [text, expected] : what)
+    for (const Voice& v : test_voices())
+      for (bool noisy : {false, true}) cases.push_back({text, expected, v.name, noisy, "", {}});
+  return cases;
+}
+
+bool same_parse(const Command& got, const Command& want) {
+  return got.goal == want.goal && got.object == want.object && got.direction == want.direction;
+}
+
+void print_timing(const std::vector<Case>& cases) {
+  std::vector<double> ms;
+  for (const Case& c : cases)
+    if (c.result.decoding.decode_ms > 0) ms.push_back(c.result.decoding.decode_ms);
+  if (ms.empty()) return;
+  std::sort(ms.begin(), ms.end());
+  std::printf("decode time (both passes): median %.0f ms, 90th percentile %.0f ms\n",
+              ms[ms.size() / 2], ms[ms.size() * 9 / 10]);
+}
+
+TEST(Listen, UnderstandsEverySentenceFormInFourVoicesCleanAndInRoomNoise) {
+  std::vector<std::pair<std::string, std::optional<Command>>> what;
+  std::map<std::string, int> per_form;
+  for (const Sentence& s : covering_sentences()) {
+    what.emplace_back(s.text, s.parts);
+    ++per_form[s.parts.form];
+  }
+  for (const Form& f : forms()) EXPECT_GT(per_form[f.equation], 0) << "form " << f.equation;
+  std::vector<Case> cases = spoken(what);
+  decode_all(cases);
+  int right = 0;
+  std::vector<double> gaps;
+  for (const Case& c : cases) {
+    const ListenResult& r = c.result;
+    if (r.command && same_parse(*r.command, *c.expected)) {
+      ++right;
+    } else {
+      ADD_FAILURE_AT(c.path.c_str(), 0) << c.voice << (c.noisy ? " noisy" : " clean") << ": \""
+                                        << c.text << "\" heard as \"" << r.text << "\" ("
+                                        << (r.understood() ? "wrong parse" : r.reason) << ")";
+    }
+    if (!r.decoding.words.empty()) gaps.push_back(r.decoding.gap_per_frame());
+  }
+  std::sort(gaps.begin(), gaps.end());
+  const double accuracy = static_cast<double>(right) / static_cast<double>(cases.size());
+  std::printf("sentence accuracy %d/%zu = %.1f %%; gap per frame median %.2f, max %.2f nats\n",
+              right, cases.size(), 100 * accuracy, gaps[gaps.size() / 2], gaps.back());
+  print_timing(cases);
+  EXPECT_GE(accuracy, 0.98);
+}
+
+TEST(Listen, RejectsOffTaskSpeech) {
+  std::vector<std::pair<std::string, std::optional<Command>>> what;
+  for (const std::string& s : off_task_sentences()) what.emplace_back(s, std::nullopt);
+  std::vector<Case> cases = spoken(what);
+  decode_all(cases);
+  int rejected = 0;
+  std::map<Rejection, int> why;
+  for (const Case& c : cases) {
+    if (!c.result.understood()) {
+      ++rejected;
+      ++why[c.result.rejection];
+    } else {
+      std::printf("accepted off-task: %s %s \"%s\" as \"%s\" (gap %.2f)\n", c.voice.c_str(),
+                  c.noisy ? "noisy" : "clean", c.text.c_str(), c.result.text.c_str(),
+                  c.result.decoding.gap_per_frame());
+    }
+  }
+  const double rate = static_cast<double>(rejected) / static_cast<double>(cases.size());
+  std::printf("off-task rejected %d/%zu = %.1f %% (", rejected, cases.size(), 100 * rate);
+  for (const auto& [reason, n] : why) std::printf(" %s: %d", to_string(reason), n);
+  std::printf(" )\n");
+  print_timing(cases);
+  EXPECT_GE(rate, 0.90);
+}
+
+TEST(Listen, RejectsSilenceAndNoise) {
+  Recognizer recognizer;
+  int rejected = 0;
+  const auto paths = silence_wavs();
+  for (const std::string& path : paths) {
+    const ListenResult r = understand(recognizer, read_utterance(path));
+    if (!r.understood()) ++rejected;
+    EXPECT_FALSE(r.understood()) << path << " heard as \"" << r.text << "\"";
+    EXPECT_FALSE(r.reason.empty()) << path;
+  }
+  std::printf("silence and noise rejected %d/%zu\n", rejected, paths.size());
+}
+
+TEST(Listen, ListensToAFileAndReportsJson) {
+  const std::string path = spoken_wav("push the box to the right", test_voices()[0], false);
+  const ListenResult r = listen(path);  // 22050 Hz: resampled on reading
+  ASSERT_TRUE(r.understood()) << r.reason;
+  EXPECT_EQ(r.text, "push the box to the right");
+  EXPECT_EQ(r.command->goal, "pushing right");
+  const Json j = to_json(r);
+  EXPECT_EQ(j["text"], "push the box to the right");
+  EXPECT_EQ(j["parsed"]["goal"], "pushing right");
+  EXPECT_EQ(j["understood"], true);
+  EXPECT_TRUE(j["scores"].contains("gap_per_frame"));
+  const ListenResult yoyo = listen(spoken_wav("play the yo-yo", test_voices()[1], true));
+  ASSERT_TRUE(yoyo.understood()) << yoyo.reason;
+  EXPECT_EQ(yoyo.text, "play the yo-yo");
+  EXPECT_EQ(yoyo.command->goal, "yo-yo motion");
+  EXPECT_THROW(listen(scratch_dir() + "/no-such-file.wav"), InputError);
+  const Json silent = to_json(listen(silence_wavs().front()));
+  EXPECT_EQ(silent["understood"], false);
+  EXPECT_TRUE(silent["parsed"].is_null());
+  EXPECT_EQ(silent["rejection"], "silence");
+}
+
+}  // namespace
+}  // namespace cogil
