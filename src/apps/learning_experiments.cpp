@@ -108,21 +108,66 @@ ExperimentTable experiment_1a(const RobotModel& robot) {
     std::array<double, 4> post;
   };
   const Printed printed[] = {
-      {"reaching", "left", "reaching, left arm", "25", {0.0442, 0.0717, 0, 0}, {0.1250, 0.0748, 0}, {0.9559, 0.0406, 0, 0}},
-      {"reaching", "right", "reaching, right arm", "25", {0.0475, 0.0807, 0, 0}, {0.1250, 0.0520, 0}, {0.9476, 0.0360, 0, 0}},
-      {"reaching_coaching", "", "reaching, coaching", "25", {0.2477, 0.0337, 0, 0}, {0.2498, 0.0058, 0}, {0.9989, 0, 0, 0}},
-      {"pushing_left", "", "pushing left", "26", {0.8514, 0, 0, 0}, {0.1111, 0.0238, 0}, {0.8965, 0, 0, 0}},
-      {"pushing_right", "", "pushing right", "26", {0.7450, 0, 0, 0}, {0.1111, 0.1897, 0}, {0.9909, 0, 0, 0}},
-      {"pushing_left_coaching", "", "pushing left, coaching", "26", {0.9475, 0, 0, 0}, {0.2496, 0.1372, 0}, {0.9984, 0, 0, 0}},
-      {"pushing_right_coaching", "", "pushing right, coaching", "26", {0.9444, 0, 0, 0}, {0.2498, 0.1158, 0}, {0.9989, 0, 0, 0}},
+      {"reaching",
+       "left",
+       "reaching, left arm",
+       "25",
+       {0.0442, 0.0717, 0, 0},
+       {0.1250, 0.0748, 0},
+       {0.9559, 0.0406, 0, 0}},
+      {"reaching",
+       "right",
+       "reaching, right arm",
+       "25",
+       {0.0475, 0.0807, 0, 0},
+       {0.1250, 0.0520, 0},
+       {0.9476, 0.0360, 0, 0}},
+      {"reaching_coaching",
+       "",
+       "reaching, coaching",
+       "25",
+       {0.2477, 0.0337, 0, 0},
+       {0.2498, 0.0058, 0},
+       {0.9989, 0, 0, 0}},
+      {"pushing_left",
+       "",
+       "pushing left",
+       "26",
+       {0.8514, 0, 0, 0},
+       {0.1111, 0.0238, 0},
+       {0.8965, 0, 0, 0}},
+      {"pushing_right",
+       "",
+       "pushing right",
+       "26",
+       {0.7450, 0, 0, 0},
+       {0.1111, 0.1897, 0},
+       {0.9909, 0, 0, 0}},
+      {"pushing_left_coaching",
+       "",
+       "pushing left, coaching",
+       "26",
+       {0.9475, 0, 0, 0},
+       {0.2496, 0.1372, 0},
+       {0.9984, 0, 0, 0}},
+      {"pushing_right_coaching",
+       "",
+       "pushing right, coaching",
+       "26",
+       {0.9444, 0, 0, 0},
+       {0.2498, 0.1158, 0},
+       {0.9989, 0, 0, 0}},
   };
   ExperimentTable t;
   t.id = "1a";
   t.markdown =
       "# Experiment 1A: generalization (Figs 53-56, Tables 25-27) and pushing at four locations\n\n"
-      "| set | n | pre F1-F4 | internal F1-F3 | post F1-F4 | features | Table 27 | dissertation pre / internal / post |\n"
+      "| set | n | pre F1-F4 | internal F1-F3 | post F1-F4 | features | Table 27 | dissertation "
+      "pre / internal / post |\n"
       "|---|---|---|---|---|---|---|---|\n";
-  t.csv = "part,name,n,pre1,pre2,pre3,pre4,int1,int2,int3,post1,post2,post3,post4,features,expected,decision,attempts\n";
+  t.csv =
+      "part,name,n,pre1,pre2,pre3,pre4,int1,int2,int3,post1,post2,post3,post4,features,expected,"
+      "decision,attempts\n";
   int agree = 0;
   for (const Printed& p : printed) {
     const DemoSet& set = bundled_set(sets, p.set);
@@ -132,24 +177,33 @@ ExperimentTable experiment_1a(const RobotModel& robot) {
     const FeatureScores s = score(demos);
     const Features f = generalize(s);
     agree += f == set.expected;
-    t.rows.push_back({{"part", "generalization"}, {"set", p.label}, {"demonstrations", demos.size()},
-                      {"scores", scores_json(s)}, {"features", features_json(f)},
-                      {"table27", features_json(set.expected)}, {"agrees", f == set.expected},
-                      {"dissertation", {{"table", p.table}, {"pre", p.pre}, {"internal", p.internal}, {"post", p.post}}}});
+    t.rows.push_back(
+        {{"part", "generalization"},
+         {"set", p.label},
+         {"demonstrations", demos.size()},
+         {"scores", scores_json(s)},
+         {"features", features_json(f)},
+         {"table27", features_json(set.expected)},
+         {"agrees", f == set.expected},
+         {"dissertation",
+          {{"table", p.table}, {"pre", p.pre}, {"internal", p.internal}, {"post", p.post}}}});
     t.markdown += "| " + std::string(p.label) + " | " + std::to_string(demos.size()) + " | " +
                   list(s.pre) + " | " + list(s.internal) + " | " + list(s.post) + " | " + str(f) +
                   " | " + str(set.expected) + " | " + list(p.pre) + " / " + list(p.internal, 2) +
                   " / " + list(p.post) + " |\n";
-    t.csv += "generalization,\"" + std::string(p.label) + "\"," + std::to_string(demos.size()) + "," +
-             list(s.pre, 4, ",") + "," + list(s.internal, 3, ",") + "," + list(s.post, 4, ",") +
-             ",\"" + str(f) + "\",\"" + str(set.expected) + "\",,\n";
+    t.csv += "generalization,\"" + std::string(p.label) + "\"," + std::to_string(demos.size()) +
+             "," + list(s.pre, 4, ",") + "," + list(s.internal, 3, ",") + "," +
+             list(s.post, 4, ",") + ",\"" + str(f) + "\",\"" + str(set.expected) + "\",,\n";
   }
   // Generation: the behaviors just learned, the box at the four locations of the pushing sets.
   const std::vector<Behavior> behaviors = with_terminals(
       {learn_behavior("reaching", set_files(bundled_set(sets, "reaching")), {}).behavior,
        learn_behavior("pushing left", set_files(bundled_set(sets, "pushing_left")), {}).behavior,
-       learn_behavior("pushing right", set_files(bundled_set(sets, "pushing_right")), {}).behavior});
-  t.markdown += "\n| location | box | command | sequence | decision | attempts | box moves |\n|---|---|---|---|---|---|---|\n";
+       learn_behavior("pushing right", set_files(bundled_set(sets, "pushing_right")), {})
+           .behavior});
+  t.markdown +=
+      "\n| location | box | command | sequence | decision | attempts | box moves "
+      "|\n|---|---|---|---|---|---|---|\n";
   int feasible = 0, n = 0;
   for (const char* dir : {"left", "right"})
     for (std::size_t i = 0; i < 4; ++i) {
@@ -164,18 +218,25 @@ ExperimentTable experiment_1a(const RobotModel& robot) {
       ++n;
       std::string seq;
       for (const auto& b : plan.sequence.sequence) seq += (seq.empty() ? "" : ", ") + b;
-      t.rows.push_back({{"part", "generation"}, {"location", i + 1}, {"position", to_json(box.position)},
-                        {"command", command}, {"sequence", plan.sequence.sequence},
-                        {"decision", to_string(plan.decision)}, {"attempts", attempts_json(plan)},
-                        {"target_displacement", to_json(moved)}, {"message", plan.message}});
+      t.rows.push_back({{"part", "generation"},
+                        {"location", i + 1},
+                        {"position", to_json(box.position)},
+                        {"command", command},
+                        {"sequence", plan.sequence.sequence},
+                        {"decision", to_string(plan.decision)},
+                        {"attempts", attempts_json(plan)},
+                        {"target_displacement", to_json(moved)},
+                        {"message", plan.message}});
       t.markdown += "| " + std::to_string(i + 1) + " | " + vec(box.position, 0) + " | " + command +
-                    " | " + seq + " | " + to_string(plan.decision) + " | " + verdicts(plan) + " | " +
-                    vec(moved, 1) + " |\n";
-      t.csv += "generation,\"" + command + " @" + std::to_string(i + 1) + "\",,,,,,,,,,,,,\"" + seq +
-               "\",," + to_string(plan.decision) + ",\"" + verdicts(plan) + "\"\n";
+                    " | " + seq + " | " + to_string(plan.decision) + " | " + verdicts(plan) +
+                    " | " + vec(moved, 1) + " |\n";
+      t.csv += "generation,\"" + command + " @" + std::to_string(i + 1) + "\",,,,,,,,,,,,,\"" +
+               seq + "\",," + to_string(plan.decision) + ",\"" + verdicts(plan) + "\"\n";
     }
-  t.summary = {{"sets", std::size(printed)}, {"features_agree_with_table27", agree},
-               {"pushes", n}, {"pushes_planned", feasible}};
+  t.summary = {{"sets", std::size(printed)},
+               {"features_agree_with_table27", agree},
+               {"pushes", n},
+               {"pushes_planned", feasible}};
   t.markdown += "\nStored features agree with Table 27 for " + std::to_string(agree) + " of " +
                 std::to_string(std::size(printed)) + " sets; " + std::to_string(feasible) + " of " +
                 std::to_string(n) + " pushes planned with one arm.\n";
@@ -212,7 +273,7 @@ CoachingSession coaching_session() {
 
 // Fig 64 as printed (mm): mean {588.27, -475.20} over (x, z), the box's centre {560, 100, -460}.
 const double kPrintedMean[2] = {58.827 - 56.0, -47.520 + 46.0};  // cm from the centre
-const double kPrintedCov[3] = {15.108, -2.433232, 12.648};        // cm^2: xx, xz, zz
+const double kPrintedCov[3] = {15.108, -2.433232, 12.648};       // cm^2: xx, xz, zz
 
 }  // namespace
 
@@ -229,9 +290,11 @@ ExperimentTable experiment_1b(const RobotModel& robot) {
       "# Experiment 1B: push points from physical coaching (Figs 63-64)\n\n"
       "Coaching session (synthetic, box 10 x 10 x 20 cm at {56, 10, -46}): " +
       std::to_string(model.successes) + " successful and " + std::to_string(model.failures) +
-      " failed pushes.\n\n| | mean x - xc | mean z - zc | var x | cov xz | var z |\n|---|---|---|---|---|---|\n"
-      "| this run | " + num(model.offset.x(), 2) + " | " + num(model.offset.z(), 2) + " | " +
-      num(c(0, 0), 2) + " | " + num(c(0, 2), 2) + " | " + num(c(2, 2), 2) + " |\n| Fig 64 | " +
+      " failed pushes.\n\n| | mean x - xc | mean z - zc | var x | cov xz | var z "
+      "|\n|---|---|---|---|---|---|\n"
+      "| this run | " +
+      num(model.offset.x(), 2) + " | " + num(model.offset.z(), 2) + " | " + num(c(0, 0), 2) +
+      " | " + num(c(0, 2), 2) + " | " + num(c(2, 2), 2) + " |\n| Fig 64 | " +
       num(kPrintedMean[0], 2) + " | " + num(kPrintedMean[1], 2) + " | " + num(kPrintedCov[0], 2) +
       " | " + num(kPrintedCov[1], 2) + " | " + num(kPrintedCov[2], 2) + " |\n\n";
   t.csv = "part,name,x,y,z,success\n";
@@ -239,7 +302,9 @@ ExperimentTable experiment_1b(const RobotModel& robot) {
     t.csv += "attempt,," + num(a.point.x(), 2) + "," + num(a.point.y(), 2) + "," +
              num(a.point.z(), 2) + "," + (a.success ? "1" : "0") + "\n";
   // The bundled coaching sets: every coached push is an attempt (teach's coaching model).
-  t.markdown += "| coached set | pushes | successes | mean from centre | push offset from face |\n|---|---|---|---|---|\n";
+  t.markdown +=
+      "| coached set | pushes | successes | mean from centre | push offset from face "
+      "|\n|---|---|---|---|---|\n";
   std::vector<Behavior> learned = {
       learn_behavior("reaching", set_files(bundled_set(sets, "reaching_coaching")), {}).behavior};
   for (const char* name : {"pushing_left_coaching", "pushing_right_coaching"}) {
@@ -265,20 +330,26 @@ ExperimentTable experiment_1b(const RobotModel& robot) {
   Task task = options.task_defaults;
   task.target = session.box;
   const Vec3 contact = push_contact(task);
-  t.rows.push_back({{"part", "generation"}, {"decision", to_string(plan.decision)},
-                    {"attempts", attempts_json(plan)}, {"push_point", to_json(contact)},
+  t.rows.push_back({{"part", "generation"},
+                    {"decision", to_string(plan.decision)},
+                    {"attempts", attempts_json(plan)},
+                    {"push_point", to_json(contact)},
                     {"message", plan.message}});
   t.markdown += "\nPush to the left at the learned point " + vec(contact) + " (centre " +
                 vec(session.box.centre()) + "): " + to_string(plan.decision) + " (" +
                 verdicts(plan) + ").\n";
   Json cov = Json::array();
   for (int r = 0; r < 3; ++r) cov.push_back({c(r, 0), c(r, 1), c(r, 2)});
-  t.summary = {{"successes", model.successes}, {"failures", model.failures},
-               {"mean", to_json(model.mean)}, {"offset_from_centre", to_json(model.offset)},
-               {"covariance", cov}, {"push_point", to_json(contact)},
+  t.summary = {{"successes", model.successes},
+               {"failures", model.failures},
+               {"mean", to_json(model.mean)},
+               {"offset_from_centre", to_json(model.offset)},
+               {"covariance", cov},
+               {"push_point", to_json(contact)},
                {"decision", to_string(plan.decision)},
-               {"fig64", {{"offset_xz", {kPrintedMean[0], kPrintedMean[1]}},
-                          {"covariance_xz", {kPrintedCov[0], kPrintedCov[1], kPrintedCov[2]}}}}};
+               {"fig64",
+                {{"offset_xz", {kPrintedMean[0], kPrintedMean[1]}},
+                 {"covariance_xz", {kPrintedCov[0], kPrintedCov[1], kPrintedCov[2]}}}}};
   return t;
 }
 
@@ -320,15 +391,22 @@ std::vector<Similarity> against_dmp(const Lesson& lesson) {
 
 void similarity_rows(ExperimentTable& t, const std::string& part, const std::string& label,
                      const std::vector<Similarity>& rows, const char* table, const char* unit) {
-  t.markdown += "\n| " + std::string(table) + " | DTW distance | path length | ratio | < 2 % |\n|---|---|---|---|---|\n";
+  t.markdown += "\n| " + std::string(table) +
+                " | DTW distance | path length | ratio | < 2 % |\n|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Similarity& s = rows[i];
     const bool pass = s.ratio() < experiment2::kCriterion;
     const std::string name = label + " " + std::to_string(i + 1);
-    t.rows.push_back({{"part", part}, {"name", name}, {"dtw", s.dtw}, {"path_length", s.length}, {"unit", unit},
-                      {"ratio", s.ratio()}, {"similar", pass}});
-    t.markdown += "| " + name + " | " + num(s.dtw, 3) + " " + unit + " | " + num(s.length, 2) + " " + unit + " | " +
-                  num(100 * s.ratio(), 2) + " % | " + (pass ? "yes" : "no") + " |\n";
+    t.rows.push_back({{"part", part},
+                      {"name", name},
+                      {"dtw", s.dtw},
+                      {"path_length", s.length},
+                      {"unit", unit},
+                      {"ratio", s.ratio()},
+                      {"similar", pass}});
+    t.markdown += "| " + name + " | " + num(s.dtw, 3) + " " + unit + " | " + num(s.length, 2) +
+                  " " + unit + " | " + num(100 * s.ratio(), 2) + " % | " + (pass ? "yes" : "no") +
+                  " |\n";
     t.csv += part + "," + name + ",,," + num(s.dtw, 3) + "," + num(s.length, 2) + "," +
              num(s.ratio(), 5) + "," + (pass ? "1" : "0") + "\n";
   }
@@ -345,10 +423,14 @@ ExperimentTable experiment_2(const RobotModel& robot) {
   grasping.pre = 1;
   grasping.post = 3;
   std::vector<Behavior> library = with_terminals(
-      {learn_behavior("reaching", set_files(bundled_set(sets, "reaching")), {}).behavior, grasping});
-  const Lesson yoyo = learn_behavior("yo-yo motion", set_files(bundled_set(sets, "yoyo_playing")), library);
+      {learn_behavior("reaching", set_files(bundled_set(sets, "reaching")), {}).behavior,
+       grasping});
+  const Lesson yoyo =
+      learn_behavior("yo-yo motion", set_files(bundled_set(sets, "yoyo_playing")), library);
   library.push_back(yoyo.behavior);
-  t.markdown = "# Experiment 2: yo-yo playing (Figs 69-73, Tables 17-18)\n\n| segment | features | recognised as |\n|---|---|---|\n";
+  t.markdown =
+      "# Experiment 2: yo-yo playing (Figs 69-73, Tables 17-18)\n\n| segment | features | "
+      "recognised as |\n|---|---|---|\n";
   t.csv = "part,name,features,matches,dtw,path_length,ratio,similar\n";
   int recognised = 0;
   for (std::size_t i = 0; i < yoyo.segments.size(); ++i) {
@@ -357,10 +439,13 @@ ExperimentTable experiment_2(const RobotModel& robot) {
     for (const auto& x : s.matches) m += (m.empty() ? "" : ", ") + x;
     recognised += !s.matches.empty();
     if (m.empty()) m = "new: yo-yo motion";
-    t.rows.push_back({{"part", "segmentation"}, {"segment", i + 1}, {"features", features_json(s.features)},
+    t.rows.push_back({{"part", "segmentation"},
+                      {"segment", i + 1},
+                      {"features", features_json(s.features)},
                       {"matches", s.matches}});
     t.markdown += "| " + std::to_string(i + 1) + " | " + str(s.features) + " | " + m + " |\n";
-    t.csv += "segmentation," + std::to_string(i + 1) + ",\"" + str(s.features) + "\",\"" + m + "\",,,,\n";
+    t.csv += "segmentation," + std::to_string(i + 1) + ",\"" + str(s.features) + "\",\"" + m +
+             "\",,,,\n";
   }
   // Generation (Figs 72-73): the graph's sequence, planned at three of the yo-yo's locations.
   const Command play = parse_command("play the yo-yo");
@@ -372,10 +457,15 @@ ExperimentTable experiment_2(const RobotModel& robot) {
     seq.clear();
     for (const auto& b : plan.sequence.sequence) seq += (seq.empty() ? "" : ", ") + b;
     std::string methods;
-    for (const BehaviorMotion& m : plan.motion) methods += (methods.empty() ? "" : ", ") + std::string(to_string(m.method));
-    t.rows.push_back({{"part", "generation"}, {"position", to_json(at)}, {"sequence", plan.sequence.sequence},
-                      {"decision", to_string(plan.decision)}, {"attempts", attempts_json(plan)}});
-    t.markdown += "| " + vec(at, 0) + " | " + seq + " | " + methods + " | " + to_string(plan.decision) + " |\n";
+    for (const BehaviorMotion& m : plan.motion)
+      methods += (methods.empty() ? "" : ", ") + std::string(to_string(m.method));
+    t.rows.push_back({{"part", "generation"},
+                      {"position", to_json(at)},
+                      {"sequence", plan.sequence.sequence},
+                      {"decision", to_string(plan.decision)},
+                      {"attempts", attempts_json(plan)}});
+    t.markdown += "| " + vec(at, 0) + " | " + seq + " | " + methods + " | " +
+                  to_string(plan.decision) + " |\n";
   }
   // Table 17: the learned DMP from each demonstration's start to its end, against it.
   const std::vector<Similarity> generated = against_dmp(yoyo);
@@ -401,25 +491,26 @@ ExperimentTable experiment_2(const RobotModel& robot) {
   int cyclic_similar = 0;
   for (const Similarity& s : cyclic_rows) cyclic_similar += s.ratio() < experiment2::kCriterion;
   const int known_segments = static_cast<int>(yoyo.segments.size()) - 1;
-  t.summary = {{"recognised", recognised}, {"known_segments", known_segments},
+  t.summary = {{"recognised", recognised},
+               {"known_segments", known_segments},
                {"yoyo_features", features_json(yoyo.features)},
-               {"cyclic_features", features_json(cyclic_lesson.features)}, {"cycles", cyclic_lesson.examples.size()},
-               {"worst_ratio", worst}, {"similar", similar}, {"within_goal", at_goal},
-               {"generated", generated.size()}, {"dmp_rms_cm", yoyo.dmp_rms},
+               {"cyclic_features", features_json(cyclic_lesson.features)},
+               {"cycles", cyclic_lesson.examples.size()},
+               {"worst_ratio", worst},
+               {"similar", similar},
+               {"within_goal", at_goal},
+               {"generated", generated.size()},
+               {"dmp_rms_cm", yoyo.dmp_rms},
                {"cyclic_similar", cyclic_similar}};
-  t.summary["sequence"] = Json::array();
-  for (const Json& row : t.rows)
-    if (row["part"] == "generation") {
-      t.summary["sequence"] = row["sequence"];
-      break;
-    }
+  t.summary["sequence"] = find_sequence(BehaviorGraph(library), play.goal).sequence;
   t.markdown += "\nSearching the library recognised " + std::to_string(recognised) + " of " +
                 std::to_string(known_segments) + " known segments; yo-yo motion learned as " +
                 str(yoyo.features) + " (cyclic demonstration: " + str(cyclic_lesson.features) +
-                " from " + std::to_string(cyclic_lesson.examples.size()) + " cycles); " + std::to_string(similar) +
-                " of " + std::to_string(generated.size()) + " generated yo-yo motions within 2 % (worst " +
-                num(100 * worst, 2) + " %), " + std::to_string(at_goal) + " within 0.2 %; " +
-                std::to_string(cyclic_similar) + " of " + std::to_string(cyclic_rows.size()) +
+                " from " + std::to_string(cyclic_lesson.examples.size()) + " cycles); " +
+                std::to_string(similar) + " of " + std::to_string(generated.size()) +
+                " generated yo-yo motions within 2 % (worst " + num(100 * worst, 2) + " %), " +
+                std::to_string(at_goal) + " within 0.2 %; " + std::to_string(cyclic_similar) +
+                " of " + std::to_string(cyclic_rows.size()) +
                 " cyclic yo-yo motions within 2 % of their mean.\n";
   return t;
 }

@@ -3,7 +3,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
 
 #include "core/error.h"
@@ -22,9 +21,12 @@ using namespace teaching;
 
 const char* to_string(LessonKind kind) {
   switch (kind) {
-    case LessonKind::demonstrations: return "demonstrations";
-    case LessonKind::segments: return "segments";
-    case LessonKind::cycles: return "cycles";
+    case LessonKind::demonstrations:
+      return "demonstrations";
+    case LessonKind::segments:
+      return "segments";
+    case LessonKind::cycles:
+      return "cycles";
   }
   return "?";
 }
@@ -43,20 +45,19 @@ Trajectory trajectory_of(const Demonstration& d) {
   return t;
 }
 
-// The segmentation's moving average over +-kSmoothing s, its window shrunk symmetrically near
-// the ends so the first and last samples stay where they were: the DMP is fitted to the motion,
-// not to a depth camera's jitter, whose second derivative would swamp the forcing term.
+// The segmentation's moving average over +-kSmoothing s (cut short at the ends, where the hand
+// rests): the DMP is fitted to the motion, not to a depth camera's jitter, whose second
+// derivative would swamp the forcing term.
 Trajectory smoothed(const Trajectory& raw) {
   Trajectory t = raw;
-  const std::size_t n = raw.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t half = 0;
-    while (half < i && half + 1 + i < n &&
-           raw.times[i + half + 1] - raw.times[i - half - 1] <= 2 * segmentation::kSmoothing)
-      ++half;
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    while (raw.times[lo] < raw.times[i] - segmentation::kSmoothing) ++lo;
+    while (hi + 1 < raw.size() && raw.times[hi + 1] <= raw.times[i] + segmentation::kSmoothing)
+      ++hi;
     Vec3 sum = Vec3::Zero();
-    for (std::size_t j = i - half; j <= i + half; ++j) sum += raw.points[j];
-    t.points[i] = sum / double(2 * half + 1);
+    for (std::size_t j = lo; j <= hi; ++j) sum += raw.points[j];
+    t.points[i] = sum / double(hi - lo + 1);
   }
   return t;
 }
@@ -144,7 +145,8 @@ std::optional<PushPointModel> fit_coaching(const std::string& name,
 Json coaching_json(const PushPointModel& m, const std::string& name, const Vec3& size) {
   const Vec3 d = push_direction(name);
   Json cov = Json::array();
-  for (int r = 0; r < 3; ++r) cov.push_back({m.covariance(r, 0), m.covariance(r, 1), m.covariance(r, 2)});
+  for (int r = 0; r < 3; ++r)
+    cov.push_back({m.covariance(r, 0), m.covariance(r, 1), m.covariance(r, 2)});
   // Task::push_offset is relative to the centre of the pushed face (motion/task.h): the part on
   // the face; the part along the direction is where the hand joint sat before it (the Kinect's
   // hand joint is in the palm, behind the fingertips that touch).
@@ -158,15 +160,18 @@ Json coaching_json(const PushPointModel& m, const std::string& name, const Vec3&
           {"failures", m.failures}};
 }
 
-// RMS distance, cm, of the DMP's rollout from each example's start to its end from the example.
-double dmp_error(const Dmp& dmp, const std::vector<Trajectory>& trajectories) {
+// RMS distance, cm, of the DMP's rollout from each fitted example's start to its end from the
+// example as recorded.
+double dmp_error(const Dmp& dmp, const std::vector<Trajectory>& fitted,
+                 const std::vector<Trajectory>& recorded) {
   double sum = 0;
   std::size_t n = 0;
-  for (const Trajectory& t : trajectories) {
-    RolloutSpec spec{t.points.front(), t.points.back(), t.duration(), 0.01, 0, 0};
-    const Trajectory r = rollout(dmp, spec);
-    for (std::size_t i = 0; i < t.size(); ++i, ++n)
-      sum += (position_at(r, t.times[i]) - t.points[i]).squaredNorm();
+  for (std::size_t k = 0; k < fitted.size(); ++k) {
+    const Trajectory& f = fitted[k];
+    const Trajectory r =
+        rollout(dmp, {f.points.front(), f.points.back(), f.duration(), 0.01, 0, 0});
+    for (std::size_t i = 0; i < f.size(); ++i, ++n)
+      sum += (position_at(r, f.times[i]) - recorded[k].points[i]).squaredNorm();
   }
   return std::sqrt(sum / double(std::max<std::size_t>(n, 1)));
 }
@@ -200,12 +205,14 @@ std::pair<Json, Json> latent_models(const std::vector<Trajectory>& trajectories,
     Trajectory l;
     for (std::size_t i = 0; i < t.size(); ++i) {
       Vec3 x = Vec3::Zero();
-      for (int k = 0; k < q; ++k) x[k] = eig.eigenvectors().col(2 - k).dot(t.points[i] - t.points[0]);
+      for (int k = 0; k < q; ++k)
+        x[k] = eig.eigenvectors().col(2 - k).dot(t.points[i] - t.points[0]);
       l.push_back(t.times[i], x, t.gripper[i]);
     }
     latent.push_back(std::move(l));
   }
-  const Json projection = {{"components", components}, {"explained", explained}, {"origin", "start"}};
+  const Json projection = {
+      {"components", components}, {"explained", explained}, {"origin", "start"}};
   return {{{"dmp", to_json(learn_dmp(latent, options))}, {"dimensions", q}}, projection};
 }
 
@@ -232,7 +239,7 @@ void fit_models(Lesson& lesson, const std::vector<DemonstrationFile>& files) {
         static_cast<int>(std::lround(kBasisPerSecond * duration / double(trajectories.size()))),
         kMinBasis, kMaxBasis);
     const Dmp dmp = learn_dmp(trajectories, options);
-    lesson.dmp_rms = dmp_error(dmp, raw);
+    lesson.dmp_rms = dmp_error(dmp, trajectories, raw);
     original["dmp"] = to_json(dmp);
     original["rms_cm"] = lesson.dmp_rms;
     if (b.internal == static_cast<int>(InternalConstraint::same_trajectory))
@@ -290,10 +297,10 @@ Lesson learn_behavior(const std::string& name, const std::vector<DemonstrationFi
       }
     } else if (mislabelled) {
       if (why.empty())
-        why = groups.size() < 2 ? " (it is one motion, not a sequence to segment)"
-                                : " (not one new behavior among stored ones: " +
-                                      std::to_string(unknown) + " of " +
-                                      std::to_string(groups.size()) + " segments are unknown)";
+        why = groups.size() < 2
+                  ? " (it is one motion, not a sequence to segment)"
+                  : " (not one new behavior among stored ones: " + std::to_string(unknown) +
+                        " of " + std::to_string(groups.size()) + " segments are unknown)";
       contradiction(*mislabelled, name, why);
     }
   }
@@ -361,9 +368,10 @@ Json to_json(const Lesson& lesson, bool stored) {
   if (lesson.kind == LessonKind::segments) {
     j["segments"] = Json::array();
     for (const SegmentSummary& s : lesson.segments)
-      j["segments"].push_back({{"features", {{"pre", s.features.pre},
-                                             {"internal", s.features.internal},
-                                             {"post", s.features.post}}},
+      j["segments"].push_back({{"features",
+                                {{"pre", s.features.pre},
+                                 {"internal", s.features.internal},
+                                 {"post", s.features.post}}},
                                {"matches", s.matches}});
   }
   if (original.contains("coaching")) j["coaching"] = original["coaching"];

@@ -52,8 +52,8 @@ struct Lesson {
 };
 
 namespace teaching {
-inline constexpr double kPushSuccess = 5.0;  // cm moved along the direction (CONTRACT.md)
-inline constexpr double kBasisPerSecond = 15; // DMP basis functions per second of motion
+inline constexpr double kPushSuccess = 5.0;    // cm moved along the direction (CONTRACT.md)
+inline constexpr double kBasisPerSecond = 15;  // DMP basis functions per second of motion
 inline constexpr int kMinBasis = 10, kMaxBasis = 60;
 inline constexpr double kLatentVariance = 0.99;  // PCA keeps this share of the variance
 }  // namespace teaching

@@ -19,8 +19,3 @@ cogil_test(speech_test
            DEPS cogil::speech Threads::Threads)
 cogil_benchmark(speech_bench SOURCES bench/speech_bench.cpp DEPS cogil::speech)
 
-add_executable(speech_probe probe.cpp test/test_set.cpp)
-target_link_libraries(speech_probe PRIVATE cogil::speech Threads::Threads)
-target_compile_definitions(speech_probe PRIVATE COGIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
-add_executable(speech_probe2 probe2.cpp)
-target_link_libraries(speech_probe2 PRIVATE cogil::speech)

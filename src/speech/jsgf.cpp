@@ -20,23 +20,35 @@ std::vector<std::string> split(const std::string& text) {
 
 std::string spoken(const std::string& phrase) {
   std::string out;
-  for (const std::string& w : split(phrase)) out += (out.empty() ? "" : " ") + dictionary_spelling(w);
+  for (const std::string& w : split(phrase))
+    out += (out.empty() ? "" : " ") + dictionary_spelling(w);
   return out;
 }
 
 std::string rule_name(Slot slot) {
   switch (slot) {
-    case Slot::polite: return "polite";
-    case Slot::verb1: return "verb1";
-    case Slot::object: return "object";
-    case Slot::direction: return "direction";
-    case Slot::while_: return "while";
-    case Slot::verb2: return "verb2";
-    case Slot::parameter3: return "parameter3";
-    case Slot::conjunct: return "conjunct";
-    case Slot::learn: return "learn";
-    case Slot::behavior: return "behavior";
-    case Slot::behavior_word: return "behavior_word";
+    case Slot::polite:
+      return "polite";
+    case Slot::verb1:
+      return "verb1";
+    case Slot::object:
+      return "object";
+    case Slot::direction:
+      return "direction";
+    case Slot::while_:
+      return "while";
+    case Slot::verb2:
+      return "verb2";
+    case Slot::parameter3:
+      return "parameter3";
+    case Slot::conjunct:
+      return "conjunct";
+    case Slot::learn:
+      return "learn";
+    case Slot::behavior:
+      return "behavior";
+    case Slot::behavior_word:
+      return "behavior_word";
   }
   return "unknown";
 }
@@ -44,11 +56,14 @@ std::string rule_name(Slot slot) {
 // The parser skips articles; a speaker puts one before a behavior's name as before any noun
 // (Appendix E: "I will show you how to use the reaching the object behavior"). Objects carry
 // their article in the lexicon already.
-bool takes_optional_article(Slot slot) { return slot == Slot::behavior; }
+bool takes_optional_article(Slot slot) {
+  return slot == Slot::behavior;
+}
 
 std::vector<Slot> all_slots() {
   std::vector<Slot> slots;
-  for (int s = 0; s <= static_cast<int>(Slot::behavior_word); ++s) slots.push_back(static_cast<Slot>(s));
+  for (int s = 0; s <= static_cast<int>(Slot::behavior_word); ++s)
+    slots.push_back(static_cast<Slot>(s));
   return slots;
 }
 
@@ -68,7 +83,8 @@ std::string written_spelling(const std::string& word) {
 
 std::string written_text(const std::string& hypothesis) {
   std::string out;
-  for (const std::string& w : split(hypothesis)) out += (out.empty() ? "" : " ") + written_spelling(w);
+  for (const std::string& w : split(hypothesis))
+    out += (out.empty() ? "" : " ") + written_spelling(w);
   return out;
 }
 
@@ -91,9 +107,8 @@ std::string command_jsgf() {
     std::string body;
     for (const FormStep& step : form.steps) {
       // eq 52: each conjunct brings one more subordinated goal, any number of times.
-      std::string item = step.slot == Slot::conjunct
-                             ? "(<conjunct> <verb2> <parameter3>)*"
-                             : "<" + rule_name(step.slot) + ">";
+      std::string item = step.slot == Slot::conjunct ? "(<conjunct> <verb2> <parameter3>)*"
+                                                     : "<" + rule_name(step.slot) + ">";
       if (takes_optional_article(step.slot)) item = "[the] " + item;
       if (step.optional && step.slot != Slot::conjunct) item = "[" + item + "]";
       body += (body.empty() ? "" : " ") + item;

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "core/error.h"
 #include "speech/jsgf.h"
+#include "speech/resample.h"
 
 namespace cogil {
 
@@ -13,7 +15,8 @@ Levels measure_levels(const Audio& audio) {
   std::vector<double> db;
   for (std::size_t at = 0; at + frame <= audio.samples.size(); at += frame) {
     double energy = 0;
-    for (std::size_t i = at; i < at + frame; ++i) energy += double(audio.samples[i]) * audio.samples[i];
+    for (std::size_t i = at; i < at + frame; ++i)
+      energy += double(audio.samples[i]) * audio.samples[i];
     db.push_back(10 * std::log10(energy / frame / (32768.0 * 32768.0) + 1e-12));
   }
   Levels levels;
@@ -27,17 +30,27 @@ Levels measure_levels(const Audio& audio) {
 
 const char* to_string(Rejection rejection) {
   switch (rejection) {
-    case Rejection::none: return "none";
-    case Rejection::silence: return "silence";
-    case Rejection::steady_noise: return "steady_noise";
-    case Rejection::no_sentence: return "no_sentence";
-    case Rejection::off_grammar: return "off_grammar";
-    case Rejection::unparsable: return "unparsable";
+    case Rejection::none:
+      return "none";
+    case Rejection::silence:
+      return "silence";
+    case Rejection::steady_noise:
+      return "steady_noise";
+    case Rejection::no_sentence:
+      return "no_sentence";
+    case Rejection::off_grammar:
+      return "off_grammar";
+    case Rejection::unparsable:
+      return "unparsable";
   }
   return "?";
 }
 
-ListenResult understand(Recognizer& recognizer, const Audio& audio, const ListenOptions& options) {
+ListenResult understand(Recognizer& recognizer, const Audio& input, const ListenOptions& options) {
+  Audio resampled;
+  if (input.sample_rate != kRecognizerRate)
+    resampled = {resample(input.samples, input.sample_rate, kRecognizerRate), kRecognizerRate};
+  const Audio& audio = input.sample_rate == kRecognizerRate ? input : resampled;
   ListenResult r;
   r.levels = measure_levels(audio);
   auto reject = [&r](Rejection why, std::string reason) {
@@ -64,8 +77,11 @@ ListenResult understand(Recognizer& recognizer, const Audio& audio, const Listen
 }
 
 ListenResult listen(const std::string& wav_path, const ListenOptions& options) {
+  const Audio audio = read_utterance(wav_path);
+  static std::mutex busy;
+  const std::lock_guard lock(busy);
   static Recognizer recognizer;
-  return understand(recognizer, read_utterance(wav_path), options);
+  return understand(recognizer, audio, options);
 }
 
 Json to_json(const ListenResult& r) {

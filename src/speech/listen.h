@@ -19,10 +19,12 @@ struct Levels {
 };
 Levels measure_levels(const Audio& audio);
 
+// Thresholds. The gap's 1.8 nats per frame lies between the commands and the off-task speech of
+// the espeak-ng test set (commands: 99th percentile 1.55, largest 1.93; off-task: smallest 2.08).
 struct ListenOptions {
-  double min_loudest_dbfs = -50;  // quieter than this is silence
-  double min_contrast_db = 10;    // loudest minus floor: less is steady noise, not speech
-  double max_gap_per_frame = 1.8; // Decoding::gap_per_frame above this: not a grammar sentence
+  double min_loudest_dbfs = -50;   // quieter than this is silence
+  double min_contrast_db = 10;     // loudest minus floor: less is steady noise, not speech
+  double max_gap_per_frame = 1.8;  // Decoding::gap_per_frame above this: not a grammar sentence
 };
 
 enum class Rejection { none, silence, steady_noise, no_sentence, off_grammar, unparsable };
@@ -32,18 +34,19 @@ struct ListenResult {
   std::string text;                // the decoded sentence in written spelling ("yo-yo")
   std::optional<Command> command;  // set exactly when understood()
   Rejection rejection = Rejection::none;
-  std::string reason;              // why not understood, one sentence
+  std::string reason;  // why not understood, one sentence
   Decoding decoding;
   Levels levels;
   bool understood() const { return command.has_value(); }
 };
 
-// Decodes 16 kHz audio with `recognizer` and decides whether it was a command.
-ListenResult understand(Recognizer& recognizer, const Audio& audio_16k,
+// Decodes the audio (resampled to 16 kHz if need be) with `recognizer` and decides whether it
+// was a command: silence and steady noise by level, then the grammar's fit (Decoding).
+ListenResult understand(Recognizer& recognizer, const Audio& audio,
                         const ListenOptions& options = {});
 
 // Reads the WAV (read_utterance: throws InputError for bad files) and understands it with a
-// recogniser built on first use and kept for later calls (not thread-safe).
+// recogniser built on first use and shared by later calls, one call at a time.
 ListenResult listen(const std::string& wav_path, const ListenOptions& options = {});
 
 // {"text", "understood", "parsed" (to_json(Command) or null), "rejection", "reason",

@@ -46,7 +46,8 @@ std::string_view base_word(std::string_view entry) {  // "the(2) DH IY" -> "the"
 
 std::string read_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string() + " (install pocketsphinx-en-us)");
+  if (!in)
+    throw std::runtime_error("cannot read " + path.string() + " (install pocketsphinx-en-us)");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
@@ -91,7 +92,8 @@ fs::path small_dictionary(const fs::path& full_dict, const std::vector<std::stri
   });
   for (const std::string& w : words)
     if (!found.count(w))
-      throw std::runtime_error("the dictionary " + full_dict.string() + " does not know '" + w + "'");
+      throw std::runtime_error("the dictionary " + full_dict.string() + " does not know '" + w +
+                               "'");
   static std::atomic<int> counter{0};
   const fs::path path = fs::temp_directory_path() / ("cogil-" + std::to_string(getpid()) + "-" +
                                                      std::to_string(counter++) + ".dict");
@@ -158,7 +160,9 @@ std::string run_pass(ps_decoder_t* ps, const char* search, std::span<const std::
 
 }  // namespace
 
-std::string default_model_dir() { return COGIL_SPHINX_MODELDIR "/en-us"; }
+std::string default_model_dir() {
+  return COGIL_SPHINX_MODELDIR "/en-us";
+}
 
 int Decoding::word_frames() const {
   int n = 0;
@@ -223,9 +227,8 @@ Decoding Recognizer::decode(std::span<const std::int16_t> samples) {
   std::vector<Segment> words, phones;
   // The phone loop runs beside the grammar, over the whole utterance so that both passes
   // normalise the cepstra alike.
-  auto phone_pass = std::async(std::launch::async, [&] {
-    run_pass(decoder_->phones, kPhoneSearch, audio, phones);
-  });
+  auto phone_pass = std::async(std::launch::async,
+                               [&] { run_pass(decoder_->phones, kPhoneSearch, audio, phones); });
   d.hypothesis = run_pass(decoder_->grammar, kGrammarSearch, audio, words);
   d.frames = ps_get_n_frames(decoder_->grammar);
   phone_pass.get();
@@ -234,7 +237,8 @@ Decoding Recognizer::decode(std::span<const std::int16_t> samples) {
     for (const Segment& p : phones) d.phone_loop_score += p.score;
     for (const Segment& s : words)
       if (is_word(s.word))
-        d.words.push_back({s.word, s.first, s.last, s.score, score_within(phones, s.first, s.last)});
+        d.words.push_back(
+            {s.word, s.first, s.last, s.score, score_within(phones, s.first, s.last)});
   }
   d.decode_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

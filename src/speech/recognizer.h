@@ -23,10 +23,10 @@ struct RecognizerOptions {
 
 // One word of the grammar's best sentence. Scores are acoustic log-likelihoods in nats.
 struct WordScore {
-  std::string word;  // dictionary spelling
+  std::string word;                     // dictionary spelling
   int first_frame = 0, last_frame = 0;  // 10 ms frames, inclusive
-  double grammar_score = 0;     // of the word's phones on the grammar's path
-  double phone_loop_score = 0;  // of the phone loop's best phones over the same frames
+  double grammar_score = 0;             // of the word's phones on the grammar's path
+  double phone_loop_score = 0;          // of the phone loop's best phones over the same frames
   int frames() const { return last_frame - first_frame + 1; }
   double gap_per_frame() const { return (phone_loop_score - grammar_score) / frames(); }
 };
@@ -34,7 +34,7 @@ struct WordScore {
 struct Decoding {
   std::string hypothesis;  // the grammar's best sentence, dictionary spelling; "" if none
   std::vector<WordScore> words;
-  int frames = 0;  // frames decoded
+  int frames = 0;               // frames decoded
   double grammar_score = 0;     // the grammar's whole best path (silences included)
   double phone_loop_score = 0;  // the best phone sequence, any phones, same frames
   double decode_ms = 0;         // wall time of both passes

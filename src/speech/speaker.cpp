@@ -32,7 +32,8 @@ int run_program(const std::vector<std::string>& argv, const std::string& input) 
   close(pipe_fds[0]);
   if (spawned == 0) {
     // A child that exits early must not kill us with SIGPIPE.
-    struct sigaction ignore {}, previous {};
+    struct sigaction ignore {
+    }, previous{};
     ignore.sa_handler = SIG_IGN;
     sigaction(SIGPIPE, &ignore, &previous);
     for (std::size_t done = 0; done < input.size();) {
@@ -52,13 +53,14 @@ int run_program(const std::vector<std::string>& argv, const std::string& input) 
 
 void speak(const std::string& text, const std::string& wav_path, const Voice& voice) {
   // The text goes through stdin so that nothing in it is read as an option.
-  const int status = run_program({"espeak-ng", "-v", voice.name, "-s",
-                                  std::to_string(voice.words_per_minute), "-p",
-                                  std::to_string(voice.pitch), "-w", wav_path, "--stdin"},
-                                 text);
+  const int status =
+      run_program({"espeak-ng", "-v", voice.name, "-s", std::to_string(voice.words_per_minute),
+                   "-p", std::to_string(voice.pitch), "-w", wav_path, "--stdin"},
+                  text);
   if (status != 0)
-    throw std::runtime_error("espeak-ng " + std::string(status < 0 ? "could not be run" : "failed") +
-                             " writing " + wav_path + " (voice " + voice.name + ")");
+    throw std::runtime_error("espeak-ng " +
+                             std::string(status < 0 ? "could not be run" : "failed") + " writing " +
+                             wav_path + " (voice " + voice.name + ")");
 }
 
 }  // namespace cogil

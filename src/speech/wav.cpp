@@ -29,7 +29,8 @@ struct Format {
 
 Format parse_format(const std::string& b, std::size_t at, std::uint32_t size,
                     const std::string& path) {
-  if (size < 16) throw_input_error(path, "fmt chunk", std::to_string(size) + " bytes", "is too short");
+  if (size < 16)
+    throw_input_error(path, "fmt chunk", std::to_string(size) + " bytes", "is too short");
   Format f{u16(b, at), u16(b, at + 2), u16(b, at + 14), u32(b, at + 4)};
   if (f.tag == kFormatExtensible && size >= 26) f.tag = u16(b, at + 24);  // the sub-format GUID
   if (f.tag != kFormatPcm)

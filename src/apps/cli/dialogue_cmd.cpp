@@ -21,10 +21,9 @@ namespace cogil::cli {
 
 namespace {
 
-const char* const kOrdinals[] = {"first",   "second", "third",  "fourth",
-                                 "fifth",   "sixth",  "seventh", "eighth",
-                                 "ninth",   "tenth",  "eleventh", "twelfth",
-                                 "thirteenth", "fourteenth", "fifteenth", "sixteenth"};
+const char* const kOrdinals[] = {
+    "first", "second", "third",    "fourth",  "fifth",      "sixth",      "seventh",   "eighth",
+    "ninth", "tenth",  "eleventh", "twelfth", "thirteenth", "fourteenth", "fifteenth", "sixteenth"};
 
 // Lower case, curly quotes straightened, punctuation and repeated spaces dropped.
 std::string normalized(const std::string& line) {
@@ -42,7 +41,9 @@ std::string normalized(const std::string& line) {
   return out;
 }
 
-bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
 
 // "that's the first demonstration" -> "first"; "" when the line is not that sentence.
 std::string announced(const std::string& s) {
@@ -50,7 +51,8 @@ std::string announced(const std::string& s) {
     if (!starts_with(s, opening)) continue;
     const std::string rest = s.substr(std::string(opening).size());
     const std::string suffix = " demonstration";
-    if (rest.size() > suffix.size() && rest.compare(rest.size() - suffix.size(), suffix.size(), suffix) == 0)
+    if (rest.size() > suffix.size() &&
+        rest.compare(rest.size() - suffix.size(), suffix.size(), suffix) == 0)
       return rest.substr(0, rest.size() - suffix.size());
   }
   return "";
@@ -72,7 +74,8 @@ std::string trimmed(const std::string& line) {
 
 class Dialogue {
  public:
-  Dialogue(std::string library, std::string scene) : library_(std::move(library)), scene_(std::move(scene)) {}
+  Dialogue(std::string library, std::string scene)
+      : library_(std::move(library)), scene_(std::move(scene)) {}
 
   std::string reply(const std::string& raw) {
     const std::string line = trimmed(raw);
@@ -82,7 +85,8 @@ class Dialogue {
     if (const std::string which = announced(s); !which.empty()) {
       if (name_.empty()) return "Tell me first which behavior you will show me.";
       which_ = which;
-      return "Show me the " + which_ + " demonstration of '" + name_ + "'. Say \"I am ready\" when you start.";
+      return "Show me the " + which_ + " demonstration of '" + name_ +
+             "'. Say \"I am ready\" when you start.";
     }
     if (s == "i am ready") {
       if (name_.empty()) return "Tell me first which behavior you will show me.";
@@ -99,7 +103,8 @@ class Dialogue {
       if (!recorded_) return "I saw no demonstration while recording.";
       const Demonstration& d = files_.back().demonstration;
       char text[160];
-      std::snprintf(text, sizeof text, "Stopped recording. The %s demonstration has %zu samples over %.1f s.",
+      std::snprintf(text, sizeof text,
+                    "Stopped recording. The %s demonstration has %zu samples over %.1f s.",
                     which.c_str(), d.samples.size(), d.samples.back().t - d.samples.front().t);
       return text;
     }
@@ -120,7 +125,8 @@ class Dialogue {
         files_.clear();
         which_.clear();
         recording_ = false;
-        return "I will watch you demonstrate the '" + name_ + "' behavior. Tell me which demonstration it is.";
+        return "I will watch you demonstrate the '" + name_ +
+               "' behavior. Tell me which demonstration it is.";
       }
       return answer(command);
     } catch (const InputError& e) {
@@ -144,10 +150,10 @@ class Dialogue {
       const Behavior& b = lesson.behavior;
       files_.clear();
       return "I learned '" + name + "' from " + std::to_string(lesson.files) +
-             " demonstrations: pre-condition " + std::to_string(b.pre) + " (" + describe_condition(b.pre) +
-             "), internal constraint " + std::to_string(b.internal) + " (" + describe_internal(b.internal) +
-             "), post-result " + std::to_string(b.post) + " (" + describe_condition(b.post) +
-             "). It is in my library.";
+             " demonstrations: pre-condition " + std::to_string(b.pre) + " (" +
+             describe_condition(b.pre) + "), internal constraint " + std::to_string(b.internal) +
+             " (" + describe_internal(b.internal) + "), post-result " + std::to_string(b.post) +
+             " (" + describe_condition(b.post) + "). It is in my library.";
     } catch (const InputError& e) {
       files_.clear();
       return "I could not learn '" + name + "': " + e.what();
@@ -162,7 +168,8 @@ class Dialogue {
       return plan_task(library, robot, scene, scene_, command).message;
     }
     const SequenceResult r = find_sequence(BehaviorGraph(library.behaviors()), command.goal);
-    if (!r.missing.empty()) return "I have not learned '" + r.missing.front() + "' yet. Please demonstrate it.";
+    if (!r.missing.empty())
+      return "I have not learned '" + r.missing.front() + "' yet. Please demonstrate it.";
     if (r.sequence.empty()) return "I cannot build a behavior sequence: " + r.reason + ".";
     std::string seq;
     for (const auto& b : r.sequence) seq += (seq.empty() ? "" : ", ") + b;
@@ -184,7 +191,8 @@ void add_dialogue_command(CLI::App& app) {
     bool json = false;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("dialogue", "Appendix E's learning dialogue, one sentence a line on stdin");
+  CLI::App* cmd = app.add_subcommand(
+      "dialogue", "Appendix E's learning dialogue, one sentence a line on stdin");
   cmd->add_option("--library", options->library, "The library file (SQLite)")->required();
   cmd->add_option("--scene", options->scene, "A scene file: generation commands are planned in it");
   cmd->add_flag("--json", options->json, "Print one JSON document at the end");

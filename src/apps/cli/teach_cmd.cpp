@@ -46,8 +46,8 @@ void add_teach_command(CLI::App& app) {
       if (!existed) std::filesystem::remove(options->library);
       throw;
     }
-    const double us = std::chrono::duration<double, std::micro>(
-                          std::chrono::steady_clock::now() - start).count();
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     Json report = to_json(lesson, true);
     report["teach_us"] = us;
     if (options->json) return print_json(report);
@@ -59,8 +59,8 @@ void add_teach_command(CLI::App& app) {
               << "\n  post-result " << b.post << ": " << describe_condition(b.post)
               << "\n  scores pre [" << numbers(lesson.scores.pre.data(), 4) << "] internal ["
               << numbers(lesson.scores.internal.data(), 3) << "] post ["
-              << numbers(lesson.scores.post.data(), 4) << "]\n  generation: "
-              << report["method"].get<std::string>() << "\n";
+              << numbers(lesson.scores.post.data(), 4)
+              << "]\n  generation: " << report["method"].get<std::string>() << "\n";
   });
 }
 

@@ -77,13 +77,14 @@ TEST(LearningExperiments, TeachingSixteenDemonstrationsTakesUnderFiveMillisecond
   for (int i = 0; i < 15; ++i) {
     const auto start = std::chrono::steady_clock::now();
     const Lesson lesson = learn_behavior("reaching", files, {});
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count());
     ASSERT_EQ(lesson.features, (Features{0, 0, 1}));
   }
   std::sort(ms.begin(), ms.end());
   std::cerr << "learn 16 demonstrations: min " << ms.front() << " ms, median " << ms[ms.size() / 2]
             << " ms\n";
-#ifndef __SANITIZE_ADDRESS__
+#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)  // an optimized build
   EXPECT_LT(ms.front(), 5.0);
 #endif
 }
@@ -91,7 +92,8 @@ TEST(LearningExperiments, TeachingSixteenDemonstrationsTakesUnderFiveMillisecond
 TEST(LearningExperimentsCli, WritesTablesForOneAOneBAndTwo) {
   test::TempDir dir("exp_learning");
   for (const char* id : {"1a", "1b", "2"}) {
-    const test::CliRun r = test::run_cogil(std::string("experiment ") + id + " --out " + (dir / "out") + " --json");
+    const test::CliRun r =
+        test::run_cogil(std::string("experiment ") + id + " --out " + (dir / "out") + " --json");
     ASSERT_EQ(r.status, 0) << id << ": " << r.err;
     const Json j = Json::parse(r.out);
     EXPECT_EQ(j["experiment"], id);

@@ -100,7 +100,8 @@ TEST(TeachCli, SegmentedSequenceAddsANewBehaviorToTheGraph) {
   EXPECT_EQ(j["segments"][1]["matches"], json::array({"grasping"}));
   EXPECT_TRUE(j["segments"][2]["matches"].empty());
   const json graph = json::parse(run_cogil("graph --library " + db + " --json").out);
-  EXPECT_NE(std::find(graph["edges"].begin(), graph["edges"].end(), json::array({"grasping", "yo-yo motion"})),
+  EXPECT_NE(std::find(graph["edges"].begin(), graph["edges"].end(),
+                      json::array({"grasping", "yo-yo motion"})),
             graph["edges"].end())
       << graph.dump();
   const CliRun s = run_cogil("sequence --library " + db + " --command \"play the yo-yo\" --json");
@@ -116,15 +117,19 @@ TEST(TeachCli, TaughtBehaviorsPlanLikeHandEnteredOnes) {
   teach(taught, "pushing right", set_files("pushing_right"));
   teach(taught, "pushing left", set_files("pushing_left"));
   run_cogil("library --library " + manual + " --add reaching --pre 0 --internal 0 --post 1");
-  run_cogil("library --library " + manual + " --add \"pushing right\" --pre 1 --internal 0 --post 1");
-  run_cogil("library --library " + manual + " --add \"pushing left\" --pre 1 --internal 0 --post 1");
+  run_cogil("library --library " + manual +
+            " --add \"pushing right\" --pre 1 --internal 0 --post 1");
+  run_cogil("library --library " + manual +
+            " --add \"pushing left\" --pre 1 --internal 0 --post 1");
   int arms_used = 0;
   for (const char* y : {"50", "-40", "0"})
     for (const char* dir_word : {"right", "left"}) {
       const std::string scene = dir / (std::string("s") + y + ".json");
-      write_file(scene, std::string(R"({"table_z": -46, "objects": [{"name": "box", "position": [40, )") +
-                            y + R"(, -46], "size": [18, 18, 12]}]})");
-      const std::string args = " --scene " + scene + " --command \"push the box to the " + dir_word + "\" --json";
+      write_file(scene,
+                 std::string(R"({"table_z": -46, "objects": [{"name": "box", "position": [40, )") +
+                     y + R"(, -46], "size": [18, 18, 12]}]})");
+      const std::string args =
+          " --scene " + scene + " --command \"push the box to the " + dir_word + "\" --json";
       const CliRun a = run_cogil("plan --library " + taught + args);
       const CliRun b = run_cogil("plan --library " + manual + args);
       ASSERT_EQ(a.status, 0) << a.err;
@@ -142,7 +147,8 @@ TEST(TeachCli, TaughtBehaviorsPlanLikeHandEnteredOnes) {
 TEST(TeachCli, LearnedDmpReproducesItsDemonstration) {
   TempDir dir("teach_dmp");
   const std::string db = dir / "lib.db";
-  for (const char* file : {"reaching_coaching/01.json", "reaching/01.json", "pushing_left/03.json"}) {
+  for (const char* file :
+       {"reaching_coaching/01.json", "reaching/01.json", "pushing_left/03.json"}) {
     const std::string path = demos("") + file;
     const Demonstration demo = read_demonstration(path);
     teach(db, demo.behavior, " " + path);
@@ -150,8 +156,13 @@ TEST(TeachCli, LearnedDmpReproducesItsDemonstration) {
     for (const json& b : lib["behaviors"]) {
       if (b["name"] != demo.behavior) continue;
       const Dmp dmp = parse_dmp(JsonField(b["models"]["original"]["dmp"], "library", "dmp"));
-      const double t0 = demo.samples.front().t, t1 = demo.samples.back().t;
-      const Trajectory r = rollout(dmp, {demo.samples.front().hand, demo.samples.back().hand, t1 - t0, 0.01, 0, 0});
+      // The demonstrated start, goal and duration (the recording's ends, its jitter averaged).
+      RolloutSpec spec = demonstrated_spec(dmp);
+      spec.dt = 0.01;
+      EXPECT_NEAR(spec.tau, demo.samples.back().t - demo.samples.front().t, 1e-9);
+      EXPECT_LT((spec.start - demo.samples.front().hand).norm(), 1.5);
+      const Trajectory r = rollout(dmp, spec);
+      const double t0 = demo.samples.front().t;
       double sum = 0, worst = 0;
       for (const Sample& s : demo.samples) {
         const double e = (position_at(r, s.t - t0) - s.hand).norm();
@@ -181,7 +192,8 @@ TEST(TeachCli, BadInputExitsTwoAndLeavesTheLibraryAsItWas) {
     const auto at = text.find(from);
     return at == std::string::npos ? text : text.replace(at, from.size(), to);
   };
-  const std::string csv_meta = R"({"behavior": "reaching", "target": {"start": [42, -12, -46], "size": [18, 18, 12]}})";
+  const std::string csv_meta =
+      R"({"behavior": "reaching", "target": {"start": [42, -12, -46], "size": [18, 18, 12]}})";
   variant("nan.json", csv_meta);
   struct Case {
     std::string file, behavior, must_name;
@@ -190,16 +202,18 @@ TEST(TeachCli, BadInputExitsTwoAndLeavesTheLibraryAsItWas) {
   const Case cases[] = {
       {variant("truncated.json", good.substr(0, good.size() / 2)), "reaching", "not valid JSON"},
       {variant("one.json", R"({"behavior": "reaching", "samples": [{"t": 0, "hand": [1, 2, 3]}],
-           "target": {"start": [42, -12, -46], "size": [18, 18, 12]}})"), "reaching", "samples"},
+           "target": {"start": [42, -12, -46], "size": [18, 18, 12]}})"),
+       "reaching", "samples"},
       {variant("nan.csv", "t,x,y,z,grip\n0,1,2,3,0\n0.1,nan,2,3,0\n"), "reaching", "nan"},
-      {variant("backwards.json", replaced(good, "\"t\":0.067", "\"t\":0.01")), "reaching", "samples[2].t"},
+      {variant("backwards.json", replaced(good, "\"t\":0.067", "\"t\":0.01")), "reaching",
+       "samples[2].t"},
       {demos("pushing_left/01.json"), "reaching", "behavior"},
       {demos("yoyo_playing/01.json"), "yo-yo motion", "behavior", false},  // grasping unknown
   };
   for (const Case& c : cases) {
-    const CliRun r = run_cogil("teach --library " + db + " --behavior \"" + c.behavior + "\" " +
-                               (c.with_good ? demos("reaching/01.json") + " " : "") + c.file +
-                               " --json");
+    const CliRun r =
+        run_cogil("teach --library " + db + " --behavior \"" + c.behavior + "\" " +
+                  (c.with_good ? demos("reaching/01.json") + " " : "") + c.file + " --json");
     EXPECT_EQ(r.status, 2) << c.file << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
     EXPECT_NE(r.err.find(c.file), std::string::npos) << r.err;
@@ -209,7 +223,10 @@ TEST(TeachCli, BadInputExitsTwoAndLeavesTheLibraryAsItWas) {
   }
   // A library the failed command would have created is not left behind.
   const std::string fresh = dir / "fresh.db";
-  EXPECT_EQ(run_cogil("teach --library " + fresh + " --behavior reaching " + demos("pushing_left/01.json")).status, 2);
+  EXPECT_EQ(run_cogil("teach --library " + fresh + " --behavior reaching " +
+                      demos("pushing_left/01.json"))
+                .status,
+            2);
   EXPECT_FALSE(std::filesystem::exists(fresh));
 }
 
@@ -229,7 +246,8 @@ TEST(DialogueCli, LearnsABehaviorFromBundledFiles) {
   for (int i = 0; i < 4; ++i)
     script += std::string("That's the ") + ordinals[i] + " demonstration\nI am ready\n" +
               demos("reaching_coaching/0" + std::to_string(i + 1) + ".json") + "\nStop recording\n";
-  script += "That\xE2\x80\x99s the end of the demonstrations\npush the box to the right\nfly away\n";
+  script +=
+      "That\xE2\x80\x99s the end of the demonstrations\npush the box to the right\nfly away\n";
   write_file(dir / "script.txt", script);
   const CliRun r = run_with_input("dialogue --library " + db + " --json", dir / "script.txt");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -240,7 +258,8 @@ TEST(DialogueCli, LearnsABehaviorFromBundledFiles) {
   EXPECT_EQ(j["learned"][0]["demonstrations"], 4);
   const json& turns = j["turns"];
   ASSERT_EQ(turns.size(), 1 + 4 * 4 + 3u);
-  EXPECT_NE(turns[18]["robot"].get<std::string>().find("pushing right"), std::string::npos) << turns[18];
+  EXPECT_NE(turns[18]["robot"].get<std::string>().find("pushing right"), std::string::npos)
+      << turns[18];
   EXPECT_NE(turns[19]["robot"].get<std::string>().find("did not understand"), std::string::npos);
   const json lib = json::parse(run_cogil("library --library " + db + " --json").out);
   bool found = false;

@@ -37,8 +37,9 @@ void BM_UnderstandCommand(benchmark::State& state) {
 BENCHMARK(BM_UnderstandCommand)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_UnderstandLongCommand(benchmark::State& state) {
-  understand_command(state, "could you push the box to the right while avoiding obstacles and "
-                            "keeping similar dynamics");
+  understand_command(state,
+                     "could you push the box to the right while avoiding obstacles and "
+                     "keeping similar dynamics");
 }
 BENCHMARK(BM_UnderstandLongCommand)->Unit(benchmark::kMillisecond)->UseRealTime();
 

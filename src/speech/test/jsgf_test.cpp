@@ -17,8 +17,7 @@ std::string join(const std::vector<std::string>& words) {
 }
 
 TEST(Jsgf, EveryGrammarWordIsInThePronunciationDictionary) {
-  const auto missing =
-      missing_words(default_model_dir() + "/cmudict-en-us.dict", grammar_words());
+  const auto missing = missing_words(default_model_dir() + "/cmudict-en-us.dict", grammar_words());
   ASSERT_TRUE(missing.empty()) << "cmudict-en-us.dict lacks: " << join(missing)
                                << " (add a spelling to speech/jsgf.cpp's kSpellings)";
 }

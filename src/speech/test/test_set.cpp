@@ -31,7 +31,8 @@ std::set<std::string> words_of(const std::string& text) {
 }
 
 void run(const std::vector<std::string>& argv) {
-  if (run_program(argv) != 0) throw std::runtime_error("failed: " + argv[0] + " ... " + argv.back());
+  if (run_program(argv) != 0)
+    throw std::runtime_error("failed: " + argv[0] + " ... " + argv.back());
 }
 
 // Threads may make the same file at once: each writes its own and renames it into place.
@@ -100,27 +101,26 @@ std::vector<Sentence> covering_sentences() {
 }
 
 const std::vector<std::string>& off_task_sentences() {
-  static const std::vector<std::string> sentences = {
-      "what time is it",
-      "turn on the lights in the kitchen",
-      "the weather is nice today",
-      "bring me a cup of coffee",
-      "how are you doing",
-      "open the door",
-      "my name is peter",
-      "set an alarm for seven",
-      "I would like a sandwich",
-      "tell me a joke",
-      "where did you put my keys",
-      "call my mother tonight",
-      "the train leaves at noon",
-      "please close the window",
-      "can you hear me",
-      "sing a song for the children",
-      "good morning everybody",
-      "what is the capital of france",
-      "clean the table after dinner",
-      "walk the dog to the park"};
+  static const std::vector<std::string> sentences = {"what time is it",
+                                                     "turn on the lights in the kitchen",
+                                                     "the weather is nice today",
+                                                     "bring me a cup of coffee",
+                                                     "how are you doing",
+                                                     "open the door",
+                                                     "my name is peter",
+                                                     "set an alarm for seven",
+                                                     "I would like a sandwich",
+                                                     "tell me a joke",
+                                                     "where did you put my keys",
+                                                     "call my mother tonight",
+                                                     "the train leaves at noon",
+                                                     "please close the window",
+                                                     "can you hear me",
+                                                     "sing a song for the children",
+                                                     "good morning everybody",
+                                                     "what is the capital of france",
+                                                     "clean the table after dinner",
+                                                     "walk the dog to the park"};
   return sentences;
 }
 
@@ -156,13 +156,15 @@ std::vector<std::string> silence_wavs() {
       {"hum", {"synth", "2", "sine", "50", "vol", "0.1"}},
       {"fan", {"synth", "2.5", "whitenoise", "vol", "0.03", "lowpass", "400"}},
       // Not steady: four knocks on a table in faint noise, to reach the recogniser itself.
-      {"knocks", {"synth", "0.04", "brownnoise", "vol", "0.6", "pad", "0.4", "0.2", "repeat", "3"}}};
+      {"knocks",
+       {"synth", "0.04", "brownnoise", "vol", "0.6", "pad", "0.4", "0.2", "repeat", "3"}}};
   std::vector<std::string> paths;
   for (const auto& [name, effects] : recipes) {
     const std::string path = scratch_dir() + "/" + name + ".wav";
     if (!fs::exists(path)) {
       const std::string tmp = unique_name(path);
-      std::vector<std::string> argv = {"sox", "-R", "-n", "-r", "16000", "-c", "1", "-b", "16", tmp};
+      std::vector<std::string> argv = {"sox", "-R", "-n", "-r", "16000",
+                                       "-c",  "1",  "-b", "16", tmp};
       argv.insert(argv.end(), effects.begin(), effects.end());
       run(argv);
       fs::rename(tmp, path);
@@ -172,8 +174,7 @@ std::vector<std::string> silence_wavs() {
   return paths;
 }
 
-void parallel_for(std::size_t n, int threads,
-                  const std::function<void(std::size_t, int)>& work) {
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t, int)>& work) {
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;

@@ -30,8 +30,7 @@ std::vector<std::string> silence_wavs();
 
 // Calls `work(i, thread)` for i in [0, n) on threads numbered 0 .. threads - 1; the first
 // exception stops the work and is rethrown.
-void parallel_for(std::size_t n, int threads,
-                  const std::function<void(std::size_t, int)>& work);
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t, int)>& work);
 
 // A folder for files the tests write, inside the build folder.
 std::string scratch_dir();

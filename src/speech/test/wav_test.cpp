@@ -15,7 +15,9 @@ namespace {
 
 using speech_test::scratch_dir;
 
-std::string file(const std::string& name) { return scratch_dir() + "/" + name; }
+std::string file(const std::string& name) {
+  return scratch_dir() + "/" + name;
+}
 
 void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
@@ -25,13 +27,15 @@ std::string u32(std::uint32_t v) {
   return {static_cast<char>(v), static_cast<char>(v >> 8), static_cast<char>(v >> 16),
           static_cast<char>(v >> 24)};
 }
-std::string u16(std::uint16_t v) { return {static_cast<char>(v), static_cast<char>(v >> 8)}; }
+std::string u16(std::uint16_t v) {
+  return {static_cast<char>(v), static_cast<char>(v >> 8)};
+}
 
 // A RIFF/WAVE file by hand, with any header values and chunks.
 std::string wav_bytes(std::uint16_t tag, std::uint16_t channels, std::uint32_t rate,
                       std::uint16_t bits, const std::string& data, const std::string& extra = "") {
-  const std::string fmt = u16(tag) + u16(channels) + u32(rate) +
-                          u32(rate * channels * bits / 8) + u16(channels * bits / 8) + u16(bits);
+  const std::string fmt = u16(tag) + u16(channels) + u32(rate) + u32(rate * channels * bits / 8) +
+                          u16(channels * bits / 8) + u16(bits);
   const std::string body = "WAVEfmt " + u32(16) + fmt + extra + "data" +
                            u32(static_cast<std::uint32_t>(data.size())) + data;
   return "RIFF" + u32(static_cast<std::uint32_t>(body.size())) + body;
