@@ -5,7 +5,14 @@
 #include "language/command.h"
 #include "language/grammar.h"
 #include "speech/jsgf.h"
+#include "speech/listen.h"
 #include "speech/recognizer.h"
+#include "speech/speaker.h"
+
+// The speech headers must not bring in sphinxbase (its int64 clashes with OpenCV's).
+#ifdef _LIBUTIL_PRIM_TYPE_H_
+#error "a speech header includes sphinxbase/prim_type.h"
+#endif
 
 namespace cogil {
 namespace {
