@@ -276,6 +276,10 @@ Lesson learn_behavior(const std::string& name, const std::vector<DemonstrationFi
       mislabelled = &f;
   }
   if (mislabelled && any_named) contradiction(*mislabelled, name, "");
+  // A whole task's name is no stored behavior: a file labelled with one demonstrates that one.
+  for (const Behavior& b : known)
+    if (mislabelled && b.name == mislabelled->demonstration.behavior)
+      contradiction(*mislabelled, name, " (a stored behavior of its own)");
 
   // No file names the behavior itself: they may demonstrate a whole sequence (Experiment 2).
   if (!any_named) {

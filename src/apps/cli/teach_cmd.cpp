@@ -37,17 +37,18 @@ void add_teach_command(CLI::App& app) {
     std::vector<DemonstrationFile> files;
     for (const std::string& path : options->files) files.push_back(read_demonstration_file(path));
     const bool existed = std::filesystem::exists(options->library);
-    const auto start = std::chrono::steady_clock::now();
     Lesson lesson;
+    double us = 0;  // learning and its one transaction
     try {
       BehaviorLibrary library(options->library);
+      const auto start = std::chrono::steady_clock::now();
       lesson = teach(library, options->behavior, files);
+      us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+               .count();
     } catch (...) {  // a library this command created is removed again: nothing was taught
       if (!existed) std::filesystem::remove(options->library);
       throw;
     }
-    const double us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     Json report = to_json(lesson, true);
     report["teach_us"] = us;
     if (options->json) return print_json(report);

@@ -208,6 +208,7 @@ TEST(TeachCli, BadInputExitsTwoAndLeavesTheLibraryAsItWas) {
       {variant("backwards.json", replaced(good, "\"t\":0.067", "\"t\":0.01")), "reaching",
        "samples[2].t"},
       {demos("pushing_left/01.json"), "reaching", "behavior"},
+      {demos("reaching/03.json"), "pushing left", "stored behavior", false},
       {demos("yoyo_playing/01.json"), "yo-yo motion", "behavior", false},  // grasping unknown
   };
   for (const Case& c : cases) {
