@@ -21,5 +21,7 @@ void add_plan_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_execute_command(CLI::App& app);
+void add_teach_command(CLI::App& app);
+void add_dialogue_command(CLI::App& app);
 
 }  // namespace cogil::cli

@@ -1,5 +1,6 @@
 #include "apps/cli/common.h"
 #include "apps/experiments.h"
+#include "apps/learning_experiments.h"
 #include "core/error.h"
 #include "execution/compensator.h"
 
@@ -12,13 +13,19 @@ void add_experiment_command(CLI::App& app) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("experiment", "Re-run an experiment of Chapter IV");
-  cmd->add_option("id", options->id, "3a or 3b")->required();
+  cmd->add_option("id", options->id, "1a, 1b, 1c, 2, 3a or 3b")->required();
   cmd->add_option("--out", options->out, "Folder for the tables")->capture_default_str();
   cmd->add_flag("--json", options->json, "Print one JSON document");
   cmd->callback([options] {
     const RobotModel robot = read_robot_model(default_robot_urdf());
     ExperimentTable table;
-    if (options->id == "3a") {
+    if (options->id == "1a") {
+      table = experiment_1a(robot);
+    } else if (options->id == "1b") {
+      table = experiment_1b(robot);
+    } else if (options->id == "2") {
+      table = experiment_2(robot);
+    } else if (options->id == "3a") {
       table = experiment_3a(robot);
     } else if (options->id == "3b") {
       table = experiment_3b(robot);
@@ -48,7 +55,7 @@ void add_experiment_command(CLI::App& app) {
       table.markdown += total;
     } else {
       throw_input_error("experiment", "id", "'" + options->id + "'",
-                        "is not an experiment this build re-runs (1c, 3a, 3b)");
+                        "is not an experiment this build re-runs (1a, 1b, 1c, 2, 3a, 3b)");
     }
     write_tables(table, options->out);
     if (options->json)
