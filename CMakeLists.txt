@@ -66,9 +66,8 @@ endfunction()
 # toolbox" the seed keeps in memory) stand beside core: every later module may use them.
 set(COGIL_MODULES core robot primitives perception memory learning language planning motion rehearsal
                   executive execution speech apps)
-# speech is work in progress (issue 6): left out until it builds and passes; -DCOGIL_SKIP_MODULES=""
-# brings it in (it needs pocketsphinx, pocketsphinx-en-us, libpocketsphinx-dev, libsphinxbase-dev).
-set(COGIL_SKIP_MODULES "speech" CACHE STRING "Modules to leave out of the build (work in progress)")
+# COGIL_SKIP_MODULES leaves modules out while they are work in progress (none is now).
+set(COGIL_SKIP_MODULES "" CACHE STRING "Modules to leave out of the build (work in progress)")
 foreach(m ${COGIL_MODULES})
   if(m IN_LIST COGIL_SKIP_MODULES)
     continue()

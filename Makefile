@@ -2,7 +2,8 @@
 # make test:  build, then run every test through ctest.
 # make demo:  build, then walk through the guided demonstration.
 PACKAGES := cmake g++ make libeigen3-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev \
-            libgtest-dev libbenchmark-dev libtinyxml2-dev libmujoco-dev libqhull-dev
+            libgtest-dev libbenchmark-dev libtinyxml2-dev libmujoco-dev libqhull-dev \
+            pkg-config pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev espeak-ng sox
 JOBS ?= $(shell nproc)
 BUILD_TYPE ?= RelWithDebInfo
 

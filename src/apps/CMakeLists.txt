@@ -9,10 +9,16 @@ add_dependencies(cli_test cogil)
 cogil_test(plan_cli_test SOURCES test/plan_cli_test.cpp DEPS cogil::core)
 add_dependencies(plan_cli_test cogil)
 # Teaching (cogil teach, cogil dialogue) and Experiments 1A, 1B, 2.
-target_sources(cogil_apps PRIVATE teach.cpp learning_experiments.cpp)
+target_sources(cogil_apps PRIVATE teach.cpp dialogue.cpp learning_experiments.cpp)
 target_link_libraries(cogil_apps PUBLIC cogil::learning)
 target_sources(cogil PRIVATE cli/teach_cmd.cpp cli/dialogue_cmd.cpp)
+# Voice: cogil listen, spoken dialogue turns and answers, the demo's voice path.
+target_sources(cogil PRIVATE cli/listen_cmd.cpp)
+target_link_libraries(cogil PRIVATE cogil::speech)
 cogil_test(teach_cli_test SOURCES test/teach_cli_test.cpp DEPS cogil::primitives)
 add_dependencies(teach_cli_test cogil)
 cogil_test(learning_experiments_test SOURCES test/learning_experiments_test.cpp DEPS cogil::apps)
 add_dependencies(learning_experiments_test cogil)
+# The experiments' plans executed on the simulated body (issue 5).
+target_sources(cogil_apps PRIVATE body_experiments.cpp)
+target_link_libraries(cogil_apps PUBLIC cogil::execution)

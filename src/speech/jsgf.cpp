@@ -3,6 +3,7 @@
 #include <set>
 #include <sstream>
 
+#include "language/dialogue.h"
 #include "language/grammar.h"
 
 namespace cogil {
@@ -116,7 +117,17 @@ std::string command_jsgf() {
     g << "<form" << form.equation << "> = " << body << ";\n";
     command += (command.empty() ? "" : " | ") + ("<form" + form.equation + ">");
   }
-  g << "public <command> = " << command << ";\n";
+  g << "<command> = " << command << ";\n";
+  // Appendix E's cues of the learning dialogue.
+  g << "<ordinal> =";
+  const char* bar = " ";
+  for (const std::string& w : ordinal_words()) {
+    g << bar << w;
+    bar = " | ";
+  }
+  g << ";\n<cue> = that's the <ordinal> demonstration | i am ready | stop recording"
+       " | that's the end of the demonstrations;\n";
+  g << "public <utterance> = <command> | <cue>;\n";
   return g.str();
 }
 
@@ -129,6 +140,9 @@ std::vector<std::string> grammar_words() {
       for (const std::string& w : split(spoken(p.spoken)))
         if (seen.insert(w).second) words.push_back(w);
   }
+  for (const std::string& sentence : cue_sentences())
+    for (const std::string& w : split(sentence))
+      if (seen.insert(w).second) words.push_back(w);
   return words;
 }
 

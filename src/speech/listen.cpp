@@ -68,6 +68,7 @@ ListenResult understand(Recognizer& recognizer, const Audio& input, const Listen
     return reject(Rejection::no_sentence, "no command of the grammar fits what was said");
   if (r.decoding.gap_per_frame() > options.max_gap_per_frame)
     return reject(Rejection::off_grammar, "what was said does not sound like \"" + r.text + "\"");
+  if ((r.cue = parse_dialogue_cue(r.text))) return r;
   try {
     r.command = parse_command(r.text);
   } catch (const InputError& e) {
@@ -89,6 +90,8 @@ Json to_json(const ListenResult& r) {
   return {{"text", r.text},
           {"understood", r.understood()},
           {"parsed", r.command ? to_json(*r.command) : Json()},
+          {"cue", r.cue ? Json{{"kind", to_string(r.cue->kind)}, {"ordinal", r.cue->ordinal}}
+                        : Json()},
           {"rejection", to_string(r.rejection)},
           {"reason", r.reason},
           {"scores",

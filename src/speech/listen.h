@@ -7,6 +7,7 @@
 
 #include "core/json_field.h"
 #include "language/command.h"
+#include "language/dialogue.h"
 #include "speech/recognizer.h"
 #include "speech/wav.h"
 
@@ -32,12 +33,13 @@ const char* to_string(Rejection rejection);
 
 struct ListenResult {
   std::string text;                // the decoded sentence in written spelling ("yo-yo")
-  std::optional<Command> command;  // set exactly when understood()
+  std::optional<Command> command;  // a command of eqs 52-53, or ...
+  std::optional<DialogueCue> cue;  // ... a cue of the learning dialogue (Appendix E)
   Rejection rejection = Rejection::none;
   std::string reason;  // why not understood, one sentence
   Decoding decoding;
   Levels levels;
-  bool understood() const { return command.has_value(); }
+  bool understood() const { return command.has_value() || cue.has_value(); }
 };
 
 // Decodes the audio (resampled to 16 kHz if need be) with `recognizer` and decides whether it
@@ -49,7 +51,8 @@ ListenResult understand(Recognizer& recognizer, const Audio& audio,
 // recogniser built on first use and shared by later calls, one call at a time.
 ListenResult listen(const std::string& wav_path, const ListenOptions& options = {});
 
-// {"text", "understood", "parsed" (to_json(Command) or null), "rejection", "reason",
+// {"text", "understood", "parsed" (to_json(Command) or null), "cue" ({"kind", "ordinal"} or
+//  null), "rejection", "reason",
 //  "scores": {"gap_per_frame", "grammar", "phone_loop", "frames", "word_frames", "decode_ms",
 //             "loudest_dbfs", "floor_dbfs"}}
 Json to_json(const ListenResult& result);

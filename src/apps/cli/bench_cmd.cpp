@@ -3,6 +3,8 @@
 
 #include "apps/cli/common.h"
 #include "apps/experiments.h"
+#include "apps/learning_experiments.h"
+#include "apps/teach.h"
 #include "core/files.h"
 #include "language/command.h"
 
@@ -69,11 +71,17 @@ void add_bench_command(CLI::App& app) {
     const double all_3b = median_us([&] {
       for (const Scene& s : scenes) plan_task(behaviors, {}, {}, robot, s, "bench", command);
     }, 5);
+    // Issue 4's budget: generalizing the 16 bundled reaching demonstrations (scores, features,
+    // DMP, models) in under 5 ms.
+    const std::vector<DemonstrationFile> reaching =
+        set_files(bundled_set(read_demo_sets(data_path("demos")), "reaching"));
+    const double teach = median_us([&] { learn_behavior("reaching", reaching, {}); }, 15);
     const double dissertation_ms = 24.5251;
     const Json report = {{"bsg_us", bsg},          {"bg_right_us", bg[0]}, {"bg_left_us", bg[1]},
                          {"irs_right_us", irs[0]}, {"irs_left_us", irs[1]}, {"plan_us", plan},
                          {"experiment_3b_all_cases_ms", all_3b / 1000},
                          {"dissertation_total_ms", dissertation_ms},
+                         {"teach_16_reaching_ms", teach / 1000},
                          {"speedup_vs_dissertation", dissertation_ms * 1000 / plan}};
     if (*json) return print_json(report);
     for (auto& [k, v] : report.items()) std::cout << k << ": " << v << "\n";

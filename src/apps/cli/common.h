@@ -23,5 +23,6 @@ void add_bench_command(CLI::App& app);
 void add_execute_command(CLI::App& app);
 void add_teach_command(CLI::App& app);
 void add_dialogue_command(CLI::App& app);
+void add_listen_command(CLI::App& app);
 
 }  // namespace cogil::cli

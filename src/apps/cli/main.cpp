@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cogil::cli::add_demo_command(app);
   cogil::cli::add_teach_command(app);
   cogil::cli::add_dialogue_command(app);
+  cogil::cli::add_listen_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

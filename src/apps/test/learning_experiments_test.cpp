@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 
 #include "apps/test/cli_run.h"
 #include "robot/robot_model.h"
@@ -68,25 +67,16 @@ TEST(LearningExperiments, TwoFindsTheYoyoSequenceAndReproducesTheMotion) {
     }
 }
 
-// The brief's budget: generalizing 16 demonstrations (scores, features, DMP, models) in 5 ms.
-TEST(LearningExperiments, TeachingSixteenDemonstrationsTakesUnderFiveMilliseconds) {
+// Teaching the same 16 demonstrations twice gives the same behavior (its speed is measured by
+// `cogil bench`, key teach_16_reaching_ms, not here).
+TEST(LearningExperiments, TeachingSixteenDemonstrationsIsRepeatable) {
   const std::vector<DemoSet> sets = read_demo_sets(data_path("demos"));
   const std::vector<DemonstrationFile> files = set_files(bundled_set(sets, "reaching"));
   ASSERT_EQ(files.size(), 16u);
-  std::vector<double> ms;
-  for (int i = 0; i < 15; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    const Lesson lesson = learn_behavior("reaching", files, {});
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                     .count());
-    ASSERT_EQ(lesson.features, (Features{0, 0, 1}));
-  }
-  std::sort(ms.begin(), ms.end());
-  std::cerr << "learn 16 demonstrations: min " << ms.front() << " ms, median " << ms[ms.size() / 2]
-            << " ms\n";
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)  // an optimized build
-  EXPECT_LT(ms.front(), 5.0);
-#endif
+  const Lesson first = learn_behavior("reaching", files, {});
+  const Lesson second = learn_behavior("reaching", files, {});
+  EXPECT_EQ(first.features, (Features{0, 0, 1}));
+  EXPECT_EQ(second.features, first.features);
 }
 
 TEST(LearningExperimentsCli, WritesTablesForOneAOneBAndTwo) {

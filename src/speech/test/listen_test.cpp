@@ -92,6 +92,36 @@ TEST(Listen, UnderstandsEverySentenceFormInFourVoicesCleanAndInRoomNoise) {
   EXPECT_GE(accuracy, 0.98);
 }
 
+// Appendix E's cues: the learning command itself is a form of the grammar (eq 53); these are
+// the teacher's other sentences.
+// The dialogue only counts with the ordinal ("Show me the fifth demonstration"); what it acts on
+// is the kind of cue, so that must be right as often as a command, the ordinal nearly as often
+// ("fifth" and "sixth", "fifteenth" and "sixteenth" sound alike in noise).
+TEST(Listen, UnderstandsTheCuesOfTheLearningDialogue) {
+  std::vector<std::pair<std::string, std::optional<Command>>> what;
+  for (const std::string& s : cue_sentences()) what.emplace_back(s, std::nullopt);
+  std::vector<Case> cases = spoken(what);
+  decode_all(cases);
+  int kind_right = 0, ordinal_right = 0;
+  for (const Case& c : cases) {
+    const auto want = parse_dialogue_cue(c.text);
+    const ListenResult& r = c.result;
+    const bool kind = r.cue && r.cue->kind == want->kind;
+    kind_right += kind;
+    ordinal_right += kind && r.cue->ordinal == want->ordinal;
+    if (!kind || r.cue->ordinal != want->ordinal)
+      std::printf("missed cue: %s %s \"%s\" heard as \"%s\" (%s)\n", c.voice.c_str(),
+                  c.noisy ? "noisy" : "clean", c.text.c_str(), r.text.c_str(),
+                  r.understood() ? "wrong" : r.reason.c_str());
+  }
+  const double n = static_cast<double>(cases.size());
+  std::printf("cue kind %d/%zu = %.1f %%, with its ordinal %d/%zu = %.1f %%\n", kind_right,
+              cases.size(), 100 * kind_right / n, ordinal_right, cases.size(),
+              100 * ordinal_right / n);
+  EXPECT_GE(kind_right / n, 0.98);
+  EXPECT_GE(ordinal_right / n, 0.90);
+}
+
 TEST(Listen, RejectsOffTaskSpeech) {
   std::vector<std::pair<std::string, std::optional<Command>>> what;
   for (const std::string& s : off_task_sentences()) what.emplace_back(s, std::nullopt);
