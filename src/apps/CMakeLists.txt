@@ -22,3 +22,5 @@ add_dependencies(learning_experiments_test cogil)
 # The experiments' plans executed on the simulated body (issue 5).
 target_sources(cogil_apps PRIVATE body_experiments.cpp)
 target_link_libraries(cogil_apps PUBLIC cogil::execution)
+cogil_test(voice_cli_test SOURCES test/voice_cli_test.cpp DEPS cogil::speech)
+add_dependencies(voice_cli_test cogil)
