@@ -1,5 +1,7 @@
 #include "apps/experiments.h"
 
+#include "apps/body_experiments.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -49,9 +51,12 @@ Json attempts_json(const Plan& plan) {
   return out;
 }
 
+// Every arm is rehearsed (the decision stays the same) so that each can be executed.
 Plan plan_scene(const RobotModel& robot, const Scene& scene, const std::string& command) {
   static const std::vector<Behavior> behaviors = experiment_behaviors();
-  return plan_task(behaviors, {}, {}, robot, scene, "experiment", parse_command(command));
+  PlanOptions options;
+  options.rehearse_every_arm = true;
+  return plan_task(behaviors, {}, {}, robot, scene, "experiment", parse_command(command), options);
 }
 
 }  // namespace
@@ -63,9 +68,11 @@ ExperimentTable experiment_3a(const RobotModel& robot) {
   t.id = "3a";
   t.markdown =
       "# Experiment 3A: push the box to the right, no obstacle (Table 6)\n\n"
-      "| location | position | decision | attempts | Table 6 | agrees |\n|---|---|---|---|---|---|\n";
-  t.csv = "location,x,y,z,decision,attempts,table6,agrees\n";
+      "| location | position | decision | attempts | Table 6 | agrees | physics |\n"
+      "|---|---|---|---|---|---|---|\n";
+  t.csv = "location,x,y,z,decision,attempts,table6,agrees,physics\n";
   int agree = 0, n = 0;
+  TrialTally tally;
   for (const Json& loc : data.at("locations")) {
     Scene scene;
     scene.table_z = data.value("table_z", -46.0);
@@ -77,24 +84,30 @@ ExperimentTable experiment_3a(const RobotModel& robot) {
     agree += agrees;
     ++n;
     const int id = loc.at("location").get<int>();
+    const std::vector<ArmTrial> trials = arm_trials(robot, scene, box, plan);
+    tally.add("location " + std::to_string(id), trials);
     t.rows.push_back({{"location", id},
                       {"position", to_json(box.position)},
                       {"decision", to_string(plan.decision)},
                       {"attempts", attempts_json(plan)},
                       {"table6", reported},
                       {"agrees", agrees},
+                      {"trials", to_json(trials)},
                       {"message", plan.message}});
     const Vec3& p = box.position;
     char pos[64];
     std::snprintf(pos, sizeof pos, "{%g, %g, %g}", p.x(), p.y(), p.z());
     t.markdown += "| " + std::to_string(id) + " | " + pos + " | " + to_string(plan.decision) +
-                  " | " + verdicts(plan) + " | " + reported + " | " + (agrees ? "yes" : "no") + " |\n";
+                  " | " + verdicts(plan) + " | " + reported + " | " + (agrees ? "yes" : "no") +
+                  " | " + describe(trials) + " |\n";
     t.csv += std::to_string(id) + "," + std::to_string(p.x()) + "," + std::to_string(p.y()) + "," +
              std::to_string(p.z()) + "," + to_string(plan.decision) + ",\"" + verdicts(plan) +
-             "\"," + reported + "," + (agrees ? "1" : "0") + "\n";
+             "\"," + reported + "," + (agrees ? "1" : "0") + ",\"" + describe(trials) + "\"\n";
   }
   t.summary = {{"locations", n}, {"agree_with_table6", agree}};
+  tally.write_summary(t.summary);
   t.markdown += "\nAgreement with Table 6: " + std::to_string(agree) + " of " + std::to_string(n) + ".\n";
+  t.markdown += tally.markdown();
   return t;
 }
 
@@ -105,10 +118,11 @@ ExperimentTable experiment_3b(const RobotModel& robot) {
   t.id = "3b";
   t.markdown =
       "# Experiment 3B: push the box to the right past an obstacle (Tables 7-14, 28-43)\n\n"
-      "| case | decision | attempts | Tables 7-14 | Appendix C | checked feasible | agrees |\n"
-      "|---|---|---|---|---|---|---|\n";
-  t.csv = "id,decision,attempts,reported,appendix_c,expected_feasible,agrees\n";
+      "| case | decision | attempts | Tables 7-14 | Appendix C | checked feasible | agrees | "
+      "physics |\n|---|---|---|---|---|---|---|---|\n";
+  t.csv = "id,decision,attempts,reported,appendix_c,expected_feasible,agrees,physics\n";
   int agree = 0, n = 0;
+  TrialTally tally;
   for (const Json& c : data.at("cases")) {
     Scene scene;
     scene.table_z = data.value("table_z", -46.0);
@@ -127,22 +141,28 @@ ExperimentTable experiment_3b(const RobotModel& robot) {
     const bool agrees = feasible == expected_feasible;
     agree += agrees;
     ++n;
+    const std::vector<ArmTrial> trials = arm_trials(robot, scene, scene.objects.front(), plan);
+    tally.add(id, trials);
     t.rows.push_back({{"id", id},
                       {"decision", to_string(plan.decision)},
                       {"attempts", attempts_json(plan)},
                       {"reported", reported},
                       {"appendix_c", evaluation},
                       {"expected_feasible", expected_feasible},
-                      {"agrees", agrees}});
+                      {"agrees", agrees},
+                      {"trials", to_json(trials)}});
     t.markdown += "| " + id + " | " + to_string(plan.decision) + " | " + verdicts(plan) + " | " +
                   reported + " | " + evaluation + " | " + (expected_feasible ? "yes" : "no") +
-                  " | " + (agrees ? "yes" : "no") + " |\n";
+                  " | " + (agrees ? "yes" : "no") + " | " + describe(trials) + " |\n";
     t.csv += id + "," + to_string(plan.decision) + ",\"" + verdicts(plan) + "\"," + reported + "," +
-             evaluation + "," + (expected_feasible ? "1" : "0") + "," + (agrees ? "1" : "0") + "\n";
+             evaluation + "," + (expected_feasible ? "1" : "0") + "," + (agrees ? "1" : "0") +
+             ",\"" + describe(trials) + "\"\n";
   }
   t.summary = {{"cases", n}, {"feasibility_agrees_with_checked_outcome", agree}};
+  tally.write_summary(t.summary);
   t.markdown += "\nFeasibility agrees with the dissertation's checked outcome (Appendix C) in " +
                 std::to_string(agree) + " of " + std::to_string(n) + " cases.\n";
+  t.markdown += tally.markdown();
   return t;
 }
 

@@ -70,7 +70,7 @@ Schedule make_schedule(const RobotModel& robot, const std::vector<BehaviorMotion
       if (k < joint_path.size()) {
         q[a] = joint_path[k];
       } else {  // eq 76, from the previous via point; the closest attempt when none converges
-        q[a] = inverse_kinematics(robot, arms[b], ToolTarget{tr.points[j]}, q[a], ws).q;
+        q[a] = inverse_kinematics(robot, arms[b], ToolTarget{tr.points[j]}, q[a], ws, options.ik).q;
       }
       s.refs[a].add(t0 + tr.times[j] - tr.times.front(), q[a]);
     }
@@ -148,6 +148,11 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
   while (d->time < t_end) {
     const double t = d->time;
     while (active + 1 < motion.size() && s.start[active + 1] <= t) ++active;
+    while (r.ends.size() < motion.size() && t >= s.end[r.ends.size()]) {
+      const std::size_t b = r.ends.size();
+      r.ends.push_back({motion[b].behavior, arms[b], motion[b].trajectory.points.back(),
+                        world.tool_point(arms[b])});
+    }
     if (!reach_measured && t >= s.end[reach]) {
       r.reach_actual = world.tool_point(arms[reach]);
       reach_measured = true;
@@ -189,10 +194,14 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
     }
   }
   if (!reach_measured) r.reach_actual = world.tool_point(arms[reach]);
+  for (std::size_t b = r.ends.size(); b < motion.size(); ++b)
+    r.ends.push_back({motion[b].behavior, arms[b], motion[b].trajectory.points.back(),
+                      world.tool_point(arms[b])});
   r.reach_error = (r.reach_commanded - r.reach_actual).norm();
   r.target_displacement = world.target_position() - target0;
   r.displacement_along = r.target_displacement.dot(push_direction);
-  const bool clean = !r.obstacle_contact && !r.early_target_contact;
+  const bool clean = !r.obstacle_contact && !r.early_target_contact &&
+                     !(r.target_obstacle_contact && !std::isinf(push_start));
   r.success = clean && (std::isinf(push_start) ? r.reach_error <= options.reach_threshold
                                                : r.displacement_along >= options.success_distance);
   r.sim_time = d->time;

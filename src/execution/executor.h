@@ -18,7 +18,10 @@ namespace cogil {
 
 struct ExecutionOptions {
   WorldOptions world;
-  double control_bandwidth_hz = 3.0;  // each joint's closed loop (controller.h's pid_gains)
+  // Each joint's closed loop (controller.h's pid_gains). At 3 Hz the hand lagged the 25 cm/s
+  // reach by up to 3 cm and cut its corners, so arms the rehearsal approved touched obstacles
+  // (Exp. 3B-5a-3, 6a-3, 7a-3); at 6 Hz none does.
+  double control_bandwidth_hz = 6.0;
   double settle_time = 0.5;           // s held at the end of each behavior
   double final_time = 0.5;            // s after the last behavior: the pushed target comes to rest
   // The body's systematic error (Experiment 1C): encoder reading minus true angle per joint, in
@@ -28,6 +31,15 @@ struct ExecutionOptions {
   double success_distance = 5.0;  // cm the target must move along the commanded direction
   double reach_threshold = 12.0;  // cm: the seed's error threshold (success of a push-less motion)
   double record_dt = 0.02;        // s between recorded samples; 0 records none
+  // Via points beyond the given joint path (a forced arm past its rehearsal's failure, or a path
+  // never rehearsed): solved warm-started from the previous one as the rehearsal does (eq 76), so
+  // the arm follows the path continuously instead of jumping to another IK branch mid-motion, and
+  // where none converges the closest attempt is commanded.
+  IkOptions ik = [] {
+    IkOptions o;
+    o.restarts = 0;
+    return o;
+  }();
 
   JointVector& encoder_offset_deg(Arm arm) {
     return arm == Arm::right ? encoder_offset_right_deg : encoder_offset_left_deg;
@@ -47,10 +59,21 @@ struct ExecutionSample {
   Vec3 target = Vec3::Zero();           // target footprint centre, cm
 };
 
+// Where one behavior left the hand: its last via point against the tool point at the end of its
+// hold (eq 29 for every behavior, as Table 15's "overall" error reads them from the encoders).
+struct BehaviorEnd {
+  std::string behavior;
+  Arm arm = Arm::right;
+  Vec3 commanded = Vec3::Zero();  // cm
+  Vec3 actual = Vec3::Zero();     // cm
+};
+
 struct ExecutionResult {
   std::string arm;  // right | left | both
   // A push: target moved >= success_distance along the push direction, no obstacle contact, no
-  // early target contact. No push: no contact of either kind and reach_error <= reach_threshold.
+  // early target contact, and the pushed target did not run into an obstacle (the rehearsal's
+  // "target against obstacle"). No push: no contact of either kind and reach_error <=
+  // reach_threshold.
   bool success = false;
   Vec3 target_displacement = Vec3::Zero();  // cm
   double displacement_along = 0;            // cm along the commanded push direction
@@ -66,6 +89,7 @@ struct ExecutionResult {
   Vec3 reach_commanded = Vec3::Zero();  // cm: the behavior's last via point
   Vec3 reach_actual = Vec3::Zero();     // cm: the simulated tool point
   double reach_error = 0;               // cm: |commanded - actual|
+  std::vector<BehaviorEnd> ends;        // one per behavior, in order
   double sim_time = 0;                  // s simulated
   double wall_time = 0;                 // s of computation
   std::vector<ExecutionSample> samples;

@@ -43,11 +43,11 @@ Vec3 related_position(const Behavior* next, const Task& task, const Vec3& hand) 
 }
 
 Trajectory attract(const Vec3& from, const Vec3& to, const Task& task, double grip,
-                   GenerationMethod method) {
+                   GenerationMethod method, double speed) {
   RolloutSpec spec;
   spec.start = from;
   spec.goal = to;
-  spec.tau = std::max(0.5, (to - from).norm() / task.speed);
+  spec.tau = std::max(0.5, (to - from).norm() / speed);
   spec.dt = task.dt;
   spec.duration = 1.5 * spec.tau;
   spec.gripper = grip;
@@ -72,10 +72,10 @@ void append(Trajectory& to, const Trajectory& more) {
 Trajectory reach(const Vec3& from, const Vec3& to, const Task& task, double grip,
                  GenerationMethod method, bool before_push) {
   const double above = task.target.max_corner().z() + task.clearance;
-  if (!before_push || to.z() >= above) return attract(from, to, task, grip, method);
+  if (!before_push || to.z() >= above) return attract(from, to, task, grip, method, task.speed);
   const Vec3 over(to.x(), to.y(), std::max(above, from.z()));
-  Trajectory t = attract(from, over, task, grip, method);
-  append(t, attract(over, to, task, grip, method));
+  Trajectory t = attract(from, over, task, grip, method, task.speed);
+  append(t, attract(over, to, task, grip, method, task.speed));
   return t;
 }
 
@@ -134,7 +134,8 @@ std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequenc
       case GenerationMethod::dmp:
       case GenerationMethod::potential_field_dmp:
         m.trajectory = b.original_model.empty()
-                           ? attract(hand, goal, task, grip, m.method)
+                           ? attract(hand, goal, task, grip, m.method,
+                                     m.pushes_target ? task.push_speed : task.speed)
                            : learned_dmp(b, hand, goal, task, grip,
                                          m.method == GenerationMethod::potential_field_dmp);
         break;
@@ -146,7 +147,9 @@ std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequenc
         }
         [[fallthrough]];
       default:
-        m.trajectory = reach(hand, goal, task, grip, m.method, next && is_push(*next));
+        m.trajectory = m.pushes_target
+                           ? attract(hand, goal, task, grip, m.method, task.push_speed)
+                           : reach(hand, goal, task, grip, m.method, next && is_push(*next));
     }
     hand = m.trajectory.points.back();
     motions.push_back(std::move(m));

@@ -29,6 +29,10 @@ struct Task {
   Vec3 push_offset = Vec3::Zero();   // coaching (Exp. 1B): push point relative to the face centre
   Vec3 compensation = Vec3::Zero();  // eq 30: the stored error added to every goal
   double speed = 25.0;               // cm/s: sets tau from the distance to travel
+  // cm/s of a push (tau = distance / push_speed). The attractor's speed peaks early, and a box
+  // struck fast slides on after the hand stops: pushed at 25 cm/s the simulated box of Exp. 3A's
+  // location 1 went 14.6 cm for the rehearsal's 7.0; at 8 cm/s it goes 7.06 (12: 7.85).
+  double push_speed = 8.0;
   double dt = 0.1;                   // s between via points
 };
 

@@ -1,5 +1,7 @@
 #include "rehearsal/collision.h"
 
+#include <algorithm>
+
 namespace cogil {
 namespace {
 
@@ -12,6 +14,34 @@ struct Segment {
 
 bool boxes_overlap(const BoxObstacle& a, const BoxObstacle& b) {
   return ((a.centre - b.centre).cwiseAbs() - (a.size + b.size) / 2).maxCoeff() < 0;
+}
+
+double box_distance(const BoxObstacle& box, const Vec3& p) {
+  return ((p - box.centre).cwiseAbs() - box.size / 2).cwiseMax(0.0).norm();
+}
+
+// A capsule (segment a-b of `radius`) against a box, exactly: the box grown by the radius with
+// rounded edges and corners, as physics sees it (segment_hits grows it square, which rejected
+// links passing a corner with room to spare). The distance along the segment is convex, so a
+// golden-section search finds its minimum.
+bool capsule_hits(const BoxObstacle& box, double radius, const Vec3& a, const Vec3& b) {
+  if (!segment_hits(box, radius, a, b)) return false;
+  double lo = 0, hi = 1;
+  constexpr double kGolden = 0.6180339887498949;
+  double t1 = hi - kGolden * (hi - lo), t2 = lo + kGolden * (hi - lo);
+  double f1 = box_distance(box, a + (b - a) * t1), f2 = box_distance(box, a + (b - a) * t2);
+  for (int i = 0; i < 40 && std::min(f1, f2) > radius; ++i) {
+    if (f1 < f2) {
+      hi = t2, t2 = t1, f2 = f1;
+      t1 = hi - kGolden * (hi - lo);
+      f1 = box_distance(box, a + (b - a) * t1);
+    } else {
+      lo = t1, t1 = t2, f1 = f2;
+      t2 = lo + kGolden * (hi - lo);
+      f2 = box_distance(box, a + (b - a) * t2);
+    }
+  }
+  return std::min({f1, f2, box_distance(box, a), box_distance(box, b)}) <= radius;
 }
 
 }  // namespace
@@ -52,7 +82,7 @@ Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& 
   for (const Segment& s : segments) {
     // Eqs 78-80 with the links' widths and the boxes' real extents.
     for (std::size_t i = 0; i < obstacles_.size(); ++i)
-      if (segment_hits(obstacles_[i], s.radius + options_.obstacle_margin, s.a, s.b))
+      if (capsule_hits(obstacles_[i], s.radius + options_.obstacle_margin, s.a, s.b))
         return hit(Verdict::collision_obstacle, s.link, scene_.obstacles[i].name.c_str());
     if (std::min(s.a.z(), s.b.z()) - s.radius < scene_.table_z && s.a.x() > 0)
       return hit(Verdict::collision_obstacle, s.link, "table");

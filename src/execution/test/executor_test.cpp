@@ -24,6 +24,11 @@ TEST(Execute, PushRightMovesTheBoxRight) {
   EXPECT_LE(r.target_displacement.y(), -5.0) << r.target_displacement.transpose();
   EXPECT_LT(std::abs(r.target_displacement.x()), 2.0);
   EXPECT_GE(r.displacement_along, 5.0);
+  // A slow push (Task::push_speed) moves the box as far as the rehearsal predicts, not further.
+  EXPECT_NEAR(r.target_displacement.y(), p.rehearsal.target_displacement.y(), 1.0);
+  ASSERT_EQ(r.ends.size(), 2u);
+  EXPECT_EQ(r.ends[1].behavior, "pushing right");
+  EXPECT_LT((r.ends[1].commanded - r.ends[1].actual).norm(), 2.0);
   EXPECT_FALSE(r.obstacle_contact);
   EXPECT_FALSE(r.early_target_contact);
   EXPECT_LT(r.reach_error, 1.0);  // a calibrated body tracks the rehearsed joint path
