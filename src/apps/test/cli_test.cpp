@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <array>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "apps/test/cli_run.h"
@@ -101,12 +103,31 @@ TEST(Cli, SequenceFindsPathOrNamesTheMissingBehavior) {
   EXPECT_TRUE(j["missing"].empty());
 }
 
-TEST(Cli, DemoRunsAndSequencesTheCommand) {
+// The demo's story, checked by what it leaves behind: the library it taught, the execution it ran
+// in physics, the answer it spoke.
+TEST(Cli, DemoTeachesPlansExecutesAndListens) {
   TempDir dir("cli_demo");
   const CliRun r = run_cogil("demo --dir " + (dir / "demo"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("starting reaching pushing right ending"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("starting reaching grasping yo-yo motion ending"), std::string::npos);
+  EXPECT_NE(r.out.find("I have not learned 'pushing right' yet"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("starting; reaching; pushing right; ending;"), std::string::npos);
+  EXPECT_NE(r.out.find("starting; reaching; grasping; yo-yo motion; ending;"), std::string::npos);
+  const json lib = json::parse(run_cogil("library --library " + (dir / "demo/library.db") +
+                                         " --json").out);
+  std::map<std::string, std::array<int, 3>> learned;
+  for (const json& b : lib["behaviors"])
+    learned[b["name"]] = {b["pre"].get<int>(), b["internal"].get<int>(), b["post"].get<int>()};
+  EXPECT_EQ(learned["reaching"], (std::array<int, 3>{0, 0, 1}));
+  EXPECT_EQ(learned["pushing right"], (std::array<int, 3>{1, 0, 1}));
+  EXPECT_EQ(learned["pushing left"], (std::array<int, 3>{1, 0, 1}));
+  EXPECT_EQ(learned["yo-yo motion"][1], 1);
+  const json run = json::parse(slurp(dir / "demo/execution.json"));
+  EXPECT_EQ(run["success"], true) << run.dump().substr(0, 400);
+  EXPECT_LT(run["target_displacement"][1].get<double>(), -5.0);  // pushed to the right (-y)
+  EXPECT_EQ(run["obstacle_contact"], false);
+  EXPECT_NE(r.out.find("heard:  \"could you push the box to the left\" (understood"),
+            std::string::npos);
+  EXPECT_GT(std::filesystem::file_size(dir / "demo/answer.wav"), 10000u);
 }
 
 }  // namespace
