@@ -29,11 +29,10 @@ std::vector<ArmTrial> arm_trials(const RobotModel& robot, const Scene& scene, co
 
 namespace {
 
-std::string outcome(const ExecutionResult& r) {
+std::string outcome(const ExecutionResult& r) {  // ArmTrial::physics_ok's view
   char moved[64];
   std::snprintf(moved, sizeof moved, "box moved %.1f cm", r.displacement_along);
-  if (r.success)
-    return std::string("success, ") + moved + (r.target_obstacle_contact ? ", box hit obstacle" : "");
+  if (r.success && !r.target_obstacle_contact) return std::string("success, ") + moved;
   std::string why;
   if (r.obstacle_contact) why = r.contact_link + " touched " + r.contact_with;
   if (r.early_target_contact) why += (why.empty() ? "" : ", ") + std::string("early box contact");
@@ -61,6 +60,8 @@ Json to_json(const std::vector<ArmTrial>& trials) {
                    {"verdict", to_string(t.verdict)},
                    {"where", t.where},
                    {"success", r.success},
+                   {"target_obstacle_contact", r.target_obstacle_contact},
+                   {"physics_ok", t.physics_ok()},
                    {"displacement_along", r.displacement_along},
                    {"obstacle_contact", r.obstacle_contact},
                    {"early_target_contact", r.early_target_contact},

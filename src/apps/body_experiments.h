@@ -21,7 +21,10 @@ struct ArmTrial {
   ExecutionResult execution;
 
   bool approved() const { return verdict == Verdict::ok; }
-  bool agrees() const { return approved() == execution.success; }
+  // The execution's success, and the pushed box did not run into an obstacle: the rehearsal
+  // checks the moved target against the obstacles (eqs 78-80), so physics is judged the same way.
+  bool physics_ok() const { return execution.success && !execution.target_obstacle_contact; }
+  bool agrees() const { return approved() == physics_ok(); }
   bool unsafe() const {
     return approved() && (execution.obstacle_contact || execution.early_target_contact);
   }

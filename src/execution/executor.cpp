@@ -200,8 +200,7 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
   r.reach_error = (r.reach_commanded - r.reach_actual).norm();
   r.target_displacement = world.target_position() - target0;
   r.displacement_along = r.target_displacement.dot(push_direction);
-  const bool clean = !r.obstacle_contact && !r.early_target_contact &&
-                     !(r.target_obstacle_contact && !std::isinf(push_start));
+  const bool clean = !r.obstacle_contact && !r.early_target_contact;
   r.success = clean && (std::isinf(push_start) ? r.reach_error <= options.reach_threshold
                                                : r.displacement_along >= options.success_distance);
   r.sim_time = d->time;

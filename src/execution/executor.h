@@ -70,10 +70,9 @@ struct BehaviorEnd {
 
 struct ExecutionResult {
   std::string arm;  // right | left | both
-  // A push: target moved >= success_distance along the push direction, no obstacle contact, no
-  // early target contact, and the pushed target did not run into an obstacle (the rehearsal's
-  // "target against obstacle"). No push: no contact of either kind and reach_error <=
-  // reach_threshold.
+  // The CONTRACT's success. A push: target moved >= success_distance along the push direction, no
+  // obstacle contact, no early target contact. No push: no contact of either kind and
+  // reach_error <= reach_threshold.
   bool success = false;
   Vec3 target_displacement = Vec3::Zero();  // cm
   double displacement_along = 0;            // cm along the commanded push direction

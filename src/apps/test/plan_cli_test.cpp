@@ -95,15 +95,34 @@ TEST(PlanCli, BadScenesExitTwoNamingTheField) {
   }
 }
 
-// The experiments reproduce the dissertation's tables at the agreement the issue asks for.
-TEST(ExperimentCli, ThreeAAndThreeBAgreeWithTheDissertation) {
+// The physics part of a 3A/3B summary: every rehearsed arm executed in MuJoCo (rejected arms
+// forced); the rehearsal never approves a motion that touches the obstacle or hits the box early.
+void expect_safe_rehearsal(const json& j, int& trials, int& agree) {
+  const json& s = j["summary"];
+  EXPECT_EQ(s["unsafe_approvals"].get<int>(), 0) << s["disagreements"].dump(1);
+  EXPECT_EQ(s["disagreements"].size(), static_cast<std::size_t>(s["arm_trials"].get<int>() -
+                                                                s["rehearsal_physics_agree"].get<int>()));
+  for (const json& d : s["disagreements"]) EXPECT_NE(d["verdict"], "ok") << d.dump();
+  EXPECT_TRUE(j["rows"][0].contains("trials"));
+  trials += s["arm_trials"].get<int>();
+  agree += s["rehearsal_physics_agree"].get<int>();
+}
+
+// The experiments reproduce the dissertation's tables at the agreement the issue asks for, and
+// the rehearsal agrees with physics on nearly every arm: measured 262 of 276 arm trials; the 14
+// others are one geometric fact, the right arm missing the push start of a box at {40, 25} by
+// 2.6 mm, which the rehearsal calls unreachable (as Tables 6 and 9 reject that arm) and physics
+// forgives.
+TEST(ExperimentCli, ThreeAAndThreeBAgreeWithTheDissertationAndWithPhysics) {
   TempDir dir("exp3");
+  int trials = 0, agree = 0;
   CliRun r = run_cogil("experiment 3a --out " + (dir / "out") + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
   json j = json::parse(r.out);
   ASSERT_EQ(j["rows"].size(), 10u);
   EXPECT_GE(j["summary"]["agree_with_table6"].get<int>(), 9);
-  EXPECT_FALSE(slurp(dir / "out/3a.md").empty());
+  expect_safe_rehearsal(j, trials, agree);
+  EXPECT_NE(slurp(dir / "out/3a.md").find("arm trials agree"), std::string::npos);
   EXPECT_FALSE(slurp(dir / "out/3a.csv").empty());
   r = run_cogil("experiment 3b --out " + (dir / "out") + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -111,6 +130,9 @@ TEST(ExperimentCli, ThreeAAndThreeBAgreeWithTheDissertation) {
   ASSERT_EQ(j["rows"].size(), 128u);
   EXPECT_GE(j["summary"]["feasibility_agrees_with_checked_outcome"].get<int>(), 109);  // 85 %
   EXPECT_EQ(j["rows"][0]["id"], "3B-1a-1");
+  expect_safe_rehearsal(j, trials, agree);
+  EXPECT_EQ(trials, 2 * (10 + 128));
+  EXPECT_GE(agree, 262);
   EXPECT_EQ(run_cogil("experiment 9z --out " + (dir / "out")).status, 2);
 }
 
@@ -154,6 +176,26 @@ TEST(ExecuteCli, PushMovesTheBoxInPhysicsAndAForcedArmRuns) {
   EXPECT_EQ(j["execution"]["arm"], "left");
   EXPECT_EQ(run_cogil("execute --library " + db + " --scene " + scene +
                       " --command \"push the box to the right\" --arm middle").status, 2);
+}
+
+// A scene whose boxes start inside one another cannot be simulated: exit 2 and one line naming
+// both. (A non-finite via point or joint angle is refused by the executor: execution_test's
+// Execute.RejectsBadInput.)
+TEST(ExecuteCli, InterpenetratingSceneExitsTwoWithOneLine) {
+  TempDir dir("execute_bad");
+  const std::string db = table4_library(dir);
+  for (const char* body :
+       {R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}],
+            "obstacles": [{"name": "wall", "position": [45, -40, -46], "size": [5, 5, 20]}]})",
+        R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]},
+                                        {"name": "cup", "position": [45, -35, -46], "size": [5, 5, 5]}]})"}) {
+    const std::string scene = scene_file(dir, "s.json", body);
+    const CliRun r = run_cogil("execute --library " + db + " --scene " + scene +
+                               " --command \"push the box to the right\" --json");
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.err.find("interpenetrating"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  }
 }
 
 }  // namespace
