@@ -365,7 +365,7 @@ Json to_json(const Lesson& lesson, bool stored) {
             {"kind", to_string(lesson.kind)},
             {"examples", lesson.examples.size()},
             {"source", b.source},
-            {"method", to_string(method_for(b.internal, b.post))},
+            {"method", to_string(method_for(b.internal, b.post, false, b.pre == 3))},
             {"models", models},
             {"dmp_rms_cm", lesson.dmp_rms}};
   if (stored) j["id"] = b.id;

@@ -86,7 +86,9 @@ Trajectory learned_dmp(const Behavior& b, const Vec3& from, const Vec3& to, cons
                                       "behavior '" + b.name + "'", "original_model"));
   RolloutSpec spec = demonstrated_spec(dmp);
   spec.start = from;
-  spec.goal = to;
+  // A behavior whose post-result sets no goal of its own (the yo-yo motion {3, 1, 3}) ends where
+  // its demonstrations did, relative to where it starts.
+  spec.goal = to == from ? Vec3(from + dmp.goal - dmp.start) : to;
   spec.dt = task.dt;
   spec.gripper = grip;
   if (avoid && !task.obstacles.empty()) {
@@ -113,7 +115,7 @@ std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequenc
     const bool avoid = task.avoid_obstacles && !task.obstacles.empty();
     BehaviorMotion m;
     m.behavior = b.name;
-    m.method = method_for(b.internal, b.post, avoid);
+    m.method = method_for(b.internal, b.post, avoid, b.pre == static_cast<int>(Condition::object_in_hand));
     Vec3 goal = hand;
     if (is_push(b)) {
       m.pushes_target = true;

@@ -31,7 +31,7 @@ std::optional<GenerationMethod> generation_method_from_string(std::string_view t
   return std::nullopt;
 }
 
-GenerationMethod method_for(int internal, int post, bool obstacles_present) {
+GenerationMethod method_for(int internal, int post, bool obstacles_present, bool holding) {
   if (internal < 0 || internal > 3)
     throw_input_error("Table 5", "internal constraint", std::to_string(internal),
                       "is not one of 0..3 (Table 1)");
@@ -39,6 +39,7 @@ GenerationMethod method_for(int internal, int post, bool obstacles_present) {
     throw_input_error("Table 5", "post-result", std::to_string(post),
                       "is not one of 0..4 (Table 1)");
   if (internal == 2) return GenerationMethod::reproduction;
+  if (post == 3 && holding) return method_for(internal, 1, obstacles_present);
   if (post == 3) return GenerationMethod::close_gripper;
   if (post == 4) return GenerationMethod::open_gripper;
   if (internal == 1 && post == 0) return GenerationMethod::rhythmic_dmp;

@@ -34,8 +34,13 @@ std::optional<GenerationMethod> generation_method_from_string(std::string_view t
 //   post 0 (no goal to reach): internal 1 -> rhythmic_dmp, whatever the obstacles: similar
 //   dynamics without a goal is the periodic primitive (Table 4's yo-yo motion, post 0, generated
 //   "by DMP" in Experiment 2); internal 0 -> the post-1 row (attractor, or potential_field with
-//   obstacles), toward whatever goal the caller gives.
+//   obstacles), toward whatever goal the caller gives;
+//   holding (the pre-condition is 3 too: the object is already in hand) with post 3: the gripper
+//   is closed already, so the motion is the post-1 row's (dmp for internal 1). Table 5 prints
+//   close_gripper for internal 1, post 3, but Experiment 2 generates the learned yo-yo motion
+//   {3, 1, 3} "by DMP"; the gripper stays closed.
 // InputError for internal outside 0..3 or post outside 0..4.
-GenerationMethod method_for(int internal, int post, bool obstacles_present = false);
+GenerationMethod method_for(int internal, int post, bool obstacles_present = false,
+                            bool holding = false);
 
 }  // namespace cogil

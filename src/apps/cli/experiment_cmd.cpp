@@ -1,3 +1,5 @@
+#include <filesystem>
+
 #include "apps/cli/common.h"
 #include "apps/experiments.h"
 #include "apps/learning_experiments.h"
@@ -17,6 +19,8 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--out", options->out, "Folder for the tables")->capture_default_str();
   cmd->add_flag("--json", options->json, "Print one JSON document");
   cmd->callback([options] {
+    if (std::filesystem::exists(options->out) && !std::filesystem::is_directory(options->out))
+      throw_input_error(options->out, "--out", "'" + options->out + "'", "is a file, not a folder");
     const RobotModel robot = read_robot_model(default_robot_urdf());
     ExperimentTable table;
     if (options->id == "1a") {

@@ -103,6 +103,17 @@ TEST(Cli, SequenceFindsPathOrNamesTheMissingBehavior) {
   EXPECT_TRUE(j["missing"].empty());
 }
 
+TEST(Cli, ExperimentIntoAFileIsBadInput) {
+  TempDir dir("cli_exp_out");
+  write_file(dir / "taken", "a file\n");
+  const CliRun r = run_cogil("experiment 1b --out " + (dir / "taken"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("taken"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(slurp(dir / "taken"), "a file\n");
+}
+
 // The demo's story, checked by what it leaves behind: the library it taught, the execution it ran
 // in physics, the answer it spoke.
 TEST(Cli, DemoTeachesPlansExecutesAndListens) {

@@ -18,6 +18,11 @@ TEST(GenerationMethod, Table5AsPrinted) {
   EXPECT_EQ(method_for(1, 1), M::dmp);
   EXPECT_EQ(method_for(1, 2), M::potential_field_dmp);
   EXPECT_EQ(method_for(1, 3), M::close_gripper);
+  // Experiment 2's yo-yo motion {3, 1, 3}: the object is in hand already, the motion is a DMP.
+  EXPECT_EQ(method_for(1, 3, false, true), M::dmp);
+  EXPECT_EQ(method_for(1, 3, true, true), M::potential_field_dmp);
+  EXPECT_EQ(method_for(0, 3, false, true), M::attractor);
+  EXPECT_EQ(method_for(1, 4, false, true), M::open_gripper);
   EXPECT_EQ(method_for(1, 4), M::open_gripper);
   for (int post = 0; post <= 4; ++post) {
     EXPECT_EQ(method_for(2, post), M::reproduction);
