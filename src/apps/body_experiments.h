@@ -52,4 +52,28 @@ struct TrialTally {
   std::string markdown() const;  // a paragraph and the list of disagreements
 };
 
+// Table 15 for one executed push of Experiment 1A ("1-L1" ... "1-R4"), in cm.
+struct PushEvaluation {
+  std::string id;
+  bool success = false;
+  bool early_target_contact = false;  // the hand touched the box before the push
+  double reaching = 0;         // eq 29: true tool point against the reaching goal
+  double pushing_dtw = 0;      // DTW of the executed push path against the demonstrations here
+  double overall_encoder = 0;  // mean error at the ends of reaching and pushing, from encoders
+  double overall_box = 0;      // the box's final position against the rehearsed one (the seed's
+                               // Kinect column: it sees where the box went)
+  Vec3 displacement = Vec3::Zero();
+};
+
+// Executes `plan` (a chosen single-arm push) with `options` and scores it as Table 15 does;
+// `demonstrations` are the pushes demonstrated at this location.
+PushEvaluation evaluate_push(const std::string& id, const RobotModel& robot, const Scene& scene,
+                             const Box& target, const Plan& plan,
+                             const std::vector<Demonstration>& demonstrations,
+                             const ExecutionOptions& options);
+
+// Table 15 beside the dissertation's numbers (markdown), and its averages in `summary.table15`.
+std::string table15_markdown(const std::vector<PushEvaluation>& pushes);
+Json table15_json(const std::vector<PushEvaluation>& pushes);
+
 }  // namespace cogil

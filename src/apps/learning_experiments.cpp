@@ -1,5 +1,8 @@
 #include "apps/learning_experiments.h"
 
+#include "apps/body_experiments.h"
+#include "execution/compensator.h"
+
 #include <cstdio>
 #include <random>
 
@@ -205,12 +208,23 @@ ExperimentTable experiment_1a(const RobotModel& robot) {
       "\n| location | box | command | sequence | decision | attempts | box moves "
       "|\n|---|---|---|---|---|---|---|\n";
   int feasible = 0, n = 0;
-  for (const char* dir : {"left", "right"})
+  std::vector<PushEvaluation> executed;
+  for (const char* dir : {"left", "right"}) {
+    // As far as the teachers pushed the box (about 20 cm), not the 7 cm default; the approach stops
+    // 10 cm from the face, not 6, because the executed pushes run on 1C's body, whose hand misses
+    // by 3-4 cm (at 6 cm the right hand touched the box early in three of the four right pushes).
+    double travel = 0;
+    const DemoSet& pushes = bundled_set(sets, std::string("pushing_") + dir);
+    for (const Demonstration& d : pushes.demonstrations)
+      travel += (d.target.end - d.target.start).norm() / pushes.demonstrations.size();
+    PlanOptions options;
+    options.task_defaults.push_distance = travel - robot.arm(Arm::right).hand_radius;
+    options.task_defaults.clearance = 10.0;
     for (std::size_t i = 0; i < 4; ++i) {
       const Box box{"box", kPushLocations[i], kBoxSize, "yellow"};
       const std::string command = std::string("push the box to the ") + dir;
       const Plan plan = plan_task(behaviors, {}, {}, robot, scene_with(box), "experiment 1a",
-                                  parse_command(command));
+                                  parse_command(command), options);
       const bool ok = plan.decision == Decision::right || plan.decision == Decision::left;
       Vec3 moved = Vec3::Zero();
       if (ok) moved = plan.attempts.back().rehearsal.target_displacement;
@@ -218,6 +232,17 @@ ExperimentTable experiment_1a(const RobotModel& robot) {
       ++n;
       std::string seq;
       for (const auto& b : plan.sequence.sequence) seq += (seq.empty() ? "" : ", ") + b;
+      // Table 15: the push executed on 1C's miscalibrated body (1A used no compensator), its
+      // path compared with the pushes demonstrated at this location.
+      if (ok) {
+        std::vector<Demonstration> here;
+        for (const Demonstration& d : pushes.demonstrations)
+          if ((d.target.start - box.position).norm() < 1e-6) here.push_back(d);
+        executed.push_back(evaluate_push(std::string("1-") + (dir[0] == 'l' ? "L" : "R") +
+                                             std::to_string(i + 1),
+                                         robot, scene_with(box), box, plan, here,
+                                         with_isac_body_error()));
+      }
       t.rows.push_back({{"part", "generation"},
                         {"location", i + 1},
                         {"position", to_json(box.position)},
@@ -226,6 +251,7 @@ ExperimentTable experiment_1a(const RobotModel& robot) {
                         {"decision", to_string(plan.decision)},
                         {"attempts", attempts_json(plan)},
                         {"target_displacement", to_json(moved)},
+                        {"executed", ok ? table15_json({executed.back()})["pushes"][0] : Json()},
                         {"message", plan.message}});
       t.markdown += "| " + std::to_string(i + 1) + " | " + vec(box.position, 0) + " | " + command +
                     " | " + seq + " | " + to_string(plan.decision) + " | " + verdicts(plan) +
@@ -233,13 +259,16 @@ ExperimentTable experiment_1a(const RobotModel& robot) {
       t.csv += "generation,\"" + command + " @" + std::to_string(i + 1) + "\",,,,,,,,,,,,,\"" +
                seq + "\",," + to_string(plan.decision) + ",\"" + verdicts(plan) + "\"\n";
     }
+  }
   t.summary = {{"sets", std::size(printed)},
                {"features_agree_with_table27", agree},
                {"pushes", n},
-               {"pushes_planned", feasible}};
+               {"pushes_planned", feasible},
+               {"table15", table15_json(executed)}};
   t.markdown += "\nStored features agree with Table 27 for " + std::to_string(agree) + " of " +
                 std::to_string(std::size(printed)) + " sets; " + std::to_string(feasible) + " of " +
                 std::to_string(n) + " pushes planned with one arm.\n";
+  t.markdown += table15_markdown(executed);
   return t;
 }
 

@@ -139,6 +139,15 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
   r.reach_commanded = motion[reach].trajectory.points.back();
   bool reach_measured = false;
 
+  KinematicsWorkspace fk;
+  auto end_behavior = [&] {
+    const std::size_t b = r.ends.size();
+    const int a = index(arms[b]);
+    forward_kinematics(robot, arms[b], world.joint_angles(arms[b]) + offset[a], fk);
+    r.ends.push_back({motion[b].behavior, arms[b], s.start[b], s.end[b],
+                      motion[b].trajectory.points.back(), world.tool_point(arms[b]),
+                      fk.tool_position});
+  };
   const Vec3 target0 = world.target_position();
   const double t_end = s.end.back() + options.final_time;
   const double dt = m->opt.timestep;
@@ -148,11 +157,7 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
   while (d->time < t_end) {
     const double t = d->time;
     while (active + 1 < motion.size() && s.start[active + 1] <= t) ++active;
-    while (r.ends.size() < motion.size() && t >= s.end[r.ends.size()]) {
-      const std::size_t b = r.ends.size();
-      r.ends.push_back({motion[b].behavior, arms[b], motion[b].trajectory.points.back(),
-                        world.tool_point(arms[b])});
-    }
+    while (r.ends.size() < motion.size() && t >= s.end[r.ends.size()]) end_behavior();
     if (!reach_measured && t >= s.end[reach]) {
       r.reach_actual = world.tool_point(arms[reach]);
       reach_measured = true;
@@ -194,9 +199,7 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
     }
   }
   if (!reach_measured) r.reach_actual = world.tool_point(arms[reach]);
-  for (std::size_t b = r.ends.size(); b < motion.size(); ++b)
-    r.ends.push_back({motion[b].behavior, arms[b], motion[b].trajectory.points.back(),
-                      world.tool_point(arms[b])});
+  while (r.ends.size() < motion.size()) end_behavior();
   r.reach_error = (r.reach_commanded - r.reach_actual).norm();
   r.target_displacement = world.target_position() - target0;
   r.displacement_along = r.target_displacement.dot(push_direction);
@@ -245,6 +248,16 @@ Json to_json(const ExecutionResult& r, bool with_trajectory) {
               {"actual", vec3(r.reach_actual)}}},
             {"sim_time", r.sim_time},
             {"wall_time", r.wall_time}};
+  Json ends = Json::array();
+  for (const BehaviorEnd& e : r.ends)
+    ends.push_back({{"behavior", e.behavior},
+                    {"arm", to_string(e.arm)},
+                    {"start", e.start},
+                    {"end", e.end},
+                    {"commanded", vec3(e.commanded)},
+                    {"actual", vec3(e.actual)},
+                    {"encoder", vec3(e.encoder)}});
+  j["behaviors"] = std::move(ends);
   if (r.obstacle_contact)
     j["contact"] = {{"link", r.contact_link}, {"with", r.contact_with}, {"time", r.contact_time}};
   if (with_trajectory) {

@@ -64,8 +64,10 @@ struct ExecutionSample {
 struct BehaviorEnd {
   std::string behavior;
   Arm arm = Arm::right;
+  double start = 0, end = 0;      // s: its first via point, the end of its hold
   Vec3 commanded = Vec3::Zero();  // cm
-  Vec3 actual = Vec3::Zero();     // cm
+  Vec3 actual = Vec3::Zero();     // cm, the true tool point
+  Vec3 encoder = Vec3::Zero();    // cm, where the encoders' reading puts it (forward kinematics)
 };
 
 struct ExecutionResult {

@@ -32,6 +32,26 @@ TEST(LearningExperiments, OneAStoresTable27AndPlansThePushes) {
   EXPECT_NE(t.csv.find("generation,"), std::string::npos);
 }
 
+// Table 15: the planned pushes executed on 1C's miscalibrated body without the compensator. As in
+// the seed none fails, the reach misses by a few cm (under the 12 cm threshold) and the pushes
+// follow the demonstrated ones within a few cm of DTW distance.
+TEST(LearningExperiments, OneAExecutesItsPushesAsTable15) {
+  const ExperimentTable t = experiment_1a(robot());
+  const Json& table15 = t.summary["table15"];
+  ASSERT_EQ(table15["pushes"].size(), t.summary["pushes_planned"].get<std::size_t>());
+  for (const Json& p : table15["pushes"]) {
+    EXPECT_TRUE(p["success"].get<bool>()) << p.dump();
+    EXPECT_FALSE(p["early_target_contact"].get<bool>()) << p.dump();
+    EXPECT_GT(p["reaching"].get<double>(), 0.5) << p.dump();  // the body's error shows
+    EXPECT_LT(p["reaching"].get<double>(), 12.0) << p.dump();
+    EXPECT_LT(p["pushing_dtw"].get<double>(), 8.0) << p.dump();
+  }
+  const Json& average = table15["average"];
+  EXPECT_GT(average["pushing_dtw"].get<double>(), 0.0);
+  EXPECT_LT(average["overall_box"].get<double>(), 12.0);
+  EXPECT_NE(t.markdown.find("| 1-R4 |"), std::string::npos);
+}
+
 TEST(LearningExperiments, OneBFitsTheGaussianOfSuccessfulPushPoints) {
   const ExperimentTable t = experiment_1b(robot());
   const Json& s = t.summary;
