@@ -116,6 +116,9 @@ std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequenc
     BehaviorMotion m;
     m.behavior = b.name;
     m.method = method_for(b.internal, b.post, avoid, b.pre == static_cast<int>(Condition::object_in_hand));
+    const int in_hand = static_cast<int>(Condition::object_in_hand);
+    m.holds_target = b.pre == in_hand;
+    m.touches_target = m.holds_target || b.post == in_hand || (next && next->post == in_hand);
     Vec3 goal = hand;
     if (is_push(b)) {
       m.pushes_target = true;

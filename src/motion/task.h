@@ -42,6 +42,8 @@ struct BehaviorMotion {
   GenerationMethod method = GenerationMethod::attractor;
   Trajectory trajectory;
   bool pushes_target = false;  // the hand may touch the target, which then moves
+  bool touches_target = false;  // the hand closes on the target: the reach to a grasp, the grasp
+  bool holds_target = false;    // the target is in hand (pre-condition 3) and moves with it
   Vec3 push_direction = Vec3::Zero();
 };
 

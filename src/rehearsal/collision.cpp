@@ -61,7 +61,7 @@ void CollisionChecker::advance_target(const Vec3& d, double hand_radius) {
 }
 
 Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& d,
-                                CollisionReport& report) {
+                                CollisionReport& report, bool hand_touches, bool in_hand) {
   forward_kinematics(model_, arm_, q, ws_);  // eq 77
   const ArmModel& a = model_.arm(arm_);
   const auto& p = ws_.joint_positions;
@@ -86,6 +86,7 @@ Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& 
         return hit(Verdict::collision_obstacle, s.link, scene_.obstacles[i].name.c_str());
     if (std::min(s.a.z(), s.b.z()) - s.radius < scene_.table_z && s.a.x() > 0)
       return hit(Verdict::collision_obstacle, s.link, "table");
+    if (in_hand || (s.is_hand && hand_touches)) continue;
     const double margin = s.is_hand && pushing ? s.radius - options_.contact_tolerance : s.radius;
     if (segment_hits(moved, margin, s.a, s.b))
       return hit(Verdict::collision_object, s.link, target_.name.c_str());

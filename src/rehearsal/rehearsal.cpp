@@ -116,7 +116,8 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
       for (int s = 1; s <= steps; ++s) {
         const JointVector qs = from + (ik.q - from) * (static_cast<double>(s) / steps);
         CollisionReport report;
-        const Verdict v = checker.check(qs, m.pushes_target, m.push_direction, report);
+        const Verdict v = checker.check(qs, m.pushes_target, m.push_direction, report,
+                                        m.touches_target, m.holds_target);
         if (v != Verdict::ok) {
           out.link = report.link;
           out.obstacle = report.box;
