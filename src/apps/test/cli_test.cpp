@@ -123,6 +123,7 @@ TEST(Cli, DemoTeachesPlansExecutesAndListens) {
   EXPECT_NE(r.out.find("I have not learned 'pushing right' yet"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("starting; reaching; pushing right; ending;"), std::string::npos);
   EXPECT_NE(r.out.find("starting; reaching; grasping; yo-yo motion; ending;"), std::string::npos);
+  EXPECT_NE(r.out.find("I will play the yo-yo with my"), std::string::npos);  // learned, rehearsed
   const json lib = json::parse(run_cogil("library --library " + (dir / "demo/library.db") +
                                          " --json").out);
   std::map<std::string, std::array<int, 3>> learned;
