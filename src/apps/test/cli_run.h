@@ -55,6 +55,21 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// A bundled demonstration file or set folder: $COGIL_DATA/demos/<path>.
+inline std::string demos(const std::string& path) {
+  const char* data = std::getenv("COGIL_DATA");
+  return std::string(data ? data : COGIL_SOURCE_DIR "/data") + "/demos/" + path;
+}
+
+// run_cogil() with `input_file` on stdin.
+inline CliRun run_with_input(const std::string& args, const std::string& input_file) {
+  const std::string out = input_file + ".out", err = input_file + ".err";
+  const std::string command = std::string(COGIL_BINARY_DIR) + "/cogil " + args + " <" + input_file +
+                              " >" + out + " 2>" + err;
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
 inline void write_file(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }

@@ -14,11 +14,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string demos(const std::string& set) {
-  const char* data = std::getenv("COGIL_DATA");
-  return std::string(data ? data : COGIL_SOURCE_DIR "/data") + "/demos/" + set;
-}
-
 // Every file of a bundled set, space-separated.
 std::string set_files(const std::string& set) {
   std::vector<std::string> names;
@@ -229,14 +224,6 @@ TEST(TeachCli, BadInputExitsTwoAndLeavesTheLibraryAsItWas) {
                 .status,
             2);
   EXPECT_FALSE(std::filesystem::exists(fresh));
-}
-
-CliRun run_with_input(const std::string& args, const std::string& input_file) {
-  const std::string out = input_file + ".out", err = input_file + ".err";
-  const std::string command = std::string(COGIL_BINARY_DIR) + "/cogil " + args + " <" + input_file +
-                              " >" + out + " 2>" + err;
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
 
 TEST(DialogueCli, LearnsABehaviorFromBundledFiles) {

@@ -15,19 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string demos(const std::string& file) {
-  const char* data = std::getenv("COGIL_DATA");
-  return std::string(data ? data : COGIL_SOURCE_DIR "/data") + "/demos/" + file;
-}
-
-CliRun run_with_input(const std::string& args, const std::string& input_file) {
-  const std::string out = input_file + ".out", err = input_file + ".err";
-  const std::string command = std::string(COGIL_BINARY_DIR) + "/cogil " + args + " <" + input_file +
-                              " >" + out + " 2>" + err;
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
-
 TEST(ListenCli, UnderstandsASpokenCommand) {
   TempDir dir("listen");
   speak("could you push the box to the left", dir / "left.wav", {"en-us", 150, 50});
