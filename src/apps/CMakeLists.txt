@@ -25,3 +25,4 @@ target_link_libraries(cogil_apps PUBLIC cogil::execution)
 cogil_test(voice_cli_test SOURCES test/voice_cli_test.cpp DEPS cogil::speech)
 add_dependencies(voice_cli_test cogil)
 cogil_test(body_experiments_test SOURCES test/body_experiments_test.cpp DEPS cogil::apps)
+target_sources(cogil_apps PRIVATE experiment_2.cpp)  # Experiment 2, split from learning_experiments.cpp

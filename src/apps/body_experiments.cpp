@@ -17,17 +17,21 @@ std::vector<ArmTrial> arm_trials(const RobotModel& robot, const Scene& scene, co
   for (const Attempt& a : plan.attempts) {
     if (a.arm == "both") continue;
     const Rehearsal& r = a.rehearsal;
-    ArmTrial t{a.arm, a.arm == chosen ? "chosen" : r.ok() ? "approved" : "forced", r.verdict, "",
+    ArmTrial t{a.arm,
+               a.arm == chosen ? "chosen"
+               : r.ok()        ? "approved"
+                               : "forced",
+               r.verdict,
+               "",
                {}};
     if (!r.link.empty()) t.where = r.link + " against " + r.obstacle + " ";
     if (!r.ok()) t.where += "at via point " + std::to_string(r.via_point) + " of " + r.behavior;
-    t.execution = execute(robot, scene, target, *arm_from_string(a.arm), a.motion,
-                          a.rehearsal.joint_path, o);
+    t.execution =
+        execute(robot, scene, target, *arm_from_string(a.arm), a.motion, a.rehearsal.joint_path, o);
     out.push_back(std::move(t));
   }
   if (plan.decision == Decision::both)
-    out.push_back(
-        {"both", "chosen", Verdict::ok, "", execute_plan(robot, scene, target, plan, o)});
+    out.push_back({"both", "chosen", Verdict::ok, "", execute_plan(robot, scene, target, plan, o)});
   return out;
 }
 
@@ -111,8 +115,7 @@ std::string TrialTally::markdown() const {
     s += "- " + d["case"].get<std::string>() + ", " + d["arm"].get<std::string>() +
          " arm: rehearsal " + d["verdict"].get<std::string>() +
          (d["where"].get<std::string>().empty() ? "" : " (" + d["where"].get<std::string>() + ")") +
-         ", physics " +
-         d["physics"].get<std::string>() + "\n";
+         ", physics " + d["physics"].get<std::string>() + "\n";
   return s;
 }
 
@@ -158,10 +161,10 @@ namespace {
 
 // Table 15 as printed: reaching, pushing, overall (encoder), overall (Kinect camera).
 const std::map<std::string, std::array<double, 4>> kTable15 = {
-    {"1-L1", {4.91, 4.00, 1.66, 3.04}}, {"1-L2", {4.21, 5.99, 1.06, 4.53}},
-    {"1-L3", {1.57, 1.13, 0.91, 5.17}}, {"1-L4", {2.20, 0.99, 0.22, 6.02}},
+    {"1-L1", {4.91, 4.00, 1.66, 3.04}},  {"1-L2", {4.21, 5.99, 1.06, 4.53}},
+    {"1-L3", {1.57, 1.13, 0.91, 5.17}},  {"1-L4", {2.20, 0.99, 0.22, 6.02}},
     {"1-R1", {1.73, 11.05, 1.05, 3.62}}, {"1-R2", {10.76, 6.48, 4.62, 0.20}},
-    {"1-R3", {0.82, 0.47, 2.73, 1.19}}, {"1-R4", {0.88, 4.79, 1.41, 0.97}}};
+    {"1-R3", {0.82, 0.47, 2.73, 1.19}},  {"1-R4", {0.88, 4.79, 1.41, 0.97}}};
 constexpr std::array<double, 4> kTable15Average = {3.38, 4.36, 1.71, 3.09};
 
 std::array<double, 4> values(const PushEvaluation& e) {
@@ -215,11 +218,15 @@ Json table15_json(const std::vector<PushEvaluation>& pushes) {
   const std::array<double, 4> a = pushes.empty() ? std::array<double, 4>{} : average(pushes);
   return {{"pushes", rows},
           {"average",
-           {{"reaching", a[0]}, {"pushing_dtw", a[1]}, {"overall_encoder", a[2]},
+           {{"reaching", a[0]},
+            {"pushing_dtw", a[1]},
+            {"overall_encoder", a[2]},
             {"overall_box", a[3]}}},
           {"dissertation_average",
-           {{"reaching", kTable15Average[0]}, {"pushing_dtw", kTable15Average[1]},
-            {"overall_encoder", kTable15Average[2]}, {"overall_box", kTable15Average[3]}}}};
+           {{"reaching", kTable15Average[0]},
+            {"pushing_dtw", kTable15Average[1]},
+            {"overall_encoder", kTable15Average[2]},
+            {"overall_box", kTable15Average[3]}}}};
 }
 
 }  // namespace cogil

@@ -57,7 +57,7 @@ struct PushEvaluation {
   std::string id;
   bool success = false;
   bool early_target_contact = false;  // the hand touched the box before the push
-  double reaching = 0;         // eq 29: true tool point against the reaching goal
+  double reaching = 0;                // eq 29: true tool point against the reaching goal
   double pushing_dtw = 0;      // DTW of the executed push path against the demonstrations here
   double overall_encoder = 0;  // mean error at the ends of reaching and pushing, from encoders
   double overall_box = 0;      // the box's final position against the rehearsed one (the seed's

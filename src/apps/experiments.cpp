@@ -76,7 +76,8 @@ ExperimentTable experiment_3a(const RobotModel& robot) {
   for (const Json& loc : data.at("locations")) {
     Scene scene;
     scene.table_z = data.value("table_z", -46.0);
-    Box box{"box", JsonField(loc, file, "locations").at("position").vec3(), Vec3(18, 18, 12), "yellow"};
+    Box box{"box", JsonField(loc, file, "locations").at("position").vec3(), Vec3(18, 18, 12),
+            "yellow"};
     scene.objects.push_back(box);
     const Plan plan = plan_scene(robot, scene, data.value("command", "push the box to the right"));
     const std::string reported = reported_decision(loc.at("reported"));
@@ -106,7 +107,8 @@ ExperimentTable experiment_3a(const RobotModel& robot) {
   }
   t.summary = {{"locations", n}, {"agree_with_table6", agree}};
   tally.write_summary(t.summary);
-  t.markdown += "\nAgreement with Table 6: " + std::to_string(agree) + " of " + std::to_string(n) + ".\n";
+  t.markdown +=
+      "\nAgreement with Table 6: " + std::to_string(agree) + " of " + std::to_string(n) + ".\n";
   t.markdown += tally.markdown();
   return t;
 }

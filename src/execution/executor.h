@@ -22,8 +22,8 @@ struct ExecutionOptions {
   // reach by up to 3 cm and cut its corners, so arms the rehearsal approved touched obstacles
   // (Exp. 3B-5a-3, 6a-3, 7a-3); at 6 Hz none does.
   double control_bandwidth_hz = 6.0;
-  double settle_time = 0.5;           // s held at the end of each behavior
-  double final_time = 0.5;            // s after the last behavior: the pushed target comes to rest
+  double settle_time = 0.5;  // s held at the end of each behavior
+  double final_time = 0.5;   // s after the last behavior: the pushed target comes to rest
   // The body's systematic error (Experiment 1C): encoder reading minus true angle per joint, in
   // degrees. Zero is a perfectly calibrated arm.
   JointVector encoder_offset_right_deg = JointVector::Zero();

@@ -20,7 +20,7 @@ Vec3 direction_vector(const std::string& direction);
 // The task parameters θ of eq 52 that generation needs.
 struct Task {
   Box target;
-  std::string direction;        // "" when the goal has none
+  std::string direction;  // "" when the goal has none
   std::vector<Box> obstacles;
   bool avoid_obstacles = false;  // the command's "while avoiding obstacles"
   double push_distance = 3.0;    // cm the tool point travels past the pushed face (the target
@@ -33,7 +33,7 @@ struct Task {
   // struck fast slides on after the hand stops: pushed at 25 cm/s the simulated box of Exp. 3A's
   // location 1 went 14.6 cm for the rehearsal's 7.0; at 8 cm/s it goes 7.06 (12: 7.85).
   double push_speed = 8.0;
-  double dt = 0.1;                   // s between via points
+  double dt = 0.1;  // s between via points
 };
 
 // One behavior's share of the motion.
@@ -41,7 +41,7 @@ struct BehaviorMotion {
   std::string behavior;
   GenerationMethod method = GenerationMethod::attractor;
   Trajectory trajectory;
-  bool pushes_target = false;  // the hand may touch the target, which then moves
+  bool pushes_target = false;   // the hand may touch the target, which then moves
   bool touches_target = false;  // the hand closes on the target: the reach to a grasp, the grasp
   bool holds_target = false;    // the target is in hand (pre-condition 3) and moves with it
   Vec3 push_direction = Vec3::Zero();

@@ -59,8 +59,8 @@ TEST(BodyExperiments, TheRehearsalNeverApprovesAnUnsafeMotionOnRandomScenes) {
     tally.add(id, trials);
     for (const ArmTrial& t : trials) {
       approved += t.approved();
-      EXPECT_FALSE(t.unsafe()) << id << ", box at " << scene.objects[0].position.transpose()
-                               << ", " << t.arm << ": " << describe(trials);
+      EXPECT_FALSE(t.unsafe()) << id << ", box at " << scene.objects[0].position.transpose() << ", "
+                               << t.arm << ": " << describe(trials);
     }
   }
   std::cerr << tally.markdown();
@@ -92,8 +92,8 @@ TEST(BodyExperiments, ArmTrialsExecuteTheChosenAndTheForcedArm) {
   EXPECT_EQ(tally.disagreements.size(), static_cast<std::size_t>(tally.trials - tally.agree));
   Json summary;
   tally.write_summary(summary);
-  for (const char* key : {"arm_trials", "rehearsal_physics_agreement", "unsafe_approvals",
-                          "disagreements"})
+  for (const char* key :
+       {"arm_trials", "rehearsal_physics_agreement", "unsafe_approvals", "disagreements"})
     EXPECT_TRUE(summary.contains(key)) << key;
 }
 

@@ -51,7 +51,8 @@ TEST(PlanCli, LearnWhenTheBehaviorIsMissing) {
   TempDir dir("plan_learn");
   const std::string db = dir / "empty.db";
   const std::string scene = scene_file(
-      dir, "s.json", R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}]})");
+      dir, "s.json",
+      R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}]})");
   const CliRun r = run_cogil("plan --library " + db + " --scene " + scene +
                              " --command \"push the box to the right\" --json");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -100,8 +101,9 @@ TEST(PlanCli, BadScenesExitTwoNamingTheField) {
 void expect_safe_rehearsal(const json& j, int& trials, int& agree) {
   const json& s = j["summary"];
   EXPECT_EQ(s["unsafe_approvals"].get<int>(), 0) << s["disagreements"].dump(1);
-  EXPECT_EQ(s["disagreements"].size(), static_cast<std::size_t>(s["arm_trials"].get<int>() -
-                                                                s["rehearsal_physics_agree"].get<int>()));
+  EXPECT_EQ(s["disagreements"].size(),
+            static_cast<std::size_t>(s["arm_trials"].get<int>() -
+                                     s["rehearsal_physics_agree"].get<int>()));
   for (const json& d : s["disagreements"]) EXPECT_NE(d["verdict"], "ok") << d.dump();
   EXPECT_TRUE(j["rows"][0].contains("trials"));
   trials += s["arm_trials"].get<int>();
@@ -140,7 +142,8 @@ TEST(BenchCli, ReportsEveryStage) {
   const CliRun r = run_cogil("bench --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
-  for (const char* key : {"bsg_us", "bg_right_us", "bg_left_us", "irs_right_us", "irs_left_us", "plan_us"}) {
+  for (const char* key :
+       {"bsg_us", "bg_right_us", "bg_left_us", "irs_right_us", "irs_left_us", "plan_us"}) {
     ASSERT_TRUE(j.contains(key)) << key;
     EXPECT_GT(j[key].get<double>(), 0) << key;
   }
@@ -158,7 +161,9 @@ TEST(ExecuteCli, PushMovesTheBoxInPhysicsAndAForcedArmRuns) {
   run_cogil("library --library " + db + " --add reaching --pre 0 --internal 0 --post 1");
   run_cogil("library --library " + db + " --add \"pushing right\" --pre 1 --internal 0 --post 1");
   const std::string scene = dir / "s.json";
-  write_file(scene, R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}]})");
+  write_file(
+      scene,
+      R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}]})");
   CliRun r = run_cogil("execute --library " + db + " --scene " + scene +
                        " --command \"push the box to the right\" --json");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -175,7 +180,9 @@ TEST(ExecuteCli, PushMovesTheBoxInPhysicsAndAForcedArmRuns) {
   EXPECT_EQ(j["decision"], "right");
   EXPECT_EQ(j["execution"]["arm"], "left");
   EXPECT_EQ(run_cogil("execute --library " + db + " --scene " + scene +
-                      " --command \"push the box to the right\" --arm middle").status, 2);
+                      " --command \"push the box to the right\" --arm middle")
+                .status,
+            2);
 }
 
 // A scene whose boxes start inside one another cannot be simulated: exit 2 and one line naming
@@ -184,10 +191,11 @@ TEST(ExecuteCli, PushMovesTheBoxInPhysicsAndAForcedArmRuns) {
 TEST(ExecuteCli, InterpenetratingSceneExitsTwoWithOneLine) {
   TempDir dir("execute_bad");
   const std::string db = table4_library(dir);
-  for (const char* body :
-       {R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}],
+  for (
+      const char* body :
+      {R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}],
             "obstacles": [{"name": "wall", "position": [45, -40, -46], "size": [5, 5, 20]}]})",
-        R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]},
+       R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]},
                                         {"name": "cup", "position": [45, -35, -46], "size": [5, 5, 5]}]})"}) {
     const std::string scene = scene_file(dir, "s.json", body);
     const CliRun r = run_cogil("execute --library " + db + " --scene " + scene +
