@@ -42,7 +42,7 @@ void validate(const std::vector<BehaviorMotion>& motion, const std::vector<Arm>&
                       "entries for " + std::to_string(total) + " via points");
   for (std::size_t k = 0; k < joint_path.size(); ++k)
     if (!joint_path[k].allFinite())
-      throw_input_error("joint_path", "[" + std::to_string(k) + "]", "", "is not finite");
+      throw_input_error("joint_path[" + std::to_string(k) + "]", "", "", "is not finite");
 }
 
 // The commanded joint motion of both arms: rehearsed or IK-solved angles at the via points'
