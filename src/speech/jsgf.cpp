@@ -125,8 +125,10 @@ std::string command_jsgf() {
     g << bar << w;
     bar = " | ";
   }
-  g << ";\n<cue> = that's the <ordinal> demonstration | i am ready | stop recording"
-       " | that's the end of the demonstrations;\n";
+  // parse_dialogue_cue() takes "that is" and "this is" for "that's"; a speaker says them too.
+  g << ";\n<this_is> = that's | that is | this is;\n"
+       "<cue> = <this_is> the <ordinal> demonstration | i am ready | stop recording"
+       " | <this_is> the end of the demonstrations;\n";
   g << "public <utterance> = <command> | <cue>;\n";
   return g.str();
 }
@@ -141,7 +143,7 @@ std::vector<std::string> grammar_words() {
         if (seen.insert(w).second) words.push_back(w);
   }
   for (const std::string& sentence : cue_sentences())
-    for (const std::string& w : split(sentence))
+    for (const std::string& w : split(sentence + " that is this"))
       if (seen.insert(w).second) words.push_back(w);
   return words;
 }

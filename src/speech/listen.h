@@ -20,12 +20,14 @@ struct Levels {
 };
 Levels measure_levels(const Audio& audio);
 
-// Thresholds. The gap's 1.8 nats per frame lies between the commands and the off-task speech of
-// the espeak-ng test set (commands: 99th percentile 1.55, largest 1.93; off-task: smallest 2.08).
+// Thresholds. The gap's 2.5 nats per frame lies above every command of the espeak-ng test set
+// (largest 2.39, median 0.61) and below all but 6 of its 160 off-task utterances (median 3.8); on
+// eight voices the test set does not use, commands reach 2.4-3.0 while off-task speech starts at
+// 2.34 (1 of 96 accepted): a compromise for voices it was not calibrated on.
 struct ListenOptions {
   double min_loudest_dbfs = -50;   // quieter than this is silence
   double min_contrast_db = 10;     // loudest minus floor: less is steady noise, not speech
-  double max_gap_per_frame = 1.8;  // Decoding::gap_per_frame above this: not a grammar sentence
+  double max_gap_per_frame = 2.5;  // Decoding::gap_per_frame above this: not a grammar sentence
 };
 
 enum class Rejection { none, silence, steady_noise, no_sentence, off_grammar, unparsable };

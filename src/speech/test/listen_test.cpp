@@ -150,6 +150,46 @@ TEST(Listen, RejectsOffTaskSpeech) {
   EXPECT_GE(rate, 0.90);
 }
 
+// Voices the thresholds were not set on (espeak-ng's default voices and variants): measured, with
+// a floor that catches a regression, not the test set's 98 %.
+TEST(Listen, OtherVoicesAreMostlyUnderstoodAndOffTaskSpeechStillRejected) {
+  const std::vector<Voice> voices = {{"en-us", 175, 50}, {"en-gb", 160, 50},
+                                     {"en-us+f3", 150, 60}, {"en-us+m3", 170, 45}};
+  const char* commands[] = {"push the box to the right", "could you push the box to the left",
+                            "play the yo-yo", "push the box forward while avoiding obstacles",
+                            "reach the object", "push the cube backward", "release the box",
+                            "i will show you how to use the reaching the object behavior",
+                            "wave the toy", "that is the third demonstration"};
+  const char* off_task[] = {"what time is it", "please pass me the salt", "how are you doing",
+                            "bring me a cup of coffee", "good morning robot"};
+  std::vector<std::string> paths(voices.size() * (std::size(commands) + std::size(off_task)));
+  parallel_for(paths.size(), 2, [&](std::size_t i, int) {
+    const std::size_t per_voice = std::size(commands) + std::size(off_task);
+    const std::size_t k = i % per_voice;
+    const char* text = k < std::size(commands) ? commands[k] : off_task[k - std::size(commands)];
+    paths[i] = spoken_wav(text, voices[i / per_voice], false);
+  });
+  Recognizer recognizer;
+  int understood = 0, accepted = 0, n_commands = 0, n_off = 0;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const std::size_t k = i % (std::size(commands) + std::size(off_task));
+    const ListenResult r = understand(recognizer, read_utterance(paths[i]));
+    if (k < std::size(commands)) {
+      ++n_commands;
+      const auto want_cue = parse_dialogue_cue(commands[k]);
+      understood += want_cue ? (r.cue && r.cue->kind == want_cue->kind)
+                             : (r.command && same_parse(*r.command, parse_command(commands[k])));
+    } else {
+      ++n_off;
+      accepted += r.understood();
+    }
+  }
+  std::printf("other voices: %d of %d commands understood, %d of %d off-task accepted\n",
+              understood, n_commands, accepted, n_off);
+  EXPECT_GE(understood, n_commands * 6 / 10);
+  EXPECT_LE(accepted, n_off / 10);
+}
+
 TEST(Listen, RejectsSilenceAndNoise) {
   Recognizer recognizer;
   int rejected = 0;
