@@ -7,5 +7,5 @@ cogil_test(primitives_test
           test/potential_field_test.cpp test/reproduction_test.cpp test/generation_method_test.cpp
           test/json_test.cpp
           test/no_allocation_test.cpp
-  DEPS cogil::primitives)
+  DEPS cogil::primitives cogil_heap_counter)
 cogil_benchmark(primitives_bench SOURCES bench/primitives_bench.cpp DEPS cogil::primitives)

@@ -6,5 +6,5 @@ target_compile_definitions(cogil_robot PRIVATE COGIL_SOURCE_DIR="${PROJECT_SOURC
 cogil_test(robot_test
            SOURCES test/urdf_reader_test.cpp test/kinematics_test.cpp test/reachability_test.cpp
                    test/allocation_test.cpp
-           DEPS cogil::robot)
+           DEPS cogil::robot cogil_heap_counter)
 cogil_benchmark(robot_bench SOURCES bench/robot_bench.cpp DEPS cogil::robot)

@@ -2,28 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include "core/test/heap_counter.h"
+
 #include <cmath>
 #include <cstdlib>
-#include <new>
 #include <random>
 
-// Counts operator new calls program-wide, to check that dtw() with a workspace allocates nothing.
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-
+// dtw() with a workspace allocates nothing (core/test/heap_counter.h counts program-wide).
 namespace cogil {
 namespace {
 
@@ -145,13 +130,13 @@ TEST(Dtw, NoHeapAllocationWithAGrownWorkspace) {
   const Eigen::Matrix3Xd c = random_walk(90, 3);
   DtwWorkspace ws;
   dtw(a, b, kNoWindow, &ws);  // grows the workspace
-  const long before = g_allocations.load();
+  const long before = test::heap_allocations();
   double sum = 0;
   for (int i = 0; i < 10; ++i) sum += dtw(a, b, 10, &ws) + dtw(c, a, kNoWindow, &ws);
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(test::heap_allocations(), before);
   EXPECT_GT(sum, 0);
   dtw(a, b);  // without a workspace: its own rows (the counter does count)
-  EXPECT_GT(g_allocations.load(), before);
+  EXPECT_GT(test::heap_allocations(), before);
 }
 
 TEST(Dtw, RejectsMismatchedInput) {

@@ -1,23 +1,11 @@
 // A per-via-point collision check allocates nothing on the heap.
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include "core/test/heap_counter.h"
+
 #include <cstdlib>
-#include <new>
 
 #include "rehearsal/collision.h"
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace cogil {
 namespace {
@@ -32,13 +20,13 @@ TEST(RehearsalAllocation, CollisionCheckDoesNotAllocate) {
   JointVector q = model.arm(Arm::right).home;
   CollisionReport report;
   int collisions = 0;
-  const long before = allocations.load();
+  const long before = test::heap_allocations();
   for (int i = 0; i < 200; ++i) {
     q[0] += 0.01;
     q[2] += 0.005;
     collisions += checker.check(q, i % 2 == 0, -Vec3::UnitY(), report) != Verdict::ok;
   }
-  EXPECT_EQ(allocations.load() - before, 0);
+  EXPECT_EQ(test::heap_allocations() - before, 0);
   (void)collisions;
 }
 
