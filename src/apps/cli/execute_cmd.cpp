@@ -1,34 +1,29 @@
 #include <fstream>
 
-#include "apps/cli/common.h"
+#include "apps/cli/plan_inputs.h"
 #include "apps/plan_report.h"
 #include "core/error.h"
-#include "core/files.h"
 #include "execution/executor.h"
 
 namespace cogil::cli {
 
 void add_execute_command(CLI::App& app) {
-  struct Options {
-    std::string library, scene, command, robot, arm, save;
+  struct Options : PlanInputs {
+    std::string arm, save;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "execute", "Plan, then run the chosen (or forced) arm in the MuJoCo physics simulation");
-  cmd->add_option("--library", options->library, "The library file (SQLite)")->required();
-  cmd->add_option("--scene", options->scene, "The scene file (JSON)")->required();
-  cmd->add_option("--command", options->command, "The command")->required();
+  options->add_options(cmd);
   cmd->add_option("--arm", options->arm, "Force this arm, even against the rehearsal")
       ->check(CLI::IsMember({"right", "left"}));
-  cmd->add_option("--robot", options->robot, "The robot description (URDF)");
   cmd->add_option("--save", options->save, "Write the simulated trajectory (JSON) here");
   cmd->add_flag("--json", options->json, "Print one JSON document");
   cmd->callback([options] {
-    const Command command = parse_command(options->command);
-    const Scene scene = read_scene(options->scene);
-    const RobotModel robot =
-        read_robot_model(options->robot.empty() ? default_robot_urdf() : options->robot);
+    const Command command = options->parsed_command();
+    const Scene scene = options->read_scene_file();
+    const RobotModel robot = options->robot_model();
     const BehaviorLibrary library(options->library);
     PlanOptions plan_options;
     plan_options.rehearse_every_arm = !options->arm.empty();

@@ -1,27 +1,21 @@
-#include "apps/cli/common.h"
+#include "apps/cli/plan_inputs.h"
 #include "apps/plan_report.h"
-#include "core/files.h"
 
 namespace cogil::cli {
 
 void add_plan_command(CLI::App& app) {
-  struct Options {
-    std::string library, scene, command, robot;
+  struct Options : PlanInputs {
     bool json = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "plan", "Parse, sequence, generate, rehearse and decide (nothing moves)");
-  cmd->add_option("--library", options->library, "The library file (SQLite)")->required();
-  cmd->add_option("--scene", options->scene, "The scene file (JSON)")->required();
-  cmd->add_option("--command", options->command, "The command")->required();
-  cmd->add_option("--robot", options->robot, "The robot description (URDF)");
+  options->add_options(cmd);
   cmd->add_flag("--json", options->json, "Print one JSON document");
   cmd->callback([options] {
-    const Command command = parse_command(options->command);
-    const Scene scene = read_scene(options->scene);
-    const RobotModel robot =
-        read_robot_model(options->robot.empty() ? default_robot_urdf() : options->robot);
+    const Command command = options->parsed_command();
+    const Scene scene = options->read_scene_file();
+    const RobotModel robot = options->robot_model();
     const BehaviorLibrary library(options->library);
     const Plan plan = plan_task(library, robot, scene, options->scene, command);
     if (options->json) return print_json(plan_json(plan));
