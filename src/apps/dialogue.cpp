@@ -77,10 +77,9 @@ std::string Dialogue::cue(const DialogueCue& c) {
       if (!recorded_) return "I saw no demonstration while recording.";
       const Demonstration& d = files_.back().demonstration;
       char text[160];
-      std::snprintf(text, sizeof text,
-                    "Stopped recording. The %s demonstration has %zu samples over %.1f s.",
-                    ordinal(which).c_str(), d.samples.size(),
-                    d.samples.back().t - d.samples.front().t);
+      std::snprintf(
+          text, sizeof text, "Stopped recording. The %s demonstration has %zu samples over %.1f s.",
+          ordinal(which).c_str(), d.samples.size(), d.samples.back().t - d.samples.front().t);
       return text;
     }
     case CueKind::end_of_demonstrations:

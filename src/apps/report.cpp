@@ -30,7 +30,8 @@ std::string graph_dot(const BehaviorGraph& graph) {
     out += "  " + quoted(b.name) + " [label=\"" + b.name + "\\n" + std::to_string(b.pre) + " / " +
            std::to_string(b.internal) + " / " + std::to_string(b.post) + "\"];\n";
   for (auto [from, to] : graph.edges())
-    out += "  " + quoted(graph.nodes()[from].name) + " -> " + quoted(graph.nodes()[to].name) + ";\n";
+    out +=
+        "  " + quoted(graph.nodes()[from].name) + " -> " + quoted(graph.nodes()[to].name) + ";\n";
   return out + "}\n";
 }
 

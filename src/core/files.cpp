@@ -35,7 +35,8 @@ std::vector<Box> parse_boxes(const JsonField& parent, const std::string& key,
 bool stands_on_something(const Box& box, double table_z, const std::vector<const Box*>& all) {
   if (std::abs(box.position.z() - table_z) <= kOnSurfaceTolerance) return true;
   for (const Box* other : all)
-    if (other != &box && std::abs(box.position.z() - other->max_corner().z()) <= kOnSurfaceTolerance)
+    if (other != &box &&
+        std::abs(box.position.z() - other->max_corner().z()) <= kOnSurfaceTolerance)
       return true;
   return false;
 }
@@ -62,9 +63,9 @@ Scene parse_scene(const Json& json, const std::string& where) {
   }
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (!stands_on_something(*all[i], scene.table_z, all))
-      throw_input_error(where, paths[i] + ".position[2]", std::to_string(all[i]->position.z()),
-                        "is not on the table (table_z " + std::to_string(scene.table_z) +
-                            ") nor on another box");
+      throw_input_error(
+          where, paths[i] + ".position[2]", std::to_string(all[i]->position.z()),
+          "is not on the table (table_z " + std::to_string(scene.table_z) + ") nor on another box");
     for (std::size_t j = i + 1; j < all.size(); ++j)
       if (overlaps(*all[i], *all[j]))
         throw_input_error(where, paths[i] + " and " + paths[j],
@@ -79,7 +80,9 @@ Scene parse_scene(const Json& json, const std::string& where) {
   return scene;
 }
 
-Scene read_scene(const std::string& path) { return parse_scene(read_json_file(path), path); }
+Scene read_scene(const std::string& path) {
+  return parse_scene(read_json_file(path), path);
+}
 
 Demonstration parse_demonstration(const Json& json, const std::string& where) {
   const JsonField root(json, where);
@@ -126,7 +129,9 @@ Demonstration read_demonstration(const std::string& path) {
   return parse_demonstration(read_json_file(path), path);
 }
 
-Json to_json(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json to_json(const Vec3& v) {
+  return Json::array({v.x(), v.y(), v.z()});
+}
 
 Json to_json(const Box& box) {
   Json j = {{"name", box.name}, {"position", to_json(box.position)}, {"size", to_json(box.size)}};

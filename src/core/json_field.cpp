@@ -20,12 +20,15 @@ Json read_json_file(const std::string& path) {
   } catch (const Json::parse_error& e) {
     std::string why = e.what();
     const auto colon = why.find("parse error");
-    throw_input_error(path, "", "", "is not valid JSON (" + why.substr(colon == std::string::npos ? 0 : colon) + ")");
+    throw_input_error(
+        path, "", "",
+        "is not valid JSON (" + why.substr(colon == std::string::npos ? 0 : colon) + ")");
   } catch (const Json::out_of_range& e) {  // a number beyond double's range, such as 1e999
     const std::string why = e.what();
     const auto at = why.find("] ");
-    throw_input_error(path, "", "", "holds a number out of range (" +
-                                        why.substr(at == std::string::npos ? 0 : at + 2) + ")");
+    throw_input_error(
+        path, "", "",
+        "holds a number out of range (" + why.substr(at == std::string::npos ? 0 : at + 2) + ")");
   }
 }
 

@@ -2,7 +2,9 @@
 
 namespace cogil {
 
-const char* to_string(Arm arm) { return arm == Arm::right ? "right" : "left"; }
+const char* to_string(Arm arm) {
+  return arm == Arm::right ? "right" : "left";
+}
 
 std::optional<Arm> arm_from_string(std::string_view text) {
   if (text == "right") return Arm::right;

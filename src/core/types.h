@@ -14,7 +14,9 @@ enum class Arm { right, left };
 inline constexpr Arm kArms[] = {Arm::right, Arm::left};
 const char* to_string(Arm arm);
 std::optional<Arm> arm_from_string(std::string_view text);
-inline Arm other(Arm arm) { return arm == Arm::right ? Arm::left : Arm::right; }
+inline Arm other(Arm arm) {
+  return arm == Arm::right ? Arm::left : Arm::right;
+}
 
 // A box standing on a surface: `position` is the centre of its footprint, `size` is
 // [x length, y width, z height] (CONTRACT.md).

@@ -6,11 +6,16 @@ namespace cogil {
 
 const char* to_string(Decision d) {
   switch (d) {
-    case Decision::right: return "right";
-    case Decision::left: return "left";
-    case Decision::both: return "both";
-    case Decision::refuse: return "refuse";
-    case Decision::learn: return "learn";
+    case Decision::right:
+      return "right";
+    case Decision::left:
+      return "left";
+    case Decision::both:
+      return "both";
+    case Decision::refuse:
+      return "refuse";
+    case Decision::learn:
+      return "learn";
   }
   return "?";
 }
@@ -49,7 +54,7 @@ std::string task_words(const Command& c) {
   std::string s = c.verb.empty() ? c.goal : c.verb + " the " + c.object;
   if (!c.direction.empty())
     s += c.direction == "left" || c.direction == "right" ? " to the " + c.direction
-                                                          : " " + c.direction;
+                                                         : " " + c.direction;
   return s;
 }
 
@@ -74,13 +79,13 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   plan.sequence = find_sequence(BehaviorGraph(behaviors), command.goal);
   if (command.learning || plan.sequence.sequence.empty()) {
     plan.decision = Decision::learn;
-    plan.missing = command.learning ? std::vector<std::string>{command.goal} : plan.sequence.missing;
-    plan.message = command.learning
-                       ? "Please show me how to do '" + command.goal + "'."
-                       : plan.missing.empty()
-                             ? "I cannot build a behavior sequence: " + plan.sequence.reason + "."
-                             : "I have not learned '" + plan.missing.front() +
-                                   "' yet. Please demonstrate it.";
+    plan.missing =
+        command.learning ? std::vector<std::string>{command.goal} : plan.sequence.missing;
+    plan.message =
+        command.learning ? "Please show me how to do '" + command.goal + "'."
+        : plan.missing.empty()
+            ? "I cannot build a behavior sequence: " + plan.sequence.reason + "."
+            : "I have not learned '" + plan.missing.front() + "' yet. Please demonstrate it.";
     return plan;
   }
   const std::vector<Behavior> sequence = sequence_behaviors(behaviors, plan.sequence);
@@ -153,9 +158,9 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
     }
   }
   plan.decision = Decision::refuse;
-  plan.message = "I cannot " + task_words(command) + ". Right arm: " +
-                 what(plan.attempts[0].rehearsal) + ". Left arm: " +
-                 what(plan.attempts[1].rehearsal) + ".";
+  plan.message = "I cannot " + task_words(command) +
+                 ". Right arm: " + what(plan.attempts[0].rehearsal) +
+                 ". Left arm: " + what(plan.attempts[1].rehearsal) + ".";
   return plan;
 }
 

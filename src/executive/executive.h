@@ -29,9 +29,9 @@ struct Plan {
   Decision decision = Decision::refuse;
   std::vector<std::string> missing;
   std::string message;
-  std::vector<BehaviorMotion> motion;  // of the chosen strategy (or of the last attempt)
-  std::vector<Arm> motion_arms;        // the arm of each behavior motion
-  std::vector<JointVector> joint_path; // rehearsed joint angles of the chosen strategy
+  std::vector<BehaviorMotion> motion;   // of the chosen strategy (or of the last attempt)
+  std::vector<Arm> motion_arms;         // the arm of each behavior motion
+  std::vector<JointVector> joint_path;  // rehearsed joint angles of the chosen strategy
 };
 
 struct PlanOptions {

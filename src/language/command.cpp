@@ -10,7 +10,9 @@
 namespace cogil {
 namespace {
 
-bool is_article(const std::string& w) { return w == "the" || w == "a" || w == "an"; }
+bool is_article(const std::string& w) {
+  return w == "the" || w == "a" || w == "an";
+}
 
 std::vector<std::string> content_words(const std::string& text) {
   std::vector<std::string> words;
@@ -51,7 +53,8 @@ class Matcher {
         if (step.optional) continue;
         return fail();
       }
-      // eq 52: "& G_3(theta_3) | G_4(theta_4) ...": each conjunct brings another verb 2 + parameter.
+      // eq 52: "& G_3(theta_3) | G_4(theta_4) ...": each conjunct brings another verb 2 +
+      // parameter.
       while (step.slot == Slot::conjunct) {
         for (Slot s : {Slot::verb2, Slot::parameter3})
           if (!take(s)) {
@@ -94,15 +97,32 @@ class Matcher {
   void record(Slot slot, const std::string& value) {
     Command& c = attempt_.command;
     switch (slot) {
-      case Slot::verb1: c.verb = value; break;
-      case Slot::object: c.object = value; break;
-      case Slot::direction: c.direction = value; break;
-      case Slot::verb2: c.subgoals.push_back({value, "", pending_relation_}); break;
-      case Slot::parameter3: c.subgoals.back().parameter = value; break;
-      case Slot::conjunct: pending_relation_ = value; break;
-      case Slot::behavior: c.goal = value; break;
-      case Slot::while_: pending_relation_ = ""; break;
-      default: break;
+      case Slot::verb1:
+        c.verb = value;
+        break;
+      case Slot::object:
+        c.object = value;
+        break;
+      case Slot::direction:
+        c.direction = value;
+        break;
+      case Slot::verb2:
+        c.subgoals.push_back({value, "", pending_relation_});
+        break;
+      case Slot::parameter3:
+        c.subgoals.back().parameter = value;
+        break;
+      case Slot::conjunct:
+        pending_relation_ = value;
+        break;
+      case Slot::behavior:
+        c.goal = value;
+        break;
+      case Slot::while_:
+        pending_relation_ = "";
+        break;
+      default:
+        break;
     }
   }
 
@@ -139,9 +159,8 @@ void finish(Command& c) {
 }  // namespace
 
 bool Command::wants(const std::string& verb2, const std::string& parameter) const {
-  return std::any_of(subgoals.begin(), subgoals.end(), [&](const SubGoal& g) {
-    return g.verb == verb2 && g.parameter == parameter;
-  });
+  return std::any_of(subgoals.begin(), subgoals.end(),
+                     [&](const SubGoal& g) { return g.verb == verb2 && g.parameter == parameter; });
 }
 
 Command parse_command(const std::string& text) {
@@ -172,22 +191,20 @@ Command parse_command(const std::string& text) {
     ++position;
     if (!is_article(w) && seen++ == furthest.fail_at) break;
   }
-  throw_input_error(where, "word " + std::to_string(position),
-                    "'" + words[furthest.fail_at] + "'",
+  throw_input_error(where, "word " + std::to_string(position), "'" + words[furthest.fail_at] + "'",
                     "cannot be placed; expected one of: " + join(furthest.expected));
 }
 
 Json to_json(const Command& c) {
-  Json j = {{"kind", c.learning ? "learning" : "generation"},
-            {"form", c.form},
-            {"goal", c.goal}};
+  Json j = {{"kind", c.learning ? "learning" : "generation"}, {"form", c.form}, {"goal", c.goal}};
   if (!c.learning) {
     j["verb"] = c.verb;
     j["object"] = c.object;
     j["direction"] = c.direction;
     j["while"] = Json::array();
     for (const SubGoal& g : c.subgoals)
-      j["while"].push_back({{"verb", g.verb}, {"parameter", g.parameter}, {"relation", g.relation}});
+      j["while"].push_back(
+          {{"verb", g.verb}, {"parameter", g.parameter}, {"relation", g.relation}});
   } else {
     j["behavior"] = c.goal;
     j["parameters"] = Json::array();
@@ -223,13 +240,26 @@ std::vector<Sentence> generate_sentences() {
           Sentence t = extend(s, p.spoken);
           Command& c = t.parts;
           switch (step.slot) {
-            case Slot::verb1: c.verb = p.value; break;
-            case Slot::object: c.object = p.value; break;
-            case Slot::direction: c.direction = p.value; break;
-            case Slot::verb2: c.subgoals.push_back({p.value, "", ""}); break;
-            case Slot::parameter3: c.subgoals.back().parameter = p.value; break;
-            case Slot::behavior: c.goal = p.value; break;
-            default: break;
+            case Slot::verb1:
+              c.verb = p.value;
+              break;
+            case Slot::object:
+              c.object = p.value;
+              break;
+            case Slot::direction:
+              c.direction = p.value;
+              break;
+            case Slot::verb2:
+              c.subgoals.push_back({p.value, "", ""});
+              break;
+            case Slot::parameter3:
+              c.subgoals.back().parameter = p.value;
+              break;
+            case Slot::behavior:
+              c.goal = p.value;
+              break;
+            default:
+              break;
           }
           next.push_back(std::move(t));
         }

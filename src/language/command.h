@@ -17,12 +17,12 @@ struct SubGoal {
 
 struct Command {
   std::string text;
-  std::string form;        // the equation of the grammar it matched, "54" ... "59"
-  bool learning = false;   // eq 53 L(b, p1..pn) instead of eq 52
-  std::string goal;        // the behavior the main goal needs ("pushing right")
-  std::string verb;        // verb 1 (generation commands)
-  std::string object;      // Parameter 1
-  std::string direction;   // Parameter 2: left | right | forward | backward | ""
+  std::string form;       // the equation of the grammar it matched, "54" ... "59"
+  bool learning = false;  // eq 53 L(b, p1..pn) instead of eq 52
+  std::string goal;       // the behavior the main goal needs ("pushing right")
+  std::string verb;       // verb 1 (generation commands)
+  std::string object;     // Parameter 1
+  std::string direction;  // Parameter 2: left | right | forward | backward | ""
   std::vector<SubGoal> subgoals;
 
   bool wants(const std::string& verb2, const std::string& parameter) const;

@@ -46,8 +46,8 @@ const char* to_string(CueKind kind) {
 
 const std::vector<std::string>& ordinal_words() {
   static const std::vector<std::string> words = {
-      "first", "second",   "third",   "fourth",     "fifth",      "sixth",
-      "seventh", "eighth", "ninth",   "tenth",      "eleventh",   "twelfth",
+      "first",      "second",     "third",     "fourth",   "fifth",    "sixth",
+      "seventh",    "eighth",     "ninth",     "tenth",    "eleventh", "twelfth",
       "thirteenth", "fourteenth", "fifteenth", "sixteenth"};
   return words;
 }
@@ -79,7 +79,8 @@ std::vector<std::string> cue_sentences() {
 std::optional<DialogueCue> parse_dialogue_cue(const std::string& text) {
   const std::string s = contracted(normalized(text));
   for (int i = 1; i <= static_cast<int>(ordinal_words().size()); ++i)
-    if (s == cue_sentence({CueKind::demonstration, i})) return DialogueCue{CueKind::demonstration, i};
+    if (s == cue_sentence({CueKind::demonstration, i}))
+      return DialogueCue{CueKind::demonstration, i};
   for (CueKind k : {CueKind::ready, CueKind::stop_recording, CueKind::end_of_demonstrations})
     if (s == cue_sentence({k, 0})) return DialogueCue{k, 0};
   return std::nullopt;

@@ -16,31 +16,42 @@ std::vector<Phrase> same(std::initializer_list<const char*> words) {
 
 const char* to_string(Slot slot) {
   switch (slot) {
-    case Slot::polite: return "polite opening";
-    case Slot::verb1: return "verb";
-    case Slot::object: return "object";
-    case Slot::direction: return "direction";
-    case Slot::while_: return "while";
-    case Slot::verb2: return "subordinated verb";
-    case Slot::parameter3: return "subordinated parameter";
-    case Slot::conjunct: return "and/or";
-    case Slot::learn: return "learning opening";
-    case Slot::behavior: return "behavior";
-    case Slot::behavior_word: return "'behavior'";
+    case Slot::polite:
+      return "polite opening";
+    case Slot::verb1:
+      return "verb";
+    case Slot::object:
+      return "object";
+    case Slot::direction:
+      return "direction";
+    case Slot::while_:
+      return "while";
+    case Slot::verb2:
+      return "subordinated verb";
+    case Slot::parameter3:
+      return "subordinated parameter";
+    case Slot::conjunct:
+      return "and/or";
+    case Slot::learn:
+      return "learning opening";
+    case Slot::behavior:
+      return "behavior";
+    case Slot::behavior_word:
+      return "'behavior'";
   }
   return "?";
 }
 
 const std::vector<Phrase>& phrases(Slot slot) {
   // eq 60, with "grasp" for the seed's "graps".
-  static const std::vector<Phrase> verb1 = same(
-      {"reach", "push", "move", "lift", "drop", "wave", "shake", "play", "release", "grasp"});
-  static const std::vector<Phrase> verb2 = {{"avoid", "avoid"}, {"avoiding", "avoid"},
-                                            {"keep", "keep"},   {"keeping", "keep"}};
+  static const std::vector<Phrase> verb1 =
+      same({"reach", "push", "move", "lift", "drop", "wave", "shake", "play", "release", "grasp"});
+  static const std::vector<Phrase> verb2 = {
+      {"avoid", "avoid"}, {"avoiding", "avoid"}, {"keep", "keep"}, {"keeping", "keep"}};
   // eq 62, plus Experiment 2's yo-yo, Appendix E's "the object", and the text's "cube".
-  static const std::vector<Phrase> object = {
-      {"the box", "box"}, {"the ball", "ball"},     {"the toy", "toy"},
-      {"the yo-yo", "yo-yo"}, {"the object", "object"}, {"the cube", "cube"}};
+  static const std::vector<Phrase> object = {{"the box", "box"},       {"the ball", "ball"},
+                                             {"the toy", "toy"},       {"the yo-yo", "yo-yo"},
+                                             {"the object", "object"}, {"the cube", "cube"}};
   static const std::vector<Phrase> direction = {{"to the left", "left"},
                                                 {"to the right", "right"},
                                                 {"forward", "forward"},
@@ -53,26 +64,36 @@ const std::vector<Phrase>& phrases(Slot slot) {
       {"could you", ""}, {"can you", ""}, {"would you", ""}, {"please", ""}};
   static const std::vector<Phrase> while_ = same({"while"});
   static const std::vector<Phrase> conjunct = {{"and", "&"}, {"or", "|"}};
-  static const std::vector<Phrase> learn = {{"learn", ""},
-                                            {"i will show you how to use", ""},
-                                            {"i will show you", ""}};
-  static const std::vector<Phrase> behavior = same(
-      {"reaching", "pushing left", "pushing right", "pushing forward", "pushing backward",
-       "pushing", "moving", "lifting", "dropping", "waving", "shaking", "playing", "releasing",
-       "grasping", "yo-yo motion"});
+  static const std::vector<Phrase> learn = {
+      {"learn", ""}, {"i will show you how to use", ""}, {"i will show you", ""}};
+  static const std::vector<Phrase> behavior =
+      same({"reaching", "pushing left", "pushing right", "pushing forward", "pushing backward",
+            "pushing", "moving", "lifting", "dropping", "waving", "shaking", "playing", "releasing",
+            "grasping", "yo-yo motion"});
   static const std::vector<Phrase> behavior_word = same({"behavior"});
   switch (slot) {
-    case Slot::polite: return polite;
-    case Slot::verb1: return verb1;
-    case Slot::object: return object;
-    case Slot::direction: return direction;
-    case Slot::while_: return while_;
-    case Slot::verb2: return verb2;
-    case Slot::parameter3: return parameter3;
-    case Slot::conjunct: return conjunct;
-    case Slot::learn: return learn;
-    case Slot::behavior: return behavior;
-    case Slot::behavior_word: return behavior_word;
+    case Slot::polite:
+      return polite;
+    case Slot::verb1:
+      return verb1;
+    case Slot::object:
+      return object;
+    case Slot::direction:
+      return direction;
+    case Slot::while_:
+      return while_;
+    case Slot::verb2:
+      return verb2;
+    case Slot::parameter3:
+      return parameter3;
+    case Slot::conjunct:
+      return conjunct;
+    case Slot::learn:
+      return learn;
+    case Slot::behavior:
+      return behavior;
+    case Slot::behavior_word:
+      return behavior_word;
   }
   return verb1;
 }
@@ -83,15 +104,27 @@ const std::vector<Form>& forms() {
       {"54", {{S::polite, true}, {S::verb1}, {S::object}}, false},
       {"55", {{S::polite, true}, {S::verb1}, {S::object}, {S::direction}}, false},
       {"56",
-       {{S::polite, true}, {S::verb1}, {S::object}, {S::while_}, {S::verb2}, {S::parameter3},
+       {{S::polite, true},
+        {S::verb1},
+        {S::object},
+        {S::while_},
+        {S::verb2},
+        {S::parameter3},
         {S::conjunct, true}},
        false},
       {"57",
-       {{S::polite, true}, {S::verb1}, {S::object}, {S::direction}, {S::while_}, {S::verb2},
-        {S::parameter3}, {S::conjunct, true}},
+       {{S::polite, true},
+        {S::verb1},
+        {S::object},
+        {S::direction},
+        {S::while_},
+        {S::verb2},
+        {S::parameter3},
+        {S::conjunct, true}},
        false},
       {"58", {{S::learn}, {S::behavior}, {S::object, true}, {S::behavior_word, true}}, true},
-      {"59", {{S::learn}, {S::behavior}, {S::object}, {S::direction}, {S::behavior_word, true}},
+      {"59",
+       {{S::learn}, {S::behavior}, {S::object}, {S::direction}, {S::behavior_word, true}},
        true},
   };
   return all;
@@ -100,8 +133,8 @@ const std::vector<Form>& forms() {
 std::string behavior_for(const std::string& verb, const std::string& object,
                          const std::string& direction) {
   static const std::map<std::string, std::string> gerund = {
-      {"reach", "reaching"}, {"push", "pushing"}, {"move", "moving"},     {"lift", "lifting"},
-      {"drop", "dropping"},  {"wave", "waving"},  {"shake", "shaking"},   {"play", "playing"},
+      {"reach", "reaching"},    {"push", "pushing"},  {"move", "moving"},   {"lift", "lifting"},
+      {"drop", "dropping"},     {"wave", "waving"},   {"shake", "shaking"}, {"play", "playing"},
       {"release", "releasing"}, {"grasp", "grasping"}};
   if (verb == "play" && object == "yo-yo") return "yo-yo motion";
   if (verb == "push" && !direction.empty()) return "pushing " + direction;

@@ -7,30 +7,32 @@
 
 namespace cogil {
 
-// One way of saying a lexicon entry: `spoken` as a user writes it, `value` as the parser reports it.
+// One way of saying a lexicon entry: `spoken` as a user writes it, `value` as the parser reports
+// it.
 struct Phrase {
   std::string spoken;
   std::string value;
 };
 
 enum class Slot {
-  polite,     // "could you", "please" ... (optional, not in the seed's grammar)
-  verb1,      // eq 60: the main goal's verb
-  object,     // eq 62: Parameter 1
-  direction,  // eq 63: Parameter 2
-  while_,     // "while": subordinated goals follow (eq 52)
-  verb2,      // eq 61
-  parameter3, // eq 64
-  conjunct,   // "and" (&) / "or" (|) between subordinated goals
-  learn,      // the learning command's opening (eq 53)
-  behavior,   // a behavior's name in a learning command
+  polite,         // "could you", "please" ... (optional, not in the seed's grammar)
+  verb1,          // eq 60: the main goal's verb
+  object,         // eq 62: Parameter 1
+  direction,      // eq 63: Parameter 2
+  while_,         // "while": subordinated goals follow (eq 52)
+  verb2,          // eq 61
+  parameter3,     // eq 64
+  conjunct,       // "and" (&) / "or" (|) between subordinated goals
+  learn,          // the learning command's opening (eq 53)
+  behavior,       // a behavior's name in a learning command
   behavior_word,  // the trailing word "behavior" of Appendix E's sentence
 };
 
 const char* to_string(Slot slot);
 const std::vector<Phrase>& phrases(Slot slot);
 
-// The sentence forms: eqs 54-57 (generation) and 58-59 (learning). `optional` slots may be left out.
+// The sentence forms: eqs 54-57 (generation) and 58-59 (learning). `optional` slots may be left
+// out.
 struct FormStep {
   Slot slot;
   bool optional = false;

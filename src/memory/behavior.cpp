@@ -4,28 +4,42 @@ namespace cogil {
 
 const char* describe_condition(int value) {
   switch (static_cast<Condition>(value)) {
-    case Condition::unnecessary: return "unnecessary";
-    case Condition::minimize_distance: return "minimize the distance between the hand and the target";
-    case Condition::keep_distance: return "keep the distance between the hand and the target";
-    case Condition::object_in_hand: return "object in hand";
-    case Condition::object_not_in_hand: return "object not in hand";
-    case Condition::terminal: return "end of a sequence";
+    case Condition::unnecessary:
+      return "unnecessary";
+    case Condition::minimize_distance:
+      return "minimize the distance between the hand and the target";
+    case Condition::keep_distance:
+      return "keep the distance between the hand and the target";
+    case Condition::object_in_hand:
+      return "object in hand";
+    case Condition::object_not_in_hand:
+      return "object not in hand";
+    case Condition::terminal:
+      return "end of a sequence";
   }
   return "unknown";
 }
 
 const char* describe_internal(int value) {
   switch (static_cast<InternalConstraint>(value)) {
-    case InternalConstraint::unnecessary: return "unnecessary";
-    case InternalConstraint::similar_dynamics: return "keep similar dynamics";
-    case InternalConstraint::same_trajectory: return "generate the same trajectory";
-    case InternalConstraint::obstacle_clearance: return "keep the distance to the obstacle";
+    case InternalConstraint::unnecessary:
+      return "unnecessary";
+    case InternalConstraint::similar_dynamics:
+      return "keep similar dynamics";
+    case InternalConstraint::same_trajectory:
+      return "generate the same trajectory";
+    case InternalConstraint::obstacle_clearance:
+      return "keep the distance to the obstacle";
   }
   return "unknown";
 }
 
-bool is_valid_condition(int value) { return (value >= 0 && value <= 4) || value == 999; }
-bool is_valid_internal(int value) { return value >= 0 && value <= 3; }
+bool is_valid_condition(int value) {
+  return (value >= 0 && value <= 4) || value == 999;
+}
+bool is_valid_internal(int value) {
+  return value >= 0 && value <= 3;
+}
 
 }  // namespace cogil
 

@@ -90,7 +90,9 @@ BehaviorLibrary::~BehaviorLibrary() = default;
 BehaviorLibrary::BehaviorLibrary(BehaviorLibrary&&) noexcept = default;
 BehaviorLibrary& BehaviorLibrary::operator=(BehaviorLibrary&&) noexcept = default;
 
-const std::string& BehaviorLibrary::path() const { return db_->path(); }
+const std::string& BehaviorLibrary::path() const {
+  return db_->path();
+}
 
 int BehaviorLibrary::schema_version() const {
   sql::Statement s(db_->handle(), "PRAGMA user_version");
@@ -126,7 +128,8 @@ void BehaviorLibrary::ensure_terminals() {
 
 std::vector<Behavior> BehaviorLibrary::behaviors() const {
   std::vector<Behavior> all;
-  sql::Statement s(db_->handle(), std::string("SELECT ") + kColumns + " FROM behaviors ORDER BY id");
+  sql::Statement s(db_->handle(),
+                   std::string("SELECT ") + kColumns + " FROM behaviors ORDER BY id");
   while (s.step()) all.push_back(read_row(s));
   return all;
 }
@@ -180,7 +183,9 @@ std::vector<Behavior> BehaviorLibrary::store_all(const std::vector<Behavior>& be
   return stored;
 }
 
-Behavior BehaviorLibrary::store(const Behavior& behavior) { return store_all({behavior}).front(); }
+Behavior BehaviorLibrary::store(const Behavior& behavior) {
+  return store_all({behavior}).front();
+}
 
 bool BehaviorLibrary::remove(const std::string& name) {
   if (name == kStarting || name == kEnding)
@@ -231,9 +236,9 @@ std::vector<Behavior> table4_behaviors() {
     int pre, post, internal;
   };
   const Row rows[] = {
-      {"reaching", 0, 1, 0},      {"pushing left", 1, 1, 0},   {"pushing right", 1, 1, 0},
-      {"pushing forward", 1, 1, 0}, {"moving", 0, 1, 0},        {"lifting", 0, 1, 0},
-      {"dropping", 0, 1, 0},      {"releasing", 3, 4, 0},      {"grasping", 1, 3, 0},
+      {"reaching", 0, 1, 0},        {"pushing left", 1, 1, 0}, {"pushing right", 1, 1, 0},
+      {"pushing forward", 1, 1, 0}, {"moving", 0, 1, 0},       {"lifting", 0, 1, 0},
+      {"dropping", 0, 1, 0},        {"releasing", 3, 4, 0},    {"grasping", 1, 3, 0},
       {"yo-yo motion", 3, 0, 1},
   };
   std::vector<Behavior> behaviors;

@@ -28,7 +28,9 @@ Vec3 push_contact(const Task& task) {
 
 namespace {
 
-bool is_push(const Behavior& b) { return b.name.rfind("pushing", 0) == 0; }
+bool is_push(const Behavior& b) {
+  return b.name.rfind("pushing", 0) == 0;
+}
 
 // The point a behavior's post-result "minimize the distance between the hand and the
 // object-related position" refers to, given the behavior that follows.
@@ -115,7 +117,8 @@ std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequenc
     const bool avoid = task.avoid_obstacles && !task.obstacles.empty();
     BehaviorMotion m;
     m.behavior = b.name;
-    m.method = method_for(b.internal, b.post, avoid, b.pre == static_cast<int>(Condition::object_in_hand));
+    m.method =
+        method_for(b.internal, b.post, avoid, b.pre == static_cast<int>(Condition::object_in_hand));
     const int in_hand = static_cast<int>(Condition::object_in_hand);
     m.holds_target = b.pre == in_hand;
     m.touches_target = m.holds_target || b.post == in_hand || (next && next->post == in_hand);

@@ -103,8 +103,8 @@ SequenceResult find_sequence(const BehaviorGraph& graph, const std::string& goal
   // Dijkstra over post-result values: state v means "the last behavior provided v".
   struct Arrival {
     double cost = std::numeric_limits<double>::infinity();
-    int from = -1;             // previous state, -1 at the start
-    std::size_t through = 0;   // the behavior entered to get here
+    int from = -1;            // previous state, -1 at the start
+    std::size_t through = 0;  // the behavior entered to get here
   };
   std::map<int, Arrival> best;
   using Item = std::pair<double, int>;

@@ -8,22 +8,32 @@ namespace cogil {
 
 const char* to_string(Verdict verdict) {
   switch (verdict) {
-    case Verdict::ok: return "ok";
-    case Verdict::out_of_workspace: return "out_of_workspace";
-    case Verdict::unreachable: return "unreachable";
-    case Verdict::collision_object: return "collision_object";
-    case Verdict::collision_obstacle: return "collision_obstacle";
+    case Verdict::ok:
+      return "ok";
+    case Verdict::out_of_workspace:
+      return "out_of_workspace";
+    case Verdict::unreachable:
+      return "unreachable";
+    case Verdict::collision_object:
+      return "collision_object";
+    case Verdict::collision_obstacle:
+      return "collision_obstacle";
   }
   return "?";
 }
 
 std::string describe(Verdict verdict) {
   switch (verdict) {
-    case Verdict::ok: return "can carry out the task";
-    case Verdict::out_of_workspace: return "the target is out of its working space";
-    case Verdict::unreachable: return "cannot reach the box";
-    case Verdict::collision_object: return "would collide with the object";
-    case Verdict::collision_obstacle: return "would collide with the obstacle";
+    case Verdict::ok:
+      return "can carry out the task";
+    case Verdict::out_of_workspace:
+      return "the target is out of its working space";
+    case Verdict::unreachable:
+      return "cannot reach the box";
+    case Verdict::collision_object:
+      return "would collide with the object";
+    case Verdict::collision_obstacle:
+      return "would collide with the obstacle";
   }
   return "?";
 }
@@ -39,7 +49,8 @@ double largest_motion(const RobotModel& model, Arm arm, const JointVector& q0,
   before[kArmDof] = ws.tool_position;
   forward_kinematics(model, arm, q1, ws);
   double most = (ws.tool_position - before[kArmDof]).norm();
-  for (int i = 0; i < kArmDof; ++i) most = std::max(most, (ws.joint_positions[i] - before[i]).norm());
+  for (int i = 0; i < kArmDof; ++i)
+    most = std::max(most, (ws.joint_positions[i] - before[i]).norm());
   return most;
 }
 
@@ -103,16 +114,17 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
         return out;
       };
       // Eqs 74-75, about this arm's shoulder.
-      if (!reachable_region(reach, workspace, p))
-        return failed(Verdict::out_of_workspace);
-      const IkResult ik = inverse_kinematics(model, arm, ToolTarget{p, kToolDown, true}, q, ws, options.ik);  // eq 76
+      if (!reachable_region(reach, workspace, p)) return failed(Verdict::out_of_workspace);
+      const IkResult ik = inverse_kinematics(model, arm, ToolTarget{p, kToolDown, true}, q, ws,
+                                             options.ik);  // eq 76
       if (!ik.success) return failed(Verdict::unreachable);
       // Eqs 77-80 at the via point and along the joint-space motion from the previous one.
       const JointVector from = first ? ik.q : q;
-      const int steps = first ? 1
-                              : std::max(1, static_cast<int>(std::ceil(
-                                                largest_motion(model, arm, from, ik.q, ws) /
-                                                options.swept_step)));
+      const int steps =
+          first
+              ? 1
+              : std::max(1, static_cast<int>(std::ceil(largest_motion(model, arm, from, ik.q, ws) /
+                                                       options.swept_step)));
       for (int s = 1; s <= steps; ++s) {
         const JointVector qs = from + (ik.q - from) * (static_cast<double>(s) / steps);
         CollisionReport report;

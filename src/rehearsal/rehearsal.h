@@ -18,7 +18,7 @@ const char* to_string(Verdict verdict);
 std::string describe(Verdict verdict);  // "cannot reach the box" ...
 
 struct RehearsalOptions {
-  double swept_step = 1.0;        // cm: the most any link point moves between two checks
+  double swept_step = 1.0;         // cm: the most any link point moves between two checks
   double contact_tolerance = 0.5;  // cm: how deep the pushing hand may press into the target
   // cm kept between every link and an obstacle (Table 1's internal constraint 3, "keep the distance
   // between the hand and the obstacle larger than a predefined value"): tracking error and
@@ -36,11 +36,11 @@ struct RehearsalOptions {
 
 struct Rehearsal {
   Verdict verdict = Verdict::ok;
-  int via_point = -1;     // first failing via point over the whole sequence, -1 when ok
-  std::string behavior;   // the behavior it belongs to
-  std::string link;       // "link 2", "link 3", "end-effector" for collisions
-  std::string obstacle;   // the box it collides with
-  std::vector<JointVector> joint_path;  // one configuration per via point (up to the failure)
+  int via_point = -1;    // first failing via point over the whole sequence, -1 when ok
+  std::string behavior;  // the behavior it belongs to
+  std::string link;      // "link 2", "link 3", "end-effector" for collisions
+  std::string obstacle;  // the box it collides with
+  std::vector<JointVector> joint_path;      // one configuration per via point (up to the failure)
   Vec3 target_displacement = Vec3::Zero();  // where the rehearsal expects the pushed target to go
 
   bool ok() const { return verdict == Verdict::ok; }

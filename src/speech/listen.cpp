@@ -87,23 +87,23 @@ ListenResult listen(const std::string& wav_path, const ListenOptions& options) {
 
 Json to_json(const ListenResult& r) {
   const Decoding& d = r.decoding;
-  return {{"text", r.text},
-          {"understood", r.understood()},
-          {"parsed", r.command ? to_json(*r.command) : Json()},
-          {"cue", r.cue ? Json{{"kind", to_string(r.cue->kind)}, {"ordinal", r.cue->ordinal}}
-                        : Json()},
-          {"rejection", to_string(r.rejection)},
-          {"reason", r.reason},
-          {"scores",
-           {{"gap_per_frame", d.gap_per_frame()},
-            {"grammar", d.grammar_score},
-            {"phone_loop", d.phone_loop_score},
-            {"frames", d.frames},
-            {"word_frames", d.word_frames()},
-            {"worst_word_gap", d.worst_word_gap()},
-            {"decode_ms", d.decode_ms},
-            {"loudest_dbfs", r.levels.loudest_dbfs},
-            {"floor_dbfs", r.levels.floor_dbfs}}}};
+  return {
+      {"text", r.text},
+      {"understood", r.understood()},
+      {"parsed", r.command ? to_json(*r.command) : Json()},
+      {"cue", r.cue ? Json{{"kind", to_string(r.cue->kind)}, {"ordinal", r.cue->ordinal}} : Json()},
+      {"rejection", to_string(r.rejection)},
+      {"reason", r.reason},
+      {"scores",
+       {{"gap_per_frame", d.gap_per_frame()},
+        {"grammar", d.grammar_score},
+        {"phone_loop", d.phone_loop_score},
+        {"frames", d.frames},
+        {"word_frames", d.word_frames()},
+        {"worst_word_gap", d.worst_word_gap()},
+        {"decode_ms", d.decode_ms},
+        {"loudest_dbfs", r.levels.loudest_dbfs},
+        {"floor_dbfs", r.levels.floor_dbfs}}}};
 }
 
 }  // namespace cogil

@@ -207,8 +207,9 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
   // Beams wider than PocketSphinx's defaults (1e-48, 7e-29, 1e-48): with those, a long sentence
   // in a voice unlike the model's ("play the yo-yo while keeping similar dynamics", espeak-ng's
   // default voice) lost its only path through the grammar and decoded as nothing. Same speed.
-  std::vector<std::string> args = {"-hmm",  hmm.string(), "-dict", dict_path, "-logfn", "/dev/null",
-                                   "-beam", "1e-60",      "-wbeam", "1e-40", "-pbeam", "1e-60"};
+  std::vector<std::string> args = {"-hmm",   hmm.string(), "-dict",  dict_path,
+                                   "-logfn", "/dev/null",  "-beam",  "1e-60",
+                                   "-wbeam", "1e-40",      "-pbeam", "1e-60"};
   args.insert(args.end(), options.extra_args.begin(), options.extra_args.end());
   decoder_->grammar = make_decoder(args);
   if (ps_set_jsgf_string(decoder_->grammar, kGrammarSearch, options.jsgf.c_str()) < 0)

@@ -17,7 +17,8 @@ double median_us(F&& f, int repeats) {
   for (int i = 0; i < repeats; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     f();
-    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    times.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }
   std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
   return times[repeats / 2];
@@ -39,7 +40,8 @@ void add_bench_command(CLI::App& app) {
     const Command command = parse_command("push the box to the right");
     const int n = 51;
     SequenceResult sequence;
-    const double bsg = median_us([&] { sequence = find_sequence(BehaviorGraph(behaviors), command.goal); }, n);
+    const double bsg =
+        median_us([&] { sequence = find_sequence(BehaviorGraph(behaviors), command.goal); }, n);
     std::vector<Behavior> seq;
     for (const auto& name : sequence.sequence)
       for (const auto& b : behaviors)
@@ -56,7 +58,8 @@ void add_bench_command(CLI::App& app) {
       bg[i] = median_us([&] { motion[i] = generate_motion(seq, task, ws.tool_position); }, n);
       irs[i] = median_us([&] { rehearse(robot, arm, motion[i], scene, task.target); }, n);
     }
-    const double plan = median_us([&] { plan_task(behaviors, {}, {}, robot, scene, "bench", command); }, n);
+    const double plan =
+        median_us([&] { plan_task(behaviors, {}, {}, robot, scene, "bench", command); }, n);
     // All 128 cases of Experiment 3B, both arms each where needed.
     const Json cases = read_json_file(data_path("experiments/3b.json")).at("cases");
     std::vector<Scene> scenes;
@@ -68,17 +71,23 @@ void add_bench_command(CLI::App& app) {
                              f.at("obstacle").at("size").vec3(), "blue"});
       scenes.push_back(s);
     }
-    const double all_3b = median_us([&] {
-      for (const Scene& s : scenes) plan_task(behaviors, {}, {}, robot, s, "bench", command);
-    }, 5);
+    const double all_3b = median_us(
+        [&] {
+          for (const Scene& s : scenes) plan_task(behaviors, {}, {}, robot, s, "bench", command);
+        },
+        5);
     // Issue 4's budget: generalizing the 16 bundled reaching demonstrations (scores, features,
     // DMP, models) in under 5 ms.
     const std::vector<DemonstrationFile> reaching =
         set_files(bundled_set(read_demo_sets(data_path("demos")), "reaching"));
     const double teach = median_us([&] { learn_behavior("reaching", reaching, {}); }, 15);
     const double dissertation_ms = 24.5251;
-    const Json report = {{"bsg_us", bsg},          {"bg_right_us", bg[0]}, {"bg_left_us", bg[1]},
-                         {"irs_right_us", irs[0]}, {"irs_left_us", irs[1]}, {"plan_us", plan},
+    const Json report = {{"bsg_us", bsg},
+                         {"bg_right_us", bg[0]},
+                         {"bg_left_us", bg[1]},
+                         {"irs_right_us", irs[0]},
+                         {"irs_left_us", irs[1]},
+                         {"plan_us", plan},
                          {"experiment_3b_all_cases_ms", all_3b / 1000},
                          {"dissertation_total_ms", dissertation_ms},
                          {"teach_16_reaching_ms", teach / 1000},

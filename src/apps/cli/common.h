@@ -10,7 +10,9 @@
 namespace cogil::cli {
 
 // Prints one JSON document on stdout (CONTRACT.md: --json prints exactly one document).
-inline void print_json(const Json& document) { std::cout << document.dump(2) << "\n"; }
+inline void print_json(const Json& document) {
+  std::cout << document.dump(2) << "\n";
+}
 
 // Adds the subcommands, one file each.
 void add_library_command(CLI::App& app);

@@ -20,7 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void say(const std::string& text) { std::cout << "\n== " << text << "\n"; }
+void say(const std::string& text) {
+  std::cout << "\n== " << text << "\n";
+}
 
 Scene box_scene(double x, double y) {
   Scene scene;
@@ -31,8 +33,10 @@ Scene box_scene(double x, double y) {
 class Demo {
  public:
   explicit Demo(const std::string& dir)
-      : dir_(dir), library_path_((fs::path(dir) / "library.db").string()),
-        robot_(read_robot_model(default_robot_urdf())), sets_(read_demo_sets(data_path("demos"))) {
+      : dir_(dir),
+        library_path_((fs::path(dir) / "library.db").string()),
+        robot_(read_robot_model(default_robot_urdf())),
+        sets_(read_demo_sets(data_path("demos"))) {
     fs::create_directories(dir_);
     fs::remove(library_path_);
   }
@@ -69,18 +73,20 @@ class Demo {
     std::cout << "   demonstrated sequences (reaching, grasping, yo-yo motion) at five locations\n";
     learn_yoyo();
 
-    say("8. By voice: espeak-ng speaks the command, PocketSphinx hears it, the robot answers aloud");
+    say("8. By voice: espeak-ng speaks the command, PocketSphinx hears it, the robot answers "
+        "aloud");
     voice("could you push the box to the left", box_scene(40, 25));
 
-    std::cout << "\nDone. Try: build/cogil plan --library " << library_path_ << " --scene "
-              << dir_ << "/location3.json --command \"push the box to the left\"\n";
+    std::cout << "\nDone. Try: build/cogil plan --library " << library_path_ << " --scene " << dir_
+              << "/location3.json --command \"push the box to the left\"\n";
   }
 
  private:
   Plan plan(const std::string& name, const Scene& scene, const std::string& text) {
     const std::string file = dir_ + "/" + name + ".json";
     std::ofstream(file) << to_json(scene).dump(2) << "\n";
-    const Plan p = plan_task(BehaviorLibrary(library_path_), robot_, scene, file, parse_command(text));
+    const Plan p =
+        plan_task(BehaviorLibrary(library_path_), robot_, scene, file, parse_command(text));
     const Vec3& at = scene.objects.front().position;
     std::cout << "scene " << file << ": box at {" << at.x() << ", " << at.y() << ", " << at.z()
               << "}" << (scene.obstacles.empty() ? "" : ", an obstacle") << "\n  command: \""
@@ -124,8 +130,8 @@ class Demo {
     BehaviorLibrary library(library_path_);
     const Lesson lesson = teach(library, name, set_files(bundled_set(sets_, set)));
     std::cout << "  '" << name << "' from " << lesson.files << " demonstrations: features "
-              << lesson.features << " (pre " << describe_condition(lesson.behavior.pre)
-              << ", post " << describe_condition(lesson.behavior.post) << ")\n";
+              << lesson.features << " (pre " << describe_condition(lesson.behavior.pre) << ", post "
+              << describe_condition(lesson.behavior.post) << ")\n";
   }
 
   void graph_edges() {
@@ -148,8 +154,8 @@ class Demo {
               << " s\n  the box moved {" << d.x() << ", " << d.y() << ", " << d.z()
               << "} cm (right is -y); reach error " << r.reach_error << " cm; obstacle contact "
               << (r.obstacle_contact ? "yes" : "no") << "; touched the box early "
-              << (r.early_target_contact ? "yes" : "no") << "\n  outcome: "
-              << (r.success ? "success" : "failure") << "\n";
+              << (r.early_target_contact ? "yes" : "no")
+              << "\n  outcome: " << (r.success ? "success" : "failure") << "\n";
     std::ofstream(dir_ + "/execution.json") << to_json(r, true).dump(1) << "\n";
   }
 
@@ -171,8 +177,8 @@ class Demo {
       std::cout << " " << (s.matches.empty() ? "NEW" : s.matches.front()) << " " << s.features
                 << ";";
     std::cout << "\n  learned 'yo-yo motion' " << lesson.features << " (internal "
-              << describe_internal(lesson.behavior.internal) << "), DMP within "
-              << lesson.dmp_rms << " cm of the examples\n";
+              << describe_internal(lesson.behavior.internal) << "), DMP within " << lesson.dmp_rms
+              << " cm of the examples\n";
     const SequenceResult r =
         find_sequence(BehaviorGraph(library.behaviors()), parse_command("Play the yo-yo").goal);
     std::cout << "  \"Play the yo-yo\" -> sequence:";

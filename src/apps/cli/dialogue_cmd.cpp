@@ -72,8 +72,9 @@ void add_dialogue_command(CLI::App& app) {
       turns.push_back(turn);
       if (!options->json) {
         if (turn.contains("heard"))
-          std::cout << "(heard: " << (turn["heard"].is_null() ? "nothing I understood"
-                                                               : turn["heard"].get<std::string>())
+          std::cout << "(heard: "
+                    << (turn["heard"].is_null() ? "nothing I understood"
+                                                : turn["heard"].get<std::string>())
                     << ")\n";
         std::cout << said << "\n" << std::flush;
       }

@@ -37,10 +37,12 @@ void add_experiment_command(CLI::App& app) {
       const CompensatorExperiment e = experiment_1c(robot);
       table.id = "1c";
       table.rows = to_json(e)["rows"];
-      table.summary = {{"mean_without_cm", e.mean_without}, {"mean_with_cm", e.mean_with},
+      table.summary = {{"mean_without_cm", e.mean_without},
+                       {"mean_with_cm", e.mean_with},
                        {"error_left", e.ratio()}};
-      table.markdown = "# Experiment 1C: the compensator (eqs 29-30, Table 16)\n\n"
-                       "| case | arm | error without (cm) | error with (cm) | left |\n|---|---|---|---|---|\n";
+      table.markdown =
+          "# Experiment 1C: the compensator (eqs 29-30, Table 16)\n\n"
+          "| case | arm | error without (cm) | error with (cm) | left |\n|---|---|---|---|---|\n";
       table.csv = "case,arm,error_without_cm,error_with_cm,ratio\n";
       for (const CompensatorCase& c : e.cases) {
         char line[200];
@@ -63,7 +65,8 @@ void add_experiment_command(CLI::App& app) {
     }
     write_tables(table, options->out);
     if (options->json)
-      return print_json({{"experiment", options->id}, {"rows", table.rows}, {"summary", table.summary}});
+      return print_json(
+          {{"experiment", options->id}, {"rows", table.rows}, {"summary", table.summary}});
     std::cout << table.markdown;
   });
 }

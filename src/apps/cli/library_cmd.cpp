@@ -16,7 +16,8 @@ void add_library_command(CLI::App& app) {
   cmd->add_option("--library", options->library, "The library file (SQLite)")->required();
   auto* add = cmd->add_option("--add", options->add, "Store a behavior by hand (Experiment 2)");
   cmd->add_option("--pre", options->pre, "Pre-condition of Table 1 (0-4)")->needs(add);
-  cmd->add_option("--internal", options->internal, "Internal constraint of Table 1 (0-3)")->needs(add);
+  cmd->add_option("--internal", options->internal, "Internal constraint of Table 1 (0-3)")
+      ->needs(add);
   cmd->add_option("--post", options->post, "Post-result of Table 1 (0-4)")->needs(add);
   cmd->add_option("--remove", options->remove, "Delete a behavior")->excludes(add);
   cmd->add_flag("--json", options->json, "Print one JSON document");

@@ -5,7 +5,8 @@
 #include "core/error.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"cogil: a humanoid that learns behaviors from demonstrations and carries out commands"};
+  CLI::App app{
+      "cogil: a humanoid that learns behaviors from demonstrations and carries out commands"};
   app.require_subcommand(1);
   cogil::cli::add_library_command(app);
   cogil::cli::add_graph_command(app);

@@ -8,8 +8,8 @@ void add_plan_command(CLI::App& app) {
     bool json = false;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand(
-      "plan", "Parse, sequence, generate, rehearse and decide (nothing moves)");
+  CLI::App* cmd =
+      app.add_subcommand("plan", "Parse, sequence, generate, rehearse and decide (nothing moves)");
   options->add_options(cmd);
   cmd->add_flag("--json", options->json, "Print one JSON document");
   cmd->callback([options] {

@@ -11,12 +11,15 @@ namespace {
 
 using nlohmann::json;
 
-int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+int count_lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
 TEST(Cli, LibraryAddListRemove) {
   TempDir dir("cli_lib");
   const std::string db = dir / "lib.db";
-  CliRun r = run_cogil("library --library " + db + " --add grasping --pre 1 --internal 0 --post 3 --json");
+  CliRun r =
+      run_cogil("library --library " + db + " --add grasping --pre 1 --internal 0 --post 3 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   json j = json::parse(r.out);
   ASSERT_EQ(j["behaviors"].size(), 3u);
@@ -35,7 +38,9 @@ TEST(Cli, LibraryAddListRemove) {
 TEST(Cli, BadInputExitsTwoWithOneLineAndLeavesLibraryUnchanged) {
   TempDir dir("cli_bad");
   const std::string db = dir / "lib.db";
-  ASSERT_EQ(run_cogil("library --library " + db + " --add reaching --pre 0 --internal 0 --post 1").status, 0);
+  ASSERT_EQ(
+      run_cogil("library --library " + db + " --add reaching --pre 0 --internal 0 --post 1").status,
+      0);
   const std::string before = slurp(db);
   struct Case {
     std::string args, must_name;
@@ -87,7 +92,8 @@ TEST(Cli, GraphJsonAndDot) {
 TEST(Cli, SequenceFindsPathOrNamesTheMissingBehavior) {
   TempDir dir("cli_seq");
   const std::string db = dir / "lib.db";
-  CliRun r = run_cogil("sequence --library " + db + " --command \"push the box to the right\" --json");
+  CliRun r =
+      run_cogil("sequence --library " + db + " --command \"push the box to the right\" --json");
   ASSERT_EQ(r.status, 0) << r.err;
   json j = json::parse(r.out);
   EXPECT_TRUE(j["sequence"].empty());
@@ -124,8 +130,8 @@ TEST(Cli, DemoTeachesPlansExecutesAndListens) {
   EXPECT_NE(r.out.find("starting; reaching; pushing right; ending;"), std::string::npos);
   EXPECT_NE(r.out.find("starting; reaching; grasping; yo-yo motion; ending;"), std::string::npos);
   EXPECT_NE(r.out.find("I will play the yo-yo with my"), std::string::npos);  // learned, rehearsed
-  const json lib = json::parse(run_cogil("library --library " + (dir / "demo/library.db") +
-                                         " --json").out);
+  const json lib =
+      json::parse(run_cogil("library --library " + (dir / "demo/library.db") + " --json").out);
   std::map<std::string, std::array<int, 3>> learned;
   for (const json& b : lib["behaviors"])
     learned[b["name"]] = {b["pre"].get<int>(), b["internal"].get<int>(), b["post"].get<int>()};

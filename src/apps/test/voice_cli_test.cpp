@@ -86,8 +86,8 @@ TEST(DialogueCli, LearnsFromASpokenDialogueAndSpeaksItsAnswers) {
   EXPECT_EQ(j["learned"][0]["demonstrations"], 3);
   const json& turns = j["turns"];
   ASSERT_EQ(turns.size(), 1 + 3 * 4 + 2u);
-  EXPECT_EQ(turns[0]["heard"].get<std::string>().rfind("i will show you how to use the reaching", 0),
-            0u)
+  EXPECT_EQ(
+      turns[0]["heard"].get<std::string>().rfind("i will show you how to use the reaching", 0), 0u)
       << turns[0];
   EXPECT_NE(turns.back()["robot"].get<std::string>().find("pushing right"), std::string::npos)
       << turns.back();

@@ -113,8 +113,9 @@ TEST(Executive, CompensatorShiftsTheGoals) {
   const Command command = parse_command("push the box to the right");
   const Plan plain = plan_task(behaviors, {}, {}, robot(), box_at(40, -40), "s", command);
   const Plan shifted = plan_task(behaviors, c, {}, robot(), box_at(40, -40), "s", command);
-  EXPECT_NEAR((shifted.motion[0].trajectory.points.back() - plain.motion[0].trajectory.points.back())
-                  .z(), 3.0, 1e-9);
+  EXPECT_NEAR(
+      (shifted.motion[0].trajectory.points.back() - plain.motion[0].trajectory.points.back()).z(),
+      3.0, 1e-9);
 }
 
 }  // namespace

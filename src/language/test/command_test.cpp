@@ -19,9 +19,9 @@ TEST(Command, PushTheBoxToTheRight) {
 }
 
 TEST(Command, PoliteFormAndSubordinatedGoals) {
-  const Command c =
-      parse_command("Could you push the box to the left while avoiding obstacles and keeping "
-                    "similar dynamics?");
+  const Command c = parse_command(
+      "Could you push the box to the left while avoiding obstacles and keeping "
+      "similar dynamics?");
   EXPECT_EQ(c.form, "57");
   EXPECT_EQ(c.goal, "pushing left");
   ASSERT_EQ(c.subgoals.size(), 2u);
@@ -51,7 +51,9 @@ TEST(Command, LearningCommandOfAppendixE) {
   EXPECT_EQ(push.goal, "pushing right");
 }
 
-TEST(Command, GraspIsTheSeedsGraps) { EXPECT_EQ(parse_command("grasp the ball").goal, "grasping"); }
+TEST(Command, GraspIsTheSeedsGraps) {
+  EXPECT_EQ(parse_command("grasp the ball").goal, "grasping");
+}
 
 TEST(Command, ErrorNamesTheWordAndWhatWouldFit) {
   try {

@@ -29,9 +29,9 @@ TEST(DialogueCue, AppendixESentencesAsTypedByAPerson) {
 }
 
 TEST(DialogueCue, OtherSentencesAreNoCue) {
-  for (const char* s : {"", "that's the demonstration", "that's the seventeenth demonstration",
-                        "i am not ready", "stop", "push the box to the right",
-                        "that's the end of the demonstration"})
+  for (const char* s :
+       {"", "that's the demonstration", "that's the seventeenth demonstration", "i am not ready",
+        "stop", "push the box to the right", "that's the end of the demonstration"})
     EXPECT_FALSE(parse_dialogue_cue(s)) << s;
 }
 

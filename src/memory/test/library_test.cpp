@@ -126,8 +126,7 @@ TEST_F(LibraryTest, FailedWriteLeavesFileByteIdentical) {
     library.store_all(table4_behaviors());
   }
   const std::string before = bytes(path_);
-  const std::vector<Behavior> batch = {make("a", 0, 0, 1), make("b", 1, 0, 3),
-                                       make("c", 3, 0, 4)};
+  const std::vector<Behavior> batch = {make("a", 0, 0, 1), make("b", 1, 0, 3), make("c", 3, 0, 4)};
   for (int fail_at = 0; fail_at <= 3; ++fail_at) {
     {
       BehaviorLibrary library(path_);
@@ -158,7 +157,8 @@ TEST_F(LibraryTest, MigratesVersionOneFile) {
       "CREATE TABLE compensator(arm TEXT PRIMARY KEY, error_x REAL NOT NULL, error_y REAL NOT "
       "NULL, error_z REAL NOT NULL, threshold REAL NOT NULL);"
       "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT);"
-      "INSERT INTO behaviors(name, pre, post, internal) VALUES('starting',0,0,0),('ending',999,0,0),"
+      "INSERT INTO behaviors(name, pre, post, internal) "
+      "VALUES('starting',0,0,0),('ending',999,0,0),"
       "('reaching',0,1,0);"
       "PRAGMA user_version = 1;";
   ASSERT_EQ(sqlite3_exec(db, v1, nullptr, nullptr, nullptr), SQLITE_OK);

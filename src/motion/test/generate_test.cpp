@@ -49,8 +49,10 @@ TEST(Motion, CompensationShiftsEveryGoal) {
   const auto plain = generate_motion(push_sequence("right"), task, Vec3(20, -30, -20));
   task.compensation = Vec3(1, -2, 3);
   const auto shifted = generate_motion(push_sequence("right"), task, Vec3(20, -30, -20));
-  EXPECT_NEAR((shifted[0].trajectory.points.back() - plain[0].trajectory.points.back() -
-               task.compensation).norm(), 0, 1e-9);
+  EXPECT_NEAR(
+      (shifted[0].trajectory.points.back() - plain[0].trajectory.points.back() - task.compensation)
+          .norm(),
+      0, 1e-9);
 }
 
 TEST(Motion, BadDirectionIsAnInputError) {

@@ -31,8 +31,8 @@ std::vector<Behavior> random_library(std::mt19937& rng, int n, int values, bool 
   std::uniform_real_distribution<double> cost(0.5, 3.0);
   std::vector<Behavior> behaviors;
   for (int i = 0; i < n; ++i)
-    behaviors.push_back(make("b" + std::to_string(i), value(rng), value(rng),
-                             weighted ? cost(rng) : 1.0));
+    behaviors.push_back(
+        make("b" + std::to_string(i), value(rng), value(rng), weighted ? cost(rng) : 1.0));
   return with_terminals(behaviors);
 }
 
@@ -94,8 +94,9 @@ TEST(BehaviorGraph, Table4Sequences) {
   const BehaviorGraph g(with_terminals(table4_behaviors()));
   EXPECT_EQ(find_sequence(g, "pushing right").sequence,
             (std::vector<std::string>{"starting", "reaching", "pushing right", "ending"}));
-  EXPECT_EQ(find_sequence(g, "yo-yo motion").sequence,
-            (std::vector<std::string>{"starting", "reaching", "grasping", "yo-yo motion", "ending"}));
+  EXPECT_EQ(
+      find_sequence(g, "yo-yo motion").sequence,
+      (std::vector<std::string>{"starting", "reaching", "grasping", "yo-yo motion", "ending"}));
   EXPECT_EQ(find_sequence(g, "releasing").sequence,
             (std::vector<std::string>{"starting", "reaching", "grasping", "releasing", "ending"}));
   EXPECT_EQ(find_sequence(g, "reaching").sequence,
@@ -111,8 +112,8 @@ TEST(BehaviorGraph, MissingBehaviorMustBeTaught) {
 
 TEST(BehaviorGraph, NoPathNamesThePreConditionNothingProvides) {
   // yo-yo motion needs "object in hand" (3); releasing needs it too, and nothing grasps.
-  const BehaviorGraph g(with_terminals({make("reaching", 0, 1), make("yo-yo motion", 3, 0),
-                                        make("juggling", 5, 3)}));
+  const BehaviorGraph g(
+      with_terminals({make("reaching", 0, 1), make("yo-yo motion", 3, 0), make("juggling", 5, 3)}));
   const auto r = find_sequence(g, "yo-yo motion");
   EXPECT_TRUE(r.sequence.empty());
   EXPECT_TRUE(r.missing.empty());

@@ -35,7 +35,8 @@ TEST(Rehearsal, ApprovesAClearMotion) {
   EXPECT_EQ(r.joint_path.size(), 10u);
 }
 
-// Two via points on either side of a 1 cm thin wall: no via point touches it, the swept motion does.
+// Two via points on either side of a 1 cm thin wall: no via point touches it, the swept motion
+// does.
 TEST(Rehearsal, RejectsAThinObstacleBetweenTwoViaPoints) {
   const Vec3 a(45, -40, -28), b(45, -10, -28);
   Scene scene = empty_scene();
@@ -54,7 +55,8 @@ TEST(Rehearsal, FarPointIsOutOfTheWorkingSpace) {
   EXPECT_EQ(r.verdict, Verdict::out_of_workspace);
   EXPECT_EQ(r.via_point, 1);
   // On the way there, the first via points are reachable; the arm gives out before eq 74 does.
-  const Rehearsal gradual = rehearse(robot(), Arm::right, {straight(a, far, 40)}, empty_scene(), kFarBox);
+  const Rehearsal gradual =
+      rehearse(robot(), Arm::right, {straight(a, far, 40)}, empty_scene(), kFarBox);
   EXPECT_FALSE(gradual.ok());
   EXPECT_GT(gradual.via_point, 0);
 }
@@ -78,7 +80,8 @@ TEST(Rehearsal, PushingMovesTheTargetInsteadOfColliding) {
   // An obstacle in the way of the pushed box is a collision with the obstacle.
   Scene blocked = empty_scene();
   blocked.obstacles.push_back({"obstacle", Vec3(50, -60, -46), Vec3(5, 5, 20), "blue"});
-  EXPECT_EQ(rehearse(robot(), Arm::right, {push}, blocked, box).verdict, Verdict::collision_obstacle);
+  EXPECT_EQ(rehearse(robot(), Arm::right, {push}, blocked, box).verdict,
+            Verdict::collision_obstacle);
 }
 
 }  // namespace

@@ -153,13 +153,18 @@ TEST(Listen, RejectsOffTaskSpeech) {
 // Voices the thresholds were not set on (espeak-ng's default voices and variants): measured, with
 // a floor that catches a regression, not the test set's 98 %.
 TEST(Listen, OtherVoicesAreMostlyUnderstoodAndOffTaskSpeechStillRejected) {
-  const std::vector<Voice> voices = {{"en-us", 175, 50}, {"en-gb", 160, 50},
-                                     {"en-us+f3", 150, 60}, {"en-us+m3", 170, 45}};
-  const char* commands[] = {"push the box to the right", "could you push the box to the left",
-                            "play the yo-yo", "push the box forward while avoiding obstacles",
-                            "reach the object", "push the cube backward", "release the box",
+  const std::vector<Voice> voices = {
+      {"en-us", 175, 50}, {"en-gb", 160, 50}, {"en-us+f3", 150, 60}, {"en-us+m3", 170, 45}};
+  const char* commands[] = {"push the box to the right",
+                            "could you push the box to the left",
+                            "play the yo-yo",
+                            "push the box forward while avoiding obstacles",
+                            "reach the object",
+                            "push the cube backward",
+                            "release the box",
                             "i will show you how to use the reaching the object behavior",
-                            "wave the toy", "that is the third demonstration"};
+                            "wave the toy",
+                            "that is the third demonstration"};
   const char* off_task[] = {"what time is it", "please pass me the salt", "how are you doing",
                             "bring me a cup of coffee", "good morning robot"};
   std::vector<std::string> paths(voices.size() * (std::size(commands) + std::size(off_task)));
