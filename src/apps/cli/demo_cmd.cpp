@@ -88,9 +88,9 @@ class Demo {
     const Plan p =
         plan_task(BehaviorLibrary(library_path_), robot_, scene, file, parse_command(text));
     const Vec3& at = scene.objects.front().position;
-    std::cout << "scene " << file << ": box at {" << at.x() << ", " << at.y() << ", " << at.z()
-              << "}" << (scene.obstacles.empty() ? "" : ", an obstacle") << "\n  command: \""
-              << text << "\"\n";
+    std::cout << "scene " << file << ": " << scene.objects.front().name << " at {" << at.x() << ", "
+              << at.y() << ", " << at.z() << "}" << (scene.obstacles.empty() ? "" : ", an obstacle")
+              << "\n  command: \"" << text << "\"\n";
     if (!p.sequence.sequence.empty()) {
       std::cout << "  sequence:";
       for (const auto& b : p.sequence.sequence) std::cout << " " << b << ";";
