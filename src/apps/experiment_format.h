@@ -1,4 +1,4 @@
-// apps: formatting shared by the learning experiments' tables (learning_experiments.cpp,
+// apps: formatting shared by the experiments' tables (experiments.cpp, learning_experiments.cpp,
 // experiment_2.cpp). Internal to the apps module.
 #pragma once
 

@@ -1,6 +1,7 @@
 #include "apps/experiments.h"
 
 #include "apps/body_experiments.h"
+#include "apps/experiment_format.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -41,15 +42,7 @@ std::string verdicts(const Plan& plan) {
   return s;
 }
 
-Json attempts_json(const Plan& plan) {
-  Json out = Json::array();
-  for (const Attempt& a : plan.attempts) {
-    Json j = {{"arm", a.arm}, {"verdict", to_string(a.rehearsal.verdict)}};
-    if (!a.rehearsal.ok()) j["via_point"] = a.rehearsal.via_point;
-    out.push_back(j);
-  }
-  return out;
-}
+using experiment_format::attempts_json;
 
 // Every arm is rehearsed (the decision stays the same) so that each can be executed.
 Plan plan_scene(const RobotModel& robot, const Scene& scene, const std::string& command) {
