@@ -79,13 +79,9 @@ ExperimentTable experiment_2(const RobotModel& robot) {
   const std::vector<DemoSet> sets = read_demo_sets(data_path("demos"));
   ExperimentTable t;
   t.id = "2";
-  Behavior grasping;  // added by the teacher, as in the dissertation
-  grasping.name = "grasping";
-  grasping.pre = 1;
-  grasping.post = 3;
   std::vector<Behavior> library = with_terminals(
       {learn_behavior("reaching", set_files(bundled_set(sets, "reaching")), {}).behavior,
-       grasping});
+       manual_behavior("grasping", 1, 0, 3)});  // added by the teacher, as in the dissertation
   const Lesson yoyo =
       learn_behavior("yo-yo motion", set_files(bundled_set(sets, "yoyo_playing")), library);
   library.push_back(yoyo.behavior);

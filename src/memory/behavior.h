@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace cogil {
 
@@ -50,6 +51,17 @@ struct Behavior {
 
   bool is_terminal() const { return name == kStarting || name == kEnding; }
 };
+
+// A behavior entered by hand with its features only, as the teacher adds "grasping" in
+// Experiment 2 (source "manual", no models).
+inline Behavior manual_behavior(std::string name, int pre, int internal, int post) {
+  Behavior b;
+  b.name = std::move(name);
+  b.pre = pre;
+  b.internal = internal;
+  b.post = post;
+  return b;
+}
 
 }  // namespace cogil
 

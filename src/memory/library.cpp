@@ -242,14 +242,7 @@ std::vector<Behavior> table4_behaviors() {
       {"yo-yo motion", 3, 0, 1},
   };
   std::vector<Behavior> behaviors;
-  for (const Row& r : rows) {
-    Behavior b;
-    b.name = r.name;
-    b.pre = r.pre;
-    b.post = r.post;
-    b.internal = r.internal;
-    behaviors.push_back(b);
-  }
+  for (const Row& r : rows) behaviors.push_back(manual_behavior(r.name, r.pre, r.internal, r.post));
   return behaviors;
 }
 

@@ -163,11 +163,7 @@ class Demo {
     Scene toy;
     toy.objects.push_back({"yo-yo", Vec3(45, -30, -46), Vec3(6, 6, 6), "red"});
     plan("yoyo", toy, "Play the yo-yo");
-    Behavior grasping;
-    grasping.name = "grasping";
-    grasping.pre = 1;
-    grasping.post = 3;
-    BehaviorLibrary(library_path_).store(grasping);
+    BehaviorLibrary(library_path_).store(manual_behavior("grasping", 1, 0, 3));
     std::cout << "  (the teacher adds grasping {1, 0, 3} by hand)\n";
     BehaviorLibrary library(library_path_);
     const Lesson lesson =

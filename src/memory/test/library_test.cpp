@@ -37,15 +37,6 @@ class LibraryTest : public ::testing::Test {
   std::string path_;
 };
 
-Behavior make(const std::string& name, int pre, int internal, int post) {
-  Behavior b;
-  b.name = name;
-  b.pre = pre;
-  b.internal = internal;
-  b.post = post;
-  return b;
-}
-
 TEST_F(LibraryTest, NewLibraryHoldsStartingAndEnding) {
   BehaviorLibrary library(path_);
   ASSERT_TRUE(library.find("starting"));
@@ -56,7 +47,7 @@ TEST_F(LibraryTest, NewLibraryHoldsStartingAndEnding) {
 }
 
 TEST_F(LibraryTest, SurvivesReopenWithEveryField) {
-  Behavior grasp = make("grasping", 1, 0, 3);
+  Behavior grasp = manual_behavior("grasping", 1, 0, 3);
   grasp.prerequisite = "reaching";
   grasp.original_model = R"({"w":[1,2,3]})";
   grasp.latent_model = R"({"w":[4]})";
@@ -92,8 +83,8 @@ TEST_F(LibraryTest, SurvivesReopenWithEveryField) {
 
 TEST_F(LibraryTest, StoringAgainReplacesAndKeepsId) {
   BehaviorLibrary library(path_);
-  const int id = library.store(make("reaching", 0, 0, 1)).id;
-  const Behavior again = library.store(make("reaching", 2, 1, 1));
+  const int id = library.store(manual_behavior("reaching", 0, 0, 1)).id;
+  const Behavior again = library.store(manual_behavior("reaching", 2, 1, 1));
   EXPECT_EQ(again.id, id);
   EXPECT_EQ(library.find("reaching")->pre, 2);
   EXPECT_EQ(library.behaviors().size(), 3u);
@@ -101,7 +92,7 @@ TEST_F(LibraryTest, StoringAgainReplacesAndKeepsId) {
 
 TEST_F(LibraryTest, RemoveDeletesButTerminalsStay) {
   BehaviorLibrary library(path_);
-  library.store(make("lifting", 0, 0, 1));
+  library.store(manual_behavior("lifting", 0, 0, 1));
   EXPECT_TRUE(library.remove("lifting"));
   EXPECT_FALSE(library.remove("lifting"));
   EXPECT_THROW(library.remove("starting"), InputError);
@@ -111,11 +102,11 @@ TEST_F(LibraryTest, RemoveDeletesButTerminalsStay) {
 
 TEST_F(LibraryTest, InvalidFeatureNumbersAreRejected) {
   BehaviorLibrary library(path_);
-  EXPECT_THROW(library.store(make("x", 7, 0, 1)), InputError);
-  EXPECT_THROW(library.store(make("x", 0, 4, 1)), InputError);
-  EXPECT_THROW(library.store(make("x", 0, 0, 999)), InputError);
-  EXPECT_THROW(library.store(make("", 0, 0, 1)), InputError);
-  EXPECT_THROW(library.store(make("starting", 0, 0, 1)), InputError);
+  EXPECT_THROW(library.store(manual_behavior("x", 7, 0, 1)), InputError);
+  EXPECT_THROW(library.store(manual_behavior("x", 0, 4, 1)), InputError);
+  EXPECT_THROW(library.store(manual_behavior("x", 0, 0, 999)), InputError);
+  EXPECT_THROW(library.store(manual_behavior("", 0, 0, 1)), InputError);
+  EXPECT_THROW(library.store(manual_behavior("starting", 0, 0, 1)), InputError);
   EXPECT_FALSE(library.find("x"));
 }
 
@@ -126,7 +117,8 @@ TEST_F(LibraryTest, FailedWriteLeavesFileByteIdentical) {
     library.store_all(table4_behaviors());
   }
   const std::string before = bytes(path_);
-  const std::vector<Behavior> batch = {make("a", 0, 0, 1), make("b", 1, 0, 3), make("c", 3, 0, 4)};
+  const std::vector<Behavior> batch = {manual_behavior("a", 0, 0, 1), manual_behavior("b", 1, 0, 3),
+                                       manual_behavior("c", 3, 0, 4)};
   for (int fail_at = 0; fail_at <= 3; ++fail_at) {
     {
       BehaviorLibrary library(path_);

@@ -64,19 +64,12 @@ TEST(RehearsalGrasp, ATargetInHandIsNoObstacleButTheTableStillIs) {
 
 // generate_motion marks the reach before a grasp, the grasp and what follows with the toy in hand.
 TEST(RehearsalGrasp, GenerationMarksTheGraspingBehaviors) {
-  auto behavior = [](const char* name, int pre, int internal, int post) {
-    Behavior b;
-    b.name = name;
-    b.pre = pre;
-    b.internal = internal;
-    b.post = post;
-    return b;
-  };
   Task task;
   task.target = kToy;
-  const auto motion = generate_motion(
-      {behavior("reaching", 0, 0, 1), behavior("grasping", 1, 0, 3), behavior("lifting", 3, 0, 1)},
-      task, Vec3(30, -25, -16));
+  const auto motion =
+      generate_motion({manual_behavior("reaching", 0, 0, 1), manual_behavior("grasping", 1, 0, 3),
+                       manual_behavior("lifting", 3, 0, 1)},
+                      task, Vec3(30, -25, -16));
   ASSERT_EQ(motion.size(), 3u);
   EXPECT_TRUE(motion[0].touches_target);
   EXPECT_FALSE(motion[0].holds_target);
