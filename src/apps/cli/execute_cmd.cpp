@@ -21,13 +21,11 @@ void add_execute_command(CLI::App& app) {
   cmd->add_option("--save", options->save, "Write the simulated trajectory (JSON) here");
   cmd->add_flag("--json", options->json, "Print one JSON document");
   cmd->callback([options] {
-    const Command command = options->parsed_command();
-    const Scene scene = options->read_scene_file();
-    const RobotModel robot = options->robot_model();
-    const BehaviorLibrary library(options->library);
     PlanOptions plan_options;
     plan_options.rehearse_every_arm = !options->arm.empty();
-    const Plan plan = plan_task(library, robot, scene, options->scene, command, plan_options);
+    const PlannedTask task = options->plan(plan_options);
+    const auto& [scene, robot, plan] = task;
+    const Command& command = plan.command;
     Json report = plan_json(plan);
     const Box* target = scene.find_object(command.object);
     if (!target) target = &scene.objects.front();

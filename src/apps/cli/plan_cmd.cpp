@@ -13,11 +13,8 @@ void add_plan_command(CLI::App& app) {
   options->add_options(cmd);
   cmd->add_flag("--json", options->json, "Print one JSON document");
   cmd->callback([options] {
-    const Command command = options->parsed_command();
-    const Scene scene = options->read_scene_file();
-    const RobotModel robot = options->robot_model();
-    const BehaviorLibrary library(options->library);
-    const Plan plan = plan_task(library, robot, scene, options->scene, command);
+    const Plan plan = options->plan().plan;
+    const Command& command = plan.command;
     if (options->json) return print_json(plan_json(plan));
     std::cout << "goal: " << command.goal << "\nsequence:";
     for (const auto& s : plan.sequence.sequence) std::cout << " " << s;

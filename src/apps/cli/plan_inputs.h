@@ -3,10 +3,16 @@
 
 #include "apps/cli/common.h"
 #include "core/files.h"
-#include "language/command.h"
-#include "robot/robot_model.h"
+#include "executive/executive.h"
 
 namespace cogil::cli {
+
+// What was read and what was decided.
+struct PlannedTask {
+  Scene scene;
+  RobotModel robot;
+  Plan plan;
+};
 
 struct PlanInputs {
   std::string library, scene, command, robot;
@@ -17,10 +23,13 @@ struct PlanInputs {
     cmd->add_option("--command", command, "The command")->required();
     cmd->add_option("--robot", robot, "The robot description (URDF)");
   }
-  Command parsed_command() const { return parse_command(command); }
-  Scene read_scene_file() const { return read_scene(scene); }
-  RobotModel robot_model() const {
-    return read_robot_model(robot.empty() ? default_robot_urdf() : robot);
+  // Parse, sequence, generate, rehearse and decide.
+  PlannedTask plan(const PlanOptions& options = {}) const {
+    const Command parsed = parse_command(command);
+    PlannedTask t{
+        read_scene(scene), read_robot_model(robot.empty() ? default_robot_urdf() : robot), {}};
+    t.plan = plan_task(BehaviorLibrary(library), t.robot, t.scene, scene, parsed, options);
+    return t;
   }
 };
 
