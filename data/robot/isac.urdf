@@ -59,14 +59,14 @@
     </visual>
   </link>
   <!-- joint 2: shoulder roll (abduction), positive moves the arm away from the body; adduction
-       across the body is limited to 0.5 rad (29 deg), as ISAC's pneumatic arms could not fold far
+       across the body is limited to 0.25 rad (14 deg), as ISAC's pneumatic arms could not fold far
        across the chest: calibrated on Experiment 3A (Table 6), see README -->
   <joint name="r_shoulder_roll" type="revolute">
     <parent link="r_shoulder_link"/>
     <child link="r_upper_arm"/>
     <origin xyz="0 -0.05 0" rpy="0 0 0"/>
     <axis xyz="-1 0 0"/>
-    <limit lower="-0.5" upper="1.9" effort="80" velocity="1.5"/>
+    <limit lower="-0.25" upper="1.9" effort="80" velocity="1.5"/>
   </joint>
   <!-- Link 2 (upper arm, P2 -> P3): radius = w2 of eq 78 -->
   <link name="r_upper_arm">
@@ -194,14 +194,14 @@
     </visual>
   </link>
   <!-- joint 2: shoulder roll (abduction), positive moves the arm away from the body; adduction
-       across the body is limited to 0.5 rad (29 deg), as ISAC's pneumatic arms could not fold far
+       across the body is limited to 0.25 rad (14 deg), as ISAC's pneumatic arms could not fold far
        across the chest: calibrated on Experiment 3A (Table 6), see README -->
   <joint name="l_shoulder_roll" type="revolute">
     <parent link="l_shoulder_link"/>
     <child link="l_upper_arm"/>
     <origin xyz="0 0.05 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.5" upper="1.9" effort="80" velocity="1.5"/>
+    <limit lower="-0.25" upper="1.9" effort="80" velocity="1.5"/>
   </joint>
   <!-- Link 2 (upper arm, P2 -> P3): radius = w2 of eq 78 -->
   <link name="l_upper_arm">

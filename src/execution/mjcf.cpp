@@ -167,12 +167,9 @@ Mjcf build_mjcf(const RobotModel& robot, const Scene& scene, const Box& target,
         robot_geom(part_name(arm, "link", 3), side + " link 3", Vec3::Zero(), next,
                    a.forearm_radius, d + 2);
       if (i == kArmDof - 1) {
-        // The hand's capsule ends at the tool point (its cap does not reach past it).
         const Vec3 tip = a.tool.translation();
-        const double len = tip.norm();
-        const Vec3 end = len > a.hand_radius ? Vec3(tip * (1 - a.hand_radius / len)) : Vec3::Zero();
-        robot_geom(part_name(arm, "hand"), side + " end-effector", Vec3::Zero(), end, a.hand_radius,
-                   d + 2);
+        robot_geom(part_name(arm, "hand"), side + " end-effector", Vec3::Zero(),
+                   hand_capsule_end(Vec3::Zero(), tip, a.hand_radius), a.hand_radius, d + 2);
         x << pad << "  <site name=\"" << part_name(arm, "tool") << "\" pos=\"" << vec(tip * kM)
           << "\" quat=\"" << quat(a.tool.rotation()) << "\"/>\n";
       }

@@ -1,6 +1,7 @@
 #include "rehearsal/collision.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace cogil {
 namespace {
@@ -52,12 +53,21 @@ CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene
   for (const Box& o : scene.obstacles) obstacles_.push_back(box_obstacle(o));
 }
 
-// The pushed face stays just ahead of the hand: the target moves as far as the hand presses.
-void CollisionChecker::advance_target(const Vec3& d, double hand_radius) {
+// The pushed face stays just ahead of the hand: the target moves as far as the hand presses, where
+// the hand is in front of the middle of the face (RehearsalOptions::push_face_fraction across the
+// push, below the target's top). Elsewhere it moves nothing: false.
+bool CollisionChecker::advance_target(const Vec3& d, double hand_radius) {
   const BoxObstacle box = box_obstacle(target_);
+  const Vec3 offset = ws_.tool_position - box.centre;
+  const Vec3 across = offset - d * offset.dot(d);
+  for (int i = 0; i < 3; ++i) {
+    const double reach = box.size[i] / 2 * (i < 2 ? options_.push_face_fraction : 1.0);
+    if (std::abs(d[i]) < 0.5 && std::abs(across[i]) > reach) return false;
+  }
   const double face = box.centre.dot(d) - box.size.cwiseProduct(d).cwiseAbs().sum() / 2;
   const double press = ws_.tool_position.dot(d) + hand_radius - face;
   if (press > displacement_.dot(d)) displacement_ = d * press;
+  return true;
 }
 
 Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& d,
@@ -69,9 +79,11 @@ Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& 
       {"link 2", p[1], p[2], a.upper_arm_radius, false},
       {"link 3", p[2], p[3], a.forearm_radius, false},
       {"wrist", p[3], p[5], a.forearm_radius, false},
-      {"end-effector", p[5], ws_.tool_position, a.hand_radius, true},
+      {"end-effector", p[5], hand_capsule_end(p[5], ws_.tool_position, a.hand_radius),
+       a.hand_radius, true},
   };
-  if (pushing) advance_target(d, a.hand_radius);
+  // A pushing hand off the middle of the face glances along the target: a contact, not a press.
+  const bool glancing = pushing && !advance_target(d, a.hand_radius);
   BoxObstacle moved = box_obstacle(target_);
   moved.centre += displacement_;
   auto hit = [&](Verdict v, const char* link, const char* box) {
@@ -86,9 +98,9 @@ Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& 
         return hit(Verdict::collision_obstacle, s.link, scene_.obstacles[i].name.c_str());
     if (std::min(s.a.z(), s.b.z()) - s.radius < scene_.table_z && s.a.x() > 0)
       return hit(Verdict::collision_obstacle, s.link, "table");
-    if (in_hand || (s.is_hand && hand_touches)) continue;
+    if (in_hand || (s.is_hand && (hand_touches || glancing))) continue;
     const double margin = s.is_hand && pushing ? s.radius - options_.contact_tolerance : s.radius;
-    if (segment_hits(moved, margin, s.a, s.b))
+    if (capsule_hits(moved, margin, s.a, s.b))
       return hit(Verdict::collision_object, s.link, target_.name.c_str());
   }
   if (!displacement_.isZero())

@@ -21,7 +21,8 @@ class CollisionChecker {
 
   // Link 2 (P2-P3, w2), link 3 (P3-P4, w3), the wrist (P4-P6) and the end-effector (P6 to the
   // manipulation point, we) against every obstacle, the table and the target; the hand may touch
-  // the target only while `pushing` along `direction`, and then pushes it, or when `hand_touches`
+  // the target only while `pushing` along `direction`, and then pushes it (from the middle of the
+  // face; off it the hand glances and moves nothing), or when `hand_touches`
   // (it closes on the target to grasp it). A target `in_hand` moves with the hand: not checked.
   Verdict check(const JointVector& q, bool pushing, const Vec3& direction, CollisionReport& report,
                 bool hand_touches = false, bool in_hand = false);
@@ -30,7 +31,7 @@ class CollisionChecker {
   KinematicsWorkspace& workspace() { return ws_; }
 
  private:
-  void advance_target(const Vec3& direction, double hand_radius);
+  bool advance_target(const Vec3& direction, double hand_radius);
 
   const RobotModel& model_;
   Arm arm_;

@@ -100,24 +100,35 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
   const ArmModel& a = model.arm(arm);
   const WorkspaceParameters workspace = model.workspace(arm);
   const ArmReach reach = arm_reach(model, arm);
+  const BehaviorMotion* push = nullptr;
+  for (const BehaviorMotion& m : motion)
+    if (m.pushes_target && !push) push = &m;
   JointVector q = a.home;
-  int k = 0;
+  int k = 0, worst = -1;
+  std::string worst_behavior;
   bool first = true;
+  auto failed = [&](Verdict v, int via_point, const std::string& behavior) {
+    out.verdict = v;
+    out.via_point = via_point;
+    out.behavior = behavior;
+    out.target_displacement = checker.displacement();
+    return out;
+  };
   for (const BehaviorMotion& m : motion) {
     for (std::size_t j = 0; j < m.trajectory.size(); ++j, ++k) {
       const Vec3& p = m.trajectory.points[j];
-      auto failed = [&](Verdict v) {
-        out.verdict = v;
-        out.via_point = k;
-        out.behavior = m.behavior;
-        out.target_displacement = checker.displacement();
-        return out;
-      };
       // Eqs 74-75, about this arm's shoulder.
-      if (!reachable_region(reach, workspace, p)) return failed(Verdict::out_of_workspace);
+      if (!reachable_region(reach, workspace, p))
+        return failed(Verdict::out_of_workspace, k, m.behavior);
       const IkResult ik = inverse_kinematics(model, arm, ToolTarget{p, kToolDown, true}, q, ws,
                                              options.ik);  // eq 76
-      if (!ik.success) return failed(Verdict::unreachable);
+      if (!ik.success && ik.position_error > out.largest_miss) {
+        out.largest_miss = ik.position_error;
+        worst = k;
+        worst_behavior = m.behavior;
+      }
+      if (!push && out.largest_miss > options.reach_tolerance)
+        return failed(Verdict::unreachable, k, m.behavior);
       // Eqs 77-80 at the via point and along the joint-space motion from the previous one.
       const JointVector from = first ? ik.q : q;
       const int steps =
@@ -133,7 +144,7 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
         if (v != Verdict::ok) {
           out.link = report.link;
           out.obstacle = report.box;
-          return failed(v);
+          return failed(v, k, m.behavior);
         }
       }
       q = ik.q;
@@ -141,6 +152,9 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
       out.joint_path.push_back(q);
     }
   }
+  if (push && checker.displacement().dot(push->push_direction) < options.push_success)
+    return worst >= 0 ? failed(Verdict::unreachable, worst, worst_behavior)
+                      : failed(Verdict::unreachable, k - 1, push->behavior);
   out.target_displacement = checker.displacement();
   return out;
 }

@@ -24,6 +24,16 @@ struct RehearsalOptions {
   // between the hand and the obstacle larger than a predefined value"): tracking error and
   // sensing error eat into any smaller gap.
   double obstacle_margin = 0.0;
+  // Where eq 76 does not converge the executor commands the closest pose, so the rehearsal goes on
+  // with that pose and judges the miss by what it does. A motion that pushes fails when the pushed
+  // target is expected to move less than push_success along the push (CONTRACT.md's success of a
+  // push); a motion without a push fails at a via point missed by more than reach_tolerance.
+  double reach_tolerance = 1.0;  // cm
+  double push_success = 5.0;     // cm
+  // A push carries the target straight only from the middle of its face; nearer an edge it turns
+  // the target more than it moves it (Mason's stable pushing). The rehearsal counts a press where
+  // the tool point lies within this fraction of the face's half-width across the push.
+  double push_face_fraction = 0.5;
   // Eq 76 warm-starts from the previous via point; on a continuous path a failure from there is
   // nearly always real, so fewer restarts than a cold IK query needs.
   IkOptions ik = [] {
@@ -41,6 +51,7 @@ struct Rehearsal {
   std::string link;      // "link 2", "link 3", "end-effector" for collisions
   std::string obstacle;  // the box it collides with
   std::vector<JointVector> joint_path;      // one configuration per via point (up to the failure)
+  double largest_miss = 0;                  // cm: the worst via point the closest pose missed
   Vec3 target_displacement = Vec3::Zero();  // where the rehearsal expects the pushed target to go
 
   bool ok() const { return verdict == Verdict::ok; }

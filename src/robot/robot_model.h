@@ -56,6 +56,14 @@ struct ArmModel {
   JointVector home = JointVector::Zero();
 };
 
+// Where the end-effector's capsule (radius we) ends on the way from `wrist` (P6) to `tool`: its
+// cap reaches the manipulation point and not past it. Shared by the rehearsal and the MJCF body.
+inline Vec3 hand_capsule_end(const Vec3& wrist, const Vec3& tool, double radius) {
+  const Vec3 along = tool - wrist;
+  const double len = along.norm();
+  return len > radius ? Vec3(wrist + along * (1 - radius / len)) : wrist;
+}
+
 // The workspace parameters of eqs 74-75, derived from the model.
 struct WorkspaceParameters {
   double length_shoulder = 0;  // distance from the base origin to the shoulder P2 (cm)

@@ -65,6 +65,7 @@ TEST(BodyExperiments, TheRehearsalNeverApprovesAnUnsafeMotionOnRandomScenes) {
   }
   std::cerr << tally.markdown();
   EXPECT_EQ(tally.unsafe, 0);
+  EXPECT_GE(tally.agreement(), 0.95);
   EXPECT_GE(approved, kScenes / 2);  // the scenes exercise the approvals, not only rejections
 }
 

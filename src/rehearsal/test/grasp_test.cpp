@@ -32,9 +32,10 @@ Scene scene_with(const Box& toy) {
 
 const Box kToy{"yo-yo", Vec3(45, -30, -46), Vec3(6, 6, 6), "red"};
 
-// Coming down onto the toy's top: a collision for a plain reach, not for the reach to a grasp.
+// Coming down 2 cm into the toy's top: a collision for a plain reach, not for the reach to a
+// grasp.
 TEST(RehearsalGrasp, OnlyTheHandMayCloseOnTheTargetItGrasps) {
-  BehaviorMotion reach = straight("reaching", Vec3(45, -30, -20), Vec3(45, -30, -40), 8);
+  BehaviorMotion reach = straight("reaching", Vec3(45, -30, -20), Vec3(45, -30, -42), 8);
   const Scene scene = scene_with(kToy);
   const Rehearsal plain = rehearse(robot(), Arm::right, {reach}, scene, kToy);
   EXPECT_EQ(plain.verdict, Verdict::collision_object);

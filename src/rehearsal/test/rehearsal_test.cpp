@@ -84,5 +84,71 @@ TEST(Rehearsal, PushingMovesTheTargetInsteadOfColliding) {
             Verdict::collision_obstacle);
 }
 
+BehaviorMotion push_right(const Vec3& from, double distance) {
+  BehaviorMotion push = straight(from, from - Vec3(0, distance, 0), 16);
+  push.behavior = "pushing right";
+  push.pushes_target = true;
+  push.push_direction = -Vec3::UnitY();
+  return push;
+}
+
+// The box of PushingMovesTheTargetInsteadOfColliding pushed with the hand `across` cm off the
+// middle of its face (along x).
+Rehearsal push_off_centre(double across) {
+  const Box box{"box", Vec3(50, -45, -46), Vec3(18, 18, 12), "yellow"};
+  return rehearse(robot(), Arm::right, {push_right(Vec3(50 + across, -30, -40), 15)}, empty_scene(),
+                  box);
+}
+
+// Only the middle of the face carries the box straight; a hand beside the box passes it by.
+TEST(Rehearsal, APushMovesTheTargetOnlyFromTheMiddleOfTheFace) {
+  const Rehearsal middle = push_off_centre(2);
+  EXPECT_TRUE(middle.ok()) << to_string(middle.verdict);
+  EXPECT_GT(-middle.target_displacement.y(), 5.0);
+  for (double across : {6.0, 14.0}) {  // near the edge (half-width 9), beside the box
+    const Rehearsal off = push_off_centre(across);
+    EXPECT_EQ(off.verdict, Verdict::unreachable) << across << ": " << to_string(off.verdict);
+    EXPECT_TRUE(off.target_displacement.isZero()) << across;
+  }
+}
+
+// Where eq 76 does not converge, the rehearsal goes on with the closest pose, as the executor
+// commands it, and judges the miss by its effect.
+TEST(Rehearsal, AMissedViaPointIsJudgedByWhatTheClosestPoseDoes) {
+  const Vec3 a(45, -35, -25), across_the_body(40, 45, -40);  // past the right arm's adduction
+  const BehaviorMotion reach = straight(a, across_the_body, 20);
+  const Rehearsal strict = rehearse(robot(), Arm::right, {reach}, empty_scene(), kFarBox);
+  EXPECT_EQ(strict.verdict, Verdict::unreachable);
+  EXPECT_GT(strict.largest_miss, RehearsalOptions{}.reach_tolerance);
+  EXPECT_EQ(strict.joint_path.size(), static_cast<std::size_t>(strict.via_point));
+  RehearsalOptions lenient;
+  lenient.reach_tolerance = 1e3;
+  const Rehearsal closest = rehearse(robot(), Arm::right, {reach}, empty_scene(), kFarBox, lenient);
+  EXPECT_TRUE(closest.ok()) << to_string(closest.verdict);
+  EXPECT_EQ(closest.joint_path.size(), reach.trajectory.size());
+  EXPECT_GT(closest.largest_miss, strict.largest_miss - 1e-9);
+  // A push whose start the arm misses by a little still moves the box: approved.
+  KinematicsWorkspace ws;
+  const JointVector home = robot().arm(Arm::right).home;
+  IkResult best;
+  double start_y = 34;
+  for (; start_y < 60; start_y += 0.5) {  // the first push start the arm cannot reach exactly
+    best = inverse_kinematics(robot(), Arm::right, ToolTarget{Vec3(40, start_y, -40), kToolDown, true},
+                              home, ws);
+    if (!best.success) break;
+  }
+  ASSERT_FALSE(best.success);
+  const Vec3 start(40, start_y, -40);
+  const Box near{"box", Vec3(40, start_y - 16, -46), Vec3(18, 18, 12), "yellow"};
+  const Rehearsal pushed = rehearse(
+      robot(), Arm::right, {straight(Vec3(45, -25, -16), start + Vec3(0, 0, 20), 10),
+                            straight(start + Vec3(0, 0, 20), start, 10), push_right(start, 10)},
+      empty_scene(), near);
+  EXPECT_GT(pushed.largest_miss, 0.0);
+  EXPECT_LT(pushed.largest_miss, 3.0);
+  EXPECT_TRUE(pushed.ok()) << to_string(pushed.verdict) << " " << pushed.link;
+  EXPECT_GT(-pushed.target_displacement.y(), 5.0);
+}
+
 }  // namespace
 }  // namespace cogil
