@@ -229,4 +229,24 @@ Json table15_json(const std::vector<PushEvaluation>& pushes) {
             {"overall_box", kTable15Average[3]}}}};
 }
 
+std::string table15_csv(const std::vector<PushEvaluation>& pushes) {
+  std::string csv =
+      "id,success,early_target_contact,reaching_cm,pushing_dtw,overall_encoder_cm,overall_box_cm,"
+      "dx_cm,dy_cm,dz_cm\n";
+  char line[256];
+  for (const PushEvaluation& e : pushes) {
+    std::snprintf(line, sizeof line, "%s,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", e.id.c_str(),
+                  e.success, e.early_target_contact, e.reaching, e.pushing_dtw, e.overall_encoder,
+                  e.overall_box, e.displacement.x(), e.displacement.y(), e.displacement.z());
+    csv += line;
+  }
+  const std::array<double, 4> a = pushes.empty() ? std::array<double, 4>{} : average(pushes);
+  for (const auto& [name, v] :
+       {std::pair{"average", a}, std::pair{"dissertation", kTable15Average}}) {
+    std::snprintf(line, sizeof line, "%s,,,%.3f,%.3f,%.3f,%.3f,,,\n", name, v[0], v[1], v[2], v[3]);
+    csv += line;
+  }
+  return csv;
+}
+
 }  // namespace cogil

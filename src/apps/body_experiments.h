@@ -75,5 +75,6 @@ PushEvaluation evaluate_push(const std::string& id, const RobotModel& robot, con
 // Table 15 beside the dissertation's numbers (markdown), and its averages in `summary.table15`.
 std::string table15_markdown(const std::vector<PushEvaluation>& pushes);
 Json table15_json(const std::vector<PushEvaluation>& pushes);
+std::string table15_csv(const std::vector<PushEvaluation>& pushes);  // a row per push, averages
 
 }  // namespace cogil

@@ -6,6 +6,7 @@
 #include "apps/learning_experiments.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "execution/executor.h"
 #include "learning/cycles.h"
 #include "learning/dtw.h"
 #include "primitives/dmp.h"
@@ -107,7 +108,8 @@ ExperimentTable experiment_2(const RobotModel& robot) {
   // Generation (Figs 72-73): the graph's sequence, planned at three of the yo-yo's locations.
   const Command play = parse_command("play the yo-yo");
   std::string seq;
-  t.markdown += "\n| yo-yo at | sequence | methods | decision |\n|---|---|---|---|\n";
+  t.markdown +=
+      "\n| yo-yo at | sequence | methods | decision | on the body |\n|---|---|---|---|---|\n";
   for (const Vec3& at : {Vec3(35, -30, -46), Vec3(42, -22, -46), Vec3(48, -35, -46)}) {
     const Box box{"yo-yo", at, Vec3(6, 4, 6), "yellow"};
     const Plan plan = plan_task(library, {}, {}, robot, scene_with(box), "experiment 2", play);
@@ -116,13 +118,26 @@ ExperimentTable experiment_2(const RobotModel& robot) {
     std::string methods;
     for (const BehaviorMotion& m : plan.motion)
       methods += (methods.empty() ? "" : ", ") + std::string(to_string(m.method));
-    t.rows.push_back({{"part", "generation"},
-                      {"position", to_json(at)},
-                      {"sequence", plan.sequence.sequence},
-                      {"decision", to_string(plan.decision)},
-                      {"attempts", attempts_json(plan)}});
+    Json row = {{"part", "generation"},
+                {"position", to_json(at)},
+                {"sequence", plan.sequence.sequence},
+                {"decision", to_string(plan.decision)},
+                {"attempts", attempts_json(plan)}};
+    std::string body = "not executed";
+    if (!plan.motion.empty()) {  // executed in MuJoCo: the gripper takes the toy, the toy follows
+      ExecutionOptions o;
+      o.record_dt = 0;
+      const ExecutionResult r = execute_plan(robot, scene_with(box), box, plan, o);
+      row["execution"] = to_json(r, false);
+      char moved[96];
+      std::snprintf(moved, sizeof moved, "%s, %s, toy rose %.1f cm",
+                    r.success ? "success" : "failed", r.grasped ? "grasped" : "not grasped",
+                    r.target_displacement.z());
+      body = moved;
+    }
+    t.rows.push_back(std::move(row));
     t.markdown += "| " + vec(at, 0) + " | " + seq + " | " + methods + " | " +
-                  to_string(plan.decision) + " |\n";
+                  to_string(plan.decision) + " | " + body + " |\n";
   }
   // Table 17: the learned DMP from each demonstration's start to its end, against it.
   const std::vector<Similarity> generated = against_dmp(yoyo);

@@ -165,6 +165,8 @@ void write_tables(const ExperimentTable& t, const std::string& dir) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/" + t.id + ".md") << t.markdown;
   std::ofstream(dir + "/" + t.id + ".csv") << t.csv;
+  for (const auto& [key, csv] : t.more_csv)
+    std::ofstream(dir + "/" + t.id + "_" + key + ".csv") << csv;
 }
 
 }  // namespace cogil

@@ -1,6 +1,7 @@
 // apps: Experiments 3A and 3B (Chapter IV) re-run from the settings in data/experiments/.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,13 +21,14 @@ struct ExperimentTable {
   Json rows = Json::array();
   std::string markdown;
   std::string csv;
+  std::map<std::string, std::string> more_csv;  // tables of their own shape: <id>_<key>.csv
   Json summary;
 };
 
 ExperimentTable experiment_3a(const RobotModel& robot);
 ExperimentTable experiment_3b(const RobotModel& robot);
 
-// Writes <dir>/<id>.md and <dir>/<id>.csv.
+// Writes <dir>/<id>.md, <dir>/<id>.csv and <dir>/<id>_<key>.csv for each of more_csv.
 void write_tables(const ExperimentTable& table, const std::string& dir);
 
 }  // namespace cogil

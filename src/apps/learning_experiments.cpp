@@ -209,6 +209,7 @@ ExperimentTable experiment_1a(const RobotModel& robot) {
                 std::to_string(std::size(printed)) + " sets; " + std::to_string(feasible) + " of " +
                 std::to_string(n) + " pushes planned with one arm.\n";
   t.markdown += table15_markdown(executed);
+  t.more_csv["table15"] = table15_csv(executed);
   return t;
 }
 

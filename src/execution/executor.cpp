@@ -170,6 +170,17 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
                            position_at(tr, tr.times.front() + t - s.start[active]),
                            world.target_position()});
     }
+    const BehaviorMotion& now = motion[active];
+    const double grip =
+        gripper_at(now.trajectory, now.trajectory.times.front() + t - s.start[active]);
+    if (world.holding_target() && grip < 0.5) world.release_target();
+    if (!world.holding_target() && grip > 0.5 && now.touches_target &&
+        world.tool_to_target(arms[active]) <= options.grip_reach) {
+      world.grip_target(arms[active]);
+      if (!r.grasped) r.grasp_time = t;
+      r.grasped = true;
+    }
+    const std::string hand = std::string(to_string(arms[active])) + " end-effector";
     for (Arm arm : kArms) {
       const int a = index(arm);
       s.refs[a].evaluate(t, q_ref, qd_ref);
@@ -189,7 +200,10 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
       if (g1 == GeomRole::obstacle && g2 == GeomRole::target) r.target_obstacle_contact = true;
       if (g1 != GeomRole::robot) continue;
       if (g2 == GeomRole::table) r.table_contact = true;
-      if (g2 == GeomRole::target && d->time < push_start) r.early_target_contact = true;
+      const bool grasping =
+          world.holding_target() || (now.touches_target && world.label(robot_geom) == hand);
+      if (g2 == GeomRole::target && d->time < push_start && !grasping)
+        r.early_target_contact = true;
       if (g2 == GeomRole::obstacle && !r.obstacle_contact) {
         r.obstacle_contact = true;
         r.contact_link = world.label(robot_geom);
@@ -204,8 +218,11 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
   r.target_displacement = world.target_position() - target0;
   r.displacement_along = r.target_displacement.dot(push_direction);
   const bool clean = !r.obstacle_contact && !r.early_target_contact;
-  r.success = clean && (std::isinf(push_start) ? r.reach_error <= options.reach_threshold
-                                               : r.displacement_along >= options.success_distance);
+  bool holds = false;
+  for (const BehaviorMotion& b : motion) holds = holds || b.holds_target;
+  r.success = clean && (std::isinf(push_start)
+                            ? r.reach_error <= options.reach_threshold && (r.grasped || !holds)
+                            : r.displacement_along >= options.success_distance);
   r.sim_time = d->time;
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
@@ -242,6 +259,8 @@ Json to_json(const ExecutionResult& r, bool with_trajectory) {
             {"table_contact", r.table_contact},
             {"target_obstacle_contact", r.target_obstacle_contact},
             {"reach_error", r.reach_error},
+            {"grasped", r.grasped},
+            {"grasp_time", r.grasp_time},
             {"reach",
              {{"behavior", r.reach_behavior},
               {"commanded", vec3(r.reach_commanded)},

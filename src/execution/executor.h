@@ -30,7 +30,9 @@ struct ExecutionOptions {
   JointVector encoder_offset_left_deg = JointVector::Zero();
   double success_distance = 5.0;  // cm the target must move along the commanded direction
   double reach_threshold = 12.0;  // cm: the seed's error threshold (success of a push-less motion)
-  double record_dt = 0.02;        // s between recorded samples; 0 records none
+  // cm from the tool point to the target within which a closing gripper takes hold of it
+  double grip_reach = 1.5;
+  double record_dt = 0.02;  // s between recorded samples; 0 records none
   // Via points beyond the given joint path (a forced arm past its rehearsal's failure, or a path
   // never rehearsed): solved warm-started from the previous one as the rehearsal does (eq 76), so
   // the arm follows the path continuously instead of jumping to another IK branch mid-motion, and
@@ -73,18 +75,22 @@ struct BehaviorEnd {
 struct ExecutionResult {
   std::string arm;  // right | left | both
   // The CONTRACT's success. A push: target moved >= success_distance along the push direction, no
-  // obstacle contact, no early target contact. No push: no contact of either kind and
-  // reach_error <= reach_threshold.
+  // obstacle contact, no early target contact. No push: no contact of either kind,
+  // reach_error <= reach_threshold and, when a behavior holds the target, the hand took hold of it.
   bool success = false;
+  bool grasped = false;    // the gripper closed on the target (within grip_reach) and held it
+  double grasp_time = -1;  // s, -1 when never
   Vec3 target_displacement = Vec3::Zero();  // cm
   double displacement_along = 0;            // cm along the commanded push direction
   bool obstacle_contact = false;            // any robot geom touched an obstacle
-  bool early_target_contact = false;        // the arm touched the target before the push began
-  bool table_contact = false;               // reported, not part of success
-  bool target_obstacle_contact = false;     // the pushed target ran into an obstacle
-  std::string contact_link;                 // first obstacle contact: "right link 3" ...
-  std::string contact_with;                 // ... and the obstacle's name
-  double contact_time = -1;                 // s, -1 when none
+  // The arm touched the target before the push began, other than the hand closing on it or
+  // holding it (behaviors that grasp, BehaviorMotion::touches_target).
+  bool early_target_contact = false;
+  bool table_contact = false;            // reported, not part of success
+  bool target_obstacle_contact = false;  // the pushed target ran into an obstacle
+  std::string contact_link;              // first obstacle contact: "right link 3" ...
+  std::string contact_with;              // ... and the obstacle's name
+  double contact_time = -1;              // s, -1 when none
   // Eq 29's quantities at the end of the reaching behavior (after its settle time).
   std::string reach_behavior;
   Vec3 reach_commanded = Vec3::Zero();  // cm: the behavior's last via point

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
@@ -20,6 +21,11 @@ struct World::Impl {
   std::array<int, 2> tool{};
   int target_body = -1;
   double target_half_height = 0;
+  Vec3 target_half_size = Vec3::Zero();  // m
+  int target_qpos = -1, target_dof = -1;
+  int holding = -1;                    // index of the arm holding the target, -1 when none
+  mjtNum held_pos[3] = {0, 0, 0};      // target centre in the tool frame (m)
+  mjtNum held_quat[4] = {1, 0, 0, 0};  // target orientation in the tool frame
   std::vector<GeomRole> roles;
   std::vector<std::string> labels;
 
@@ -85,6 +91,9 @@ World::World(const RobotModel& robot, const Scene& scene, const Box& target,
   }
   w.target_body = w.id(mjOBJ_BODY, "target");
   w.target_half_height = target.size.z() / 2;
+  w.target_half_size = target.size / 200.0;
+  w.target_qpos = w.m->jnt_qposadr[w.m->body_jntadr[w.target_body]];
+  w.target_dof = w.m->jnt_dofadr[w.m->body_jntadr[w.target_body]];
   w.roles.assign(w.m->ngeom, GeomRole::robot);
   w.labels.assign(w.m->ngeom, "");
   for (const detail::MjcfGeom& g : mjcf.geoms) {
@@ -171,7 +180,25 @@ void World::set_torques(Arm arm, const JointVector& tau) {
 }
 
 void World::step() {
-  mj_step(impl_->m, impl_->d);
+  Impl& w = *impl_;
+  if (w.holding >= 0) {  // the held target takes the hand's pose and velocity (grip_target)
+    const int site = w.tool[w.holding];
+    mjtNum site_quat[4], offset[3], velocity[6], spin[3], local_spin[3];
+    mju_mat2Quat(site_quat, w.d->site_xmat + 9 * site);
+    mju_rotVecQuat(offset, w.held_pos, site_quat);
+    mjtNum* q = w.d->qpos + w.target_qpos;
+    mju_add3(q, w.d->site_xpos + 3 * site, offset);
+    mju_mulQuat(q + 3, site_quat, w.held_quat);
+    mj_objectVelocity(w.m, w.d, mjOBJ_SITE, site, velocity, 0);  // [angular, linear], world axes
+    mju_cross(spin, velocity, offset);
+    mjtNum* v = w.d->qvel + w.target_dof;
+    mju_add3(v, velocity + 3, spin);
+    mjtNum inverse[4];
+    mju_negQuat(inverse, q + 3);
+    mju_rotVecQuat(local_spin, velocity, inverse);  // a free joint's angular velocity is local
+    mju_copy3(v + 3, local_spin);
+  }
+  mj_step(w.m, w.d);
 }
 double World::time() const {
   return impl_->d->time;
@@ -180,6 +207,41 @@ double World::time() const {
 Vec3 World::tool_point(Arm arm) const {
   const mjtNum* p = impl_->d->site_xpos + 3 * impl_->tool[Impl::index(arm)];
   return Vec3(p[0], p[1], p[2]) * 100.0;
+}
+
+void World::grip_target(Arm arm) {
+  Impl& w = *impl_;
+  const int site = w.tool[Impl::index(arm)];
+  mjtNum site_quat[4], inverse[4], offset[3];
+  mju_mat2Quat(site_quat, w.d->site_xmat + 9 * site);
+  mju_negQuat(inverse, site_quat);
+  mju_sub3(offset, w.d->xpos + 3 * w.target_body, w.d->site_xpos + 3 * site);
+  mju_rotVecQuat(w.held_pos, offset, inverse);
+  mju_mulQuat(w.held_quat, inverse, w.d->xquat + 4 * w.target_body);
+  w.holding = Impl::index(arm);
+}
+
+void World::release_target() {
+  impl_->holding = -1;
+}
+
+bool World::holding_target() const {
+  return impl_->holding >= 0;
+}
+
+double World::tool_to_target(Arm arm) const {
+  const Impl& w = *impl_;
+  const mjtNum* p = w.d->site_xpos + 3 * w.tool[Impl::index(arm)];
+  const mjtNum* c = w.d->xpos + 3 * w.target_body;
+  const mjtNum* r = w.d->xmat + 9 * w.target_body;  // the target's axes are the columns
+  double outside = 0;
+  for (int i = 0; i < 3; ++i) {
+    double along = 0;
+    for (int k = 0; k < 3; ++k) along += (p[k] - c[k]) * r[3 * k + i];
+    const double gap = std::abs(along) - w.target_half_size[i];
+    if (gap > 0) outside += gap * gap;
+  }
+  return std::sqrt(outside) * 100.0;
 }
 
 Vec3 World::target_position() const {

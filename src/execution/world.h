@@ -70,6 +70,15 @@ class World {
   JointVector gravity_torques(Arm arm) const;         // bias forces (N m) of the last forward pass
   void set_torques(Arm arm, const JointVector& tau);  // motor commands, clamped by MuJoCo
 
+  // The gripper. The body has no fingers: from the moment the hand closes on the target until it
+  // opens, the target keeps the pose relative to the hand's tool frame it had at the closing, and
+  // the hand's velocity (a rigid hold; the target's weight does not load the arm).
+  void grip_target(Arm arm);
+  void release_target();
+  bool holding_target() const;
+  // Distance (cm) from the tool point to the target's box, 0 inside it.
+  double tool_to_target(Arm arm) const;
+
   void step();
   double time() const;
 

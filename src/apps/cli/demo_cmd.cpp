@@ -146,17 +146,20 @@ class Demo {
     std::ofstream(dir_ + "/graph.dot") << graph_dot(graph);
   }
 
-  void execute(const Scene& scene, const Plan& plan) {
+  void execute(const Scene& scene, const Plan& plan, const std::string& file = "execution.json") {
     if (plan.decision == Decision::learn || plan.decision == Decision::refuse) return;
     const ExecutionResult r = execute_plan(robot_, scene, scene.objects.front(), plan);
     const Vec3& d = r.target_displacement;
+    const std::string& object = scene.objects.front().name;
     std::cout << "  " << r.arm << " arm, " << r.sim_time << " s simulated in " << r.wall_time
-              << " s\n  the box moved {" << d.x() << ", " << d.y() << ", " << d.z()
-              << "} cm (right is -y); reach error " << r.reach_error << " cm; obstacle contact "
-              << (r.obstacle_contact ? "yes" : "no") << "; touched the box early "
-              << (r.early_target_contact ? "yes" : "no")
-              << "\n  outcome: " << (r.success ? "success" : "failure") << "\n";
-    std::ofstream(dir_ + "/execution.json") << to_json(r, true).dump(1) << "\n";
+              << " s\n  the " << object << " moved {" << d.x() << ", " << d.y() << ", " << d.z()
+              << "} cm (right is -y, up is +z); reach error " << r.reach_error
+              << " cm; obstacle contact " << (r.obstacle_contact ? "yes" : "no") << "; touched the "
+              << object << " early " << (r.early_target_contact ? "yes" : "no")
+              << (r.grasped ? "; grasped it" : "")
+              << "\n  outcome: " << (r.success ? "success" : "failure") << " (" << dir_ << "/"
+              << file << ")\n";
+    std::ofstream(dir_ + "/" + file) << to_json(r, true).dump(1) << "\n";
   }
 
   void learn_yoyo() {
@@ -180,7 +183,7 @@ class Demo {
     std::cout << "  \"Play the yo-yo\" -> sequence:";
     for (const auto& b : r.sequence) std::cout << " " << b << ";";
     std::cout << "\n";
-    plan("yoyo", toy, "Play the yo-yo");
+    execute(toy, plan("yoyo", toy, "Play the yo-yo"), "execution_yoyo.json");
   }
 
   void voice(const std::string& text, const Scene& scene) {

@@ -143,6 +143,10 @@ TEST(Cli, DemoTeachesPlansExecutesAndListens) {
   EXPECT_EQ(run["success"], true) << run.dump().substr(0, 400);
   EXPECT_LT(run["target_displacement"][1].get<double>(), -5.0);  // pushed to the right (-y)
   EXPECT_EQ(run["obstacle_contact"], false);
+  const json yoyo = json::parse(slurp(dir / "demo/execution_yoyo.json"));  // grasped and carried
+  EXPECT_EQ(yoyo["success"], true);
+  EXPECT_EQ(yoyo["grasped"], true);
+  EXPECT_GT(yoyo["target_displacement"][2].get<double>(), 10.0);
   EXPECT_NE(r.out.find("heard:  \"could you push the box to the left\" (understood"),
             std::string::npos);
   EXPECT_GT(std::filesystem::file_size(dir / "demo/answer.wav"), 10000u);

@@ -81,10 +81,21 @@ TEST(LearningExperiments, TwoFindsTheYoyoSequenceAndReproducesTheMotion) {
   // Table 18: the five throws of one demonstration differ by their timing and the camera's
   // jitter (0.7 cm RMS of a 40 cm cycle) more than the dissertation's 0.02-0.18 %.
   EXPECT_GE(s["cyclic_similar"].get<int>(), 2);
-  for (const Json& row : t.rows)
+  int executed = 0;
+  for (const Json& row : t.rows) {
     if (row["part"] == "table18") {
       EXPECT_LT(row["ratio"].get<double>(), 2 * experiment2::kCriterion);
     }
+    if (row["part"] == "generation" && row.contains("execution")) {  // on the MuJoCo body
+      const Json& e = row["execution"];
+      EXPECT_TRUE(e["success"].get<bool>()) << row["position"];
+      EXPECT_TRUE(e["grasped"].get<bool>()) << row["position"];
+      // The toy goes up with the hand: the learned yo-yo motion ends higher than it starts.
+      EXPECT_GT(e["target_displacement"][2].get<double>(), 10.0) << row["position"];
+      ++executed;
+    }
+  }
+  EXPECT_EQ(executed, 3);
 }
 
 // Teaching the same 16 demonstrations twice gives the same behavior (its speed is measured by
@@ -111,6 +122,10 @@ TEST(LearningExperimentsCli, WritesTablesForOneAOneBAndTwo) {
     EXPECT_FALSE(test::slurp(dir / ("out/" + std::string(id) + ".md")).empty());
     EXPECT_FALSE(test::slurp(dir / ("out/" + std::string(id) + ".csv")).empty());
   }
+  // Table 15 has a CSV of its own: a line per executed push, the averages, the dissertation's.
+  const std::string table15 = test::slurp(dir / "out/1a_table15.csv");
+  EXPECT_EQ(std::count(table15.begin(), table15.end(), '\n'), 1 + 8 + 2) << table15;
+  EXPECT_NE(table15.find("\n1-R4,1,"), std::string::npos) << table15;
 }
 
 }  // namespace
