@@ -121,6 +121,25 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
 
 }  // namespace
 
+namespace {
+
+// r = r * R(axis, angle). About a principal axis (every joint of an arm built from URDF boxes and
+// cylinders) that is two columns turned in their plane, a sixth of the general product.
+void turn(Eigen::Matrix3d& r, const Vec3& axis, double angle) {
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    if (axis[j] != 0 || axis[k] != 0 || std::abs(axis[i]) != 1) continue;
+    const double c = std::cos(angle), s = axis[i] * std::sin(angle);
+    const Vec3 cj = r.col(j), ck = r.col(k);
+    r.col(j) = c * cj + s * ck;
+    r.col(k) = c * ck - s * cj;
+    return;
+  }
+  r = r * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+}
+
+}  // namespace
+
 void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
                         KinematicsWorkspace& ws) {
   const ArmModel& a = model.arm(arm);
@@ -129,10 +148,10 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
   for (int k = 0; k < kArmDof; ++k) {
     const JointModel& joint = a.joints[k];
     p += r * joint.origin.translation();
-    r = r * joint.origin.linear();
+    if (!joint.origin.linear().isIdentity(0)) r = r * joint.origin.linear();
     ws.joint_positions[k] = p;
     ws.joint_axes[k] = r * joint.axis;
-    r = r * Eigen::AngleAxisd(q[k], joint.axis).toRotationMatrix();
+    turn(r, joint.axis, q[k]);
   }
   ws.tool_position = p + r * a.tool.translation();
   ws.tool_rotation = r * a.tool.linear();
