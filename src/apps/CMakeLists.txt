@@ -26,3 +26,8 @@ cogil_test(voice_cli_test SOURCES test/voice_cli_test.cpp DEPS cogil::speech)
 add_dependencies(voice_cli_test cogil)
 cogil_test(body_experiments_test SOURCES test/body_experiments_test.cpp DEPS cogil::apps)
 target_sources(cogil_apps PRIVATE experiment_2.cpp)  # Experiment 2, split from learning_experiments.cpp
+# Vision (Appendix A's object tracking): cogil render, cogil perceive.
+target_sources(cogil PRIVATE cli/render_cmd.cpp cli/perceive_cmd.cpp)
+target_link_libraries(cogil PRIVATE cogil::perception)
+cogil_test(vision_cli_test SOURCES test/vision_cli_test.cpp DEPS cogil::core)
+add_dependencies(vision_cli_test cogil)

@@ -26,5 +26,7 @@ void add_execute_command(CLI::App& app);
 void add_teach_command(CLI::App& app);
 void add_dialogue_command(CLI::App& app);
 void add_listen_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+void add_perceive_command(CLI::App& app);
 
 }  // namespace cogil::cli

@@ -12,6 +12,8 @@
 #include "apps/report.h"
 #include "core/files.h"
 #include "execution/executor.h"
+#include "perception/objects.h"
+#include "perception/objects.h"
 #include "speech/listen.h"
 #include "speech/speaker.h"
 
@@ -57,7 +59,7 @@ class Demo {
     graph_edges();
 
     say("5. Now it plans: sequence (Dijkstra), motion (Table 5), rehearsal per arm, decision");
-    const Scene location1 = box_scene(40, -40);
+    const Scene location1 = look(box_scene(40, -40));
     const Plan chosen = plan("location1", location1, "Push the box to the right");
     plan("location3", box_scene(40, 25), "Push the box to the right");
     plan("location10", box_scene(70, 90), "Push the box to the right");
@@ -82,6 +84,22 @@ class Demo {
   }
 
  private:
+  // The camera's view of the table (rendered RGB-D), and the scene the vision module finds in it.
+  Scene look(const Scene& table) {
+    const Camera camera = default_camera();
+    const RgbdFrame frame = render(table, camera);
+    write_frame(frame, dir_ + "/rgb.png", dir_ + "/depth.png");
+    std::ofstream(dir_ + "/camera.json") << to_json(camera).dump(2) << "\n";
+    const std::vector<SeenObject> seen = perceive(frame, camera);
+    std::cout << "  the camera sees (" << dir_ << "/rgb.png, depth.png):";
+    for (const SeenObject& o : seen)
+      std::cout << " " << o.color << " at {" << o.position.x() << ", " << o.position.y() << ", "
+                << o.position.z() << "} size {" << o.size.x() << ", " << o.size.y() << ", "
+                << o.size.z() << "};";
+    std::cout << "\n";
+    return to_scene(seen, table.table_z);
+  }
+
   Plan plan(const std::string& name, const Scene& scene, const std::string& text) {
     const std::string file = dir_ + "/" + name + ".json";
     std::ofstream(file) << to_json(scene).dump(2) << "\n";

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   cogil::cli::add_teach_command(app);
   cogil::cli::add_dialogue_command(app);
   cogil::cli::add_listen_command(app);
+  cogil::cli::add_render_command(app);
+  cogil::cli::add_perceive_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

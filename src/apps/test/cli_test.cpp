@@ -143,6 +143,11 @@ TEST(Cli, DemoTeachesPlansExecutesAndListens) {
   EXPECT_EQ(run["success"], true) << run.dump().substr(0, 400);
   EXPECT_LT(run["target_displacement"][1].get<double>(), -5.0);  // pushed to the right (-y)
   EXPECT_EQ(run["obstacle_contact"], false);
+  // Location 1's scene is what the camera saw (rendered RGB-D, found by colour): the box is there.
+  EXPECT_GT(std::filesystem::file_size(dir / "demo/rgb.png"), 1000u);
+  const json seen = json::parse(slurp(dir / "demo/location1.json"));
+  EXPECT_NEAR(seen["objects"][0]["position"][0].get<double>(), 40.0, 1.0);
+  EXPECT_NEAR(seen["objects"][0]["position"][1].get<double>(), -40.0, 1.0);
   const json yoyo = json::parse(slurp(dir / "demo/execution_yoyo.json"));  // grasped and carried
   EXPECT_EQ(yoyo["success"], true);
   EXPECT_EQ(yoyo["grasped"], true);
