@@ -7,6 +7,7 @@
 #include "apps/teach.h"
 #include "core/files.h"
 #include "language/command.h"
+#include "perception/objects.h"
 
 namespace cogil::cli {
 namespace {
@@ -81,6 +82,11 @@ void add_bench_command(CLI::App& app) {
     const std::vector<DemonstrationFile> reaching =
         set_files(bundled_set(read_demo_sets(data_path("demos")), "reaching"));
     const double teach = median_us([&] { learn_behavior("reaching", reaching, {}); }, 15);
+    // The vision module on a 640 x 480 frame of this scene: ray-cast view, and eqs 11-18.
+    const Camera camera = default_camera();
+    RgbdFrame frame;
+    const double render_us = median_us([&] { frame = render(scene, camera); }, 5);
+    const double perceive_us = median_us([&] { perceive(frame, camera); }, 11);
     const double dissertation_ms = 24.5251;
     const Json report = {{"bsg_us", bsg},
                          {"bg_right_us", bg[0]},
@@ -91,6 +97,8 @@ void add_bench_command(CLI::App& app) {
                          {"experiment_3b_all_cases_ms", all_3b / 1000},
                          {"dissertation_total_ms", dissertation_ms},
                          {"teach_16_reaching_ms", teach / 1000},
+                         {"render_640x480_ms", render_us / 1000},
+                         {"perceive_640x480_ms", perceive_us / 1000},
                          {"speedup_vs_dissertation", dissertation_ms * 1000 / plan}};
     if (*json) return print_json(report);
     for (auto& [k, v] : report.items()) std::cout << k << ": " << v << "\n";

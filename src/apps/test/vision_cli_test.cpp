@@ -2,6 +2,8 @@
 // PNG files, and bad files are exit status 2 with a line naming them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "apps/test/cli_run.h"
@@ -44,6 +46,47 @@ TEST(VisionCli, PerceivesWhatItRendered) {
       EXPECT_NEAR(o["size"][i].get<double>(), truth["size"][i].get<double>(), 1.0) << o;
     }
   }
+}
+
+// Planning from what the camera sees decides as planning from the scene file: Exp. 3A's location 3
+// (the right arm cannot push the box to the right, the left arm can).
+TEST(VisionCli, PlansFromTheCamerasView) {
+  test::TempDir dir("vision_plan");
+  std::ofstream(dir / "scene.json")
+      << R"({"table_z": -46, "objects": [{"name": "box", "position": [40, 25, -46],)"
+      << R"( "size": [18, 18, 12], "color": "yellow"}]})";
+  const std::string library = dir / "lib.db";
+  for (const char* set : {"reaching", "pushing_right"}) {
+    std::string behavior = set;
+    std::replace(behavior.begin(), behavior.end(), '_', ' ');
+    ASSERT_EQ(test::run_cogil("teach --library " + library + " --behavior \"" + behavior + "\" " +
+                              test::demos(set) + "/*.json")
+                  .status,
+              0);
+  }
+  ASSERT_EQ(
+      test::run_cogil("render --scene " + (dir / "scene.json") + " --out " + (dir / "view")).status,
+      0);
+  const std::string command = " --command \"push the box to the right\" --json";
+  const test::CliRun from_file =
+      test::run_cogil("plan --library " + library + " --scene " + (dir / "scene.json") + command);
+  const test::CliRun from_view =
+      test::run_cogil("plan --library " + library + " --view " + (dir / "view") + command);
+  ASSERT_EQ(from_file.status, 0) << from_file.err;
+  ASSERT_EQ(from_view.status, 0) << from_view.err;
+  const json a = json::parse(from_file.out), b = json::parse(from_view.out);
+  EXPECT_EQ(a["decision"], "left");
+  EXPECT_EQ(b["decision"], a["decision"]);
+  EXPECT_EQ(b["attempts"][0]["verdict"], a["attempts"][0]["verdict"]);
+  // A view of an empty table has nothing to push: bad input, named.
+  std::ofstream(dir / "empty.json") << R"({"table_z": -46, "objects": []})";
+  ASSERT_EQ(
+      test::run_cogil("render --scene " + (dir / "empty.json") + " --out " + (dir / "none")).status,
+      0);
+  const test::CliRun none =
+      test::run_cogil("plan --library " + library + " --view " + (dir / "none") + command);
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("no object"), std::string::npos) << none.err;
 }
 
 TEST(VisionCli, BadFilesAreExitStatusTwoNamingTheFile) {
