@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -154,6 +155,8 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
   double next_record = 0;
   std::size_t active = 0;
   JointVector q_ref, qd_ref;
+  std::array<std::string, 2> hands;  // the end-effectors' geom labels (mjcf.cpp)
+  for (Arm arm : kArms) hands[index(arm)] = std::string(to_string(arm)) + " end-effector";
   while (d->time < t_end) {
     const double t = d->time;
     while (active + 1 < motion.size() && s.start[active + 1] <= t) ++active;
@@ -171,6 +174,7 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
                            world.target_position()});
     }
     const BehaviorMotion& now = motion[active];
+    const int a_active = index(arms[active]);
     const double grip =
         gripper_at(now.trajectory, now.trajectory.times.front() + t - s.start[active]);
     if (world.holding_target() && grip < 0.5) world.release_target();
@@ -180,7 +184,6 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
       if (!r.grasped) r.grasp_time = t;
       r.grasped = true;
     }
-    const std::string hand = std::string(to_string(arms[active])) + " end-effector";
     for (Arm arm : kArms) {
       const int a = index(arm);
       s.refs[a].evaluate(t, q_ref, qd_ref);
@@ -200,8 +203,8 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
       if (g1 == GeomRole::obstacle && g2 == GeomRole::target) r.target_obstacle_contact = true;
       if (g1 != GeomRole::robot) continue;
       if (g2 == GeomRole::table) r.table_contact = true;
-      const bool grasping =
-          world.holding_target() || (now.touches_target && world.label(robot_geom) == hand);
+      const bool grasping = world.holding_target() ||
+                            (now.touches_target && world.label(robot_geom) == hands[a_active]);
       if (g2 == GeomRole::target && d->time < push_start && !grasping)
         r.early_target_contact = true;
       if (g2 == GeomRole::obstacle && !r.obstacle_contact) {
