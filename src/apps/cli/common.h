@@ -28,5 +28,6 @@ void add_dialogue_command(CLI::App& app);
 void add_listen_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_perceive_command(CLI::App& app);
+void add_serve_command(CLI::App& app);
 
 }  // namespace cogil::cli
