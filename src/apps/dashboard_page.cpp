@@ -23,7 +23,7 @@ input[type=text]{width:28em}
 <button>plan</button></form>
 <p id="message"></p><div id="attempts"></div>
 <div class="row">
- <div><h2>Internal rehearsal (top view)</h2><svg id="irs" width="480" height="360"></svg></div>
+ <div><h2>Internal rehearsal (top view)</h2><svg id="irs" width="480" height="340"></svg></div>
  <div><h2>Camera</h2><img id="view" src="/api/view.png" width="480" alt="camera view"></div>
 </div>
 <script>
@@ -45,15 +45,15 @@ function graph(j) {
     g.append(svg('text', {x: at[name][0] + 7, y: at[name][1] - 6, 'font-size': 12}, name)); }
 }
 // Base frame to the top view: x (forward) up the screen, y (left) to the left.
-const sx = y => 240 - y * 2, sy = x => 340 - x * 2.6;
+const sx = y => 240 - y * 2, sy = x => 300 - x * 2;
 function box(b, fill) {
   const [x, y] = b.position, [dx, dy] = b.size;
-  return svg('rect', {x: sx(y + dy / 2), y: sy(x + dx / 2), width: dy * 2, height: dx * 2.6, fill, 'fill-opacity': .7});
+  return svg('rect', {x: sx(y + dy / 2), y: sy(x + dx / 2), width: dy * 2, height: dx * 2, fill, 'fill-opacity': .7});
 }
 function irs(plan) {
   const g = $('irs'); g.innerHTML = '';
-  g.append(svg('rect', {x: sx(120), y: sy(105), width: 480, height: 100 * 2.6, fill: '#eee'}));
-  g.append(svg('rect', {x: sx(25), y: sy(5), width: 100, height: 20 * 2.6, fill: '#bbb'}));  // the body
+  g.append(svg('rect', {x: sx(120), y: sy(105), width: 480, height: 100 * 2, fill: '#eee'}));
+  g.append(svg('rect', {x: sx(25), y: sy(5), width: 100, height: 20 * 2, fill: '#bbb'}));  // the body
   for (const o of plan.scene.objects) g.append(box(o, o.color || 'gold'));
   for (const o of plan.scene.obstacles || []) g.append(box(o, o.color || 'steelblue'));
   for (const a of plan.attempts) {
