@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <thread>
 
@@ -101,6 +102,32 @@ TEST(Dashboard, ServesThePageOverHttpOnLoopback) {
   stop = true;
   server.join();
   EXPECT_TRUE(served);
+}
+
+// The page's script in a real browser (Debian's chromium, headless): the DOM it builds from the API
+// holds the library, the decision and the rehearsal view's paths.
+TEST(Dashboard, ChromiumRendersTheLibraryThePlanAndTheRehearsalView) {
+  const Files f;
+  std::atomic<bool> stop{false};
+  std::atomic<int> port{0};
+  std::thread server([&] { serve_dashboard(f.options, "127.0.0.1", 0, &stop, &port); });
+  for (int i = 0; i < 200 && port == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_NE(port, 0);
+  const std::string dom = f.dir / "dom.html";
+  const std::string command =
+      "chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=8000 --dump-dom "
+      "http://127.0.0.1:" +
+      std::to_string(port) + "/ >" + dom + " 2>/dev/null";
+  const int status = std::system(command.c_str());
+  stop = true;
+  server.join();
+  ASSERT_EQ(status, 0) << command;
+  const std::string page = test::slurp(dom);
+  EXPECT_NE(page.find("<td>pushing right</td>"), std::string::npos) << page.substr(0, 2000);
+  EXPECT_NE(page.find("(decision: left)"), std::string::npos);
+  EXPECT_NE(page.find("right arm: collision_object"), std::string::npos);
+  EXPECT_NE(page.find("<polyline"), std::string::npos);  // the arms' hand paths in the top view
 }
 
 TEST(DashboardCli, ABadSceneIsExitStatusTwo) {
