@@ -54,12 +54,8 @@ Reply dashboard_get(const DashboardOptions& o, const std::string& path,
                          {"behaviors", BehaviorLibrary(o.library).behaviors().size()},
                          {"robot", robot_of(o).name()}});
     }
-    if (path == "/api/library") {
-      Json j = {{"behaviors", Json::array()}};
-      for (const Behavior& b : BehaviorLibrary(o.library).behaviors())
-        j["behaviors"].push_back(to_json(b));
-      return json_reply(j);
-    }
+    if (path == "/api/library")
+      return json_reply({{"behaviors", behaviors_json(BehaviorLibrary(o.library).behaviors())}});
     if (path == "/api/graph")
       return json_reply(graph_json(BehaviorGraph(BehaviorLibrary(o.library).behaviors())));
     if (path == "/api/scene") return json_reply(to_json(read_scene(o.scene)));

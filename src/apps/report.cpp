@@ -15,6 +15,12 @@ std::string behavior_table(const std::vector<Behavior>& behaviors) {
   return out;
 }
 
+Json behaviors_json(const std::vector<Behavior>& behaviors) {
+  Json out = Json::array();
+  for (const Behavior& b : behaviors) out.push_back(to_json(b));
+  return out;
+}
+
 Json graph_json(const BehaviorGraph& graph) {
   Json j = {{"nodes", Json::array()}, {"edges", Json::array()}};
   for (const Behavior& b : graph.nodes()) j["nodes"].push_back(b.name);

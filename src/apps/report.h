@@ -13,6 +13,8 @@ namespace cogil {
 
 // Table 4's layout: id, name, pre, post, internal, prerequisite.
 std::string behavior_table(const std::vector<Behavior>& behaviors);
+// [to_json(behavior), ...]: the "behaviors" of `cogil library --json` and the dashboard.
+Json behaviors_json(const std::vector<Behavior>& behaviors);
 
 Json graph_json(const BehaviorGraph& graph);  // {"nodes": [...], "edges": [[from, to], ...]}
 std::string graph_dot(const BehaviorGraph& graph);

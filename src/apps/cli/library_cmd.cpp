@@ -41,8 +41,7 @@ void add_library_command(CLI::App& app) {
     }
     const auto behaviors = library.behaviors();
     report["library"] = options->library;
-    report["behaviors"] = Json::array();
-    for (const Behavior& b : behaviors) report["behaviors"].push_back(to_json(b));
+    report["behaviors"] = behaviors_json(behaviors);
     if (options->json) return print_json(report);
     if (report.contains("added")) std::cout << "stored '" << options->add << "'\n";
     if (report.contains("removed")) std::cout << "removed '" << options->remove << "'\n";
