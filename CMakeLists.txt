@@ -5,6 +5,10 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+find_program(CCACHE ccache)
+if(CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE})
+endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
@@ -31,26 +35,46 @@ endif()
 enable_testing()
 include(GoogleTest)
 
-# cogil_module(NAME SOURCES... DEPS ...): one library per module of DESIGN.md's flow.
+# cogil_module(NAME SOURCES... DEPS ...): one library per module of DESIGN.md's flow. Its headers
+# are reached as "NAME/x.h" through an include root of its own (build/include/NAME holds one link,
+# NAME -> src/NAME), so a module sees only its own headers and those of the modules it links: an
+# include against the flow fails to build.
+function(cogil_include_root name dir)
+  set(root ${PROJECT_BINARY_DIR}/include/${name})
+  if(NOT EXISTS ${root}/${name})
+    file(MAKE_DIRECTORY ${root})
+    file(CREATE_LINK ${dir} ${root}/${name} SYMBOLIC)
+  endif()
+  set(COGIL_INCLUDE_ROOT ${root} PARENT_SCOPE)
+endfunction()
 function(cogil_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
   add_library(cogil_${name} STATIC ${M_SOURCES})
   add_library(cogil::${name} ALIAS cogil_${name})
-  target_include_directories(cogil_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  cogil_include_root(${name} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(cogil_${name} PUBLIC ${COGIL_INCLUDE_ROOT})
   target_link_libraries(cogil_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-# cogil_test(NAME SOURCES... DEPS ...): a GoogleTest program registered with ctest.
+# cogil_test(NAME SOURCES... DEPS ... [LABELS ...]): a GoogleTest program registered with ctest.
+# LABELS: `slow` for the speech and experiment sweeps (make test-fast leaves them out).
 function(cogil_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE COGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              COGIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "COGIL_DATA=${PROJECT_SOURCE_DIR}/data")
+  set(labels ${T_LABELS})
+  if(NOT labels)
+    set(labels fast)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES
+                       ENVIRONMENT "COGIL_DATA=${PROJECT_SOURCE_DIR}/data" LABELS "${labels}")
 endfunction()
 
-# cogil_benchmark(NAME SOURCES... DEPS ...): a Google Benchmark program (not run by ctest).
+# cogil_benchmark(NAME SOURCES... DEPS ...): a Google Benchmark program (not run by ctest; make
+# bench runs every one listed in build/benchmarks.txt).
+set_property(GLOBAL PROPERTY COGIL_BENCHMARK_PROGRAMS "")
 function(cogil_benchmark name)
   if(NOT COGIL_BENCHMARKS)
     return()
@@ -59,20 +83,21 @@ function(cogil_benchmark name)
   add_executable(${name} ${B_SOURCES})
   target_link_libraries(${name} PRIVATE ${B_DEPS} benchmark::benchmark_main)
   target_compile_definitions(${name} PRIVATE COGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_property(GLOBAL APPEND PROPERTY COGIL_BENCHMARK_PROGRAMS $<TARGET_FILE:${name}>)
 endfunction()
 
 # Modules in the order of DESIGN.md's flow: a module links only the ones before it.
 # robot (URDF model, kinematics) and primitives (Table 5's dynamical systems, the "generation
-# toolbox" the seed keeps in memory) stand beside core: every later module may use them.
+# toolbox" the seed keeps in memory) stand beside core: every later module may use them. teaching,
+# experiments and server are built on the whole flow; apps/cli (the program) and tools/ come last.
 set(COGIL_MODULES core robot primitives perception memory learning language planning motion rehearsal
-                  executive execution speech apps)
-# COGIL_SKIP_MODULES leaves modules out while they are work in progress (none is now).
-set(COGIL_SKIP_MODULES "" CACHE STRING "Modules to leave out of the build (work in progress)")
+                  executive execution speech teaching experiments server)
 foreach(m ${COGIL_MODULES})
-  if(m IN_LIST COGIL_SKIP_MODULES)
-    continue()
-  endif()
-  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${m}/CMakeLists.txt)
-    add_subdirectory(src/${m})
-  endif()
+  add_subdirectory(src/${m})
 endforeach()
+add_subdirectory(tools/demos)
+add_subdirectory(apps/cli)
+
+get_property(benchmarks GLOBAL PROPERTY COGIL_BENCHMARK_PROGRAMS)
+list(JOIN benchmarks "\n" benchmarks)
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/benchmarks.txt CONTENT "${benchmarks}\n")

@@ -1,15 +1,17 @@
 # make build: install missing Debian packages (as root), configure and build build/cogil.
 # make test:  build, then run every test through ctest.
+# make test-fast: the tests not labelled slow (speech, experiment sweeps).
 # make demo:  build, then walk through the guided demonstration.
+# make bench: every Google Benchmark program, then `cogil bench`.
 PACKAGES := cmake g++ make libeigen3-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev \
             libgtest-dev libbenchmark-dev libtinyxml2-dev libmujoco-dev libqhull-dev \
             pkg-config pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev espeak-ng sox \
             libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libcpp-httplib-dev \
-            chromium
+            chromium ccache
 JOBS ?= $(shell nproc)
 BUILD_TYPE ?= RelWithDebInfo
 
-.PHONY: build deps test demo bench format clean
+.PHONY: build deps test test-fast demo bench format clean
 
 build: deps
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) >/dev/null
@@ -31,11 +33,15 @@ deps:
 test: build
 	cd build && ctest --output-on-failure -j $(JOBS) --timeout 600
 
+test-fast: build
+	cd build && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE slow
+
 demo: build
 	./build/cogil demo
 
 bench: build
-	./build/bench/cogil_benchmarks
+	@set -e; while read -r program; do echo "== $$program"; "$$program"; done < build/benchmarks.txt
+	./build/cogil bench
 
 format:
 	git ls-files '*.h' '*.cpp' | xargs clang-format -i

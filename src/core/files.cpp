@@ -1,6 +1,7 @@
 #include "core/files.h"
 
 #include <cmath>
+#include <cstdlib>
 
 #include "core/error.h"
 
@@ -159,6 +160,12 @@ Json to_json(const Demonstration& demo) {
   j["obstacles"] = Json::array();
   for (const Box& b : demo.obstacles) j["obstacles"].push_back(to_json(b));
   return j;
+}
+
+std::string data_path(const std::string& relative) {
+  const char* env = std::getenv("COGIL_DATA");
+  const std::string root = env && *env ? env : std::string(COGIL_SOURCE_DIR) + "/data";
+  return root + "/" + relative;
 }
 
 }  // namespace cogil

@@ -20,4 +20,7 @@ Json to_json(const Demonstration& demonstration);
 Json to_json(const Box& box);
 Json to_json(const Vec3& v);
 
+// $COGIL_DATA/<relative> when COGIL_DATA is set, else the source tree's data/<relative>.
+std::string data_path(const std::string& relative);
+
 }  // namespace cogil

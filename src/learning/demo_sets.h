@@ -18,14 +18,6 @@ struct DemoSet {
   std::vector<Demonstration> demonstrations;
 };
 
-inline constexpr std::uint64_t kBundledSeed = 2013;
-
-// Exp 1A reaching (16: two locations, both arms, two styles, two starts each), Exp 1A pushing
-// left and right (8 each), Table 25-26 physical coaching (4 each), grasping, releasing and
-// lifting (5 each), Exp 2 yo-yo playing sequences at five locations, and one cyclic
-// demonstration of five yo-yo motions (Figs 95-96).
-std::vector<DemoSet> bundled_demo_sets(std::uint64_t seed = kBundledSeed);
-
 // Writes DIR/<set>/NN.json (CONTRACT.md's demonstration format) and DIR/index.json, which lists
 // every set with its behavior, note, expected features and files.
 void write_demo_sets(const std::vector<DemoSet>& sets, const std::string& directory);

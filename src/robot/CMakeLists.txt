@@ -1,7 +1,7 @@
 cogil_module(robot SOURCES robot_model.cpp urdf_reader.cpp kinematics.cpp
              DEPS cogil::core Eigen3::Eigen)
 target_link_libraries(cogil_robot PRIVATE tinyxml2::tinyxml2)
-target_compile_definitions(cogil_robot PRIVATE COGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 
 cogil_test(robot_test
            SOURCES test/urdf_reader_test.cpp test/kinematics_test.cpp test/reachability_test.cpp

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "robot/kinematics.h"
 
 namespace cogil {
@@ -54,11 +55,6 @@ RobotModel read_robot_model(const std::string& path) {
   return parse_robot_model(text.str(), path);
 }
 
-std::string default_robot_urdf() {
-  if (const char* data = std::getenv("COGIL_DATA"); data != nullptr && *data != '\0') {
-    return std::string(data) + "/robot/isac.urdf";
-  }
-  return std::string(COGIL_SOURCE_DIR) + "/data/robot/isac.urdf";
-}
+std::string default_robot_urdf() { return data_path("robot/isac.urdf"); }
 
 }  // namespace cogil

@@ -16,6 +16,6 @@ target_link_libraries(cogil_speech PRIVATE ${SPHINX_LINK_LIBRARIES} Threads::Thr
 cogil_test(speech_test
            SOURCES test/jsgf_test.cpp test/wav_test.cpp test/speaker_test.cpp test/listen_test.cpp
                    test/test_set.cpp
-           DEPS cogil::speech Threads::Threads)
+           DEPS cogil::speech Threads::Threads LABELS slow)
 cogil_benchmark(speech_bench SOURCES bench/speech_bench.cpp DEPS cogil::speech)
 

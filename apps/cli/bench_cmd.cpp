@@ -1,0 +1,108 @@
+#include <algorithm>
+#include <chrono>
+
+#include "apps/cli/common.h"
+#include "experiments/experiments.h"
+#include "experiments/learning_experiments.h"
+#include "teaching/teach.h"
+#include "core/files.h"
+#include "language/command.h"
+#include "perception/objects.h"
+
+namespace cogil::cli {
+namespace {
+
+template <typename F>
+double median_us(F&& f, int repeats) {
+  std::vector<double> times;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    times.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
+  return times[repeats / 2];
+}
+
+}  // namespace
+
+// Medians of the pipeline stages on Experiment 3A's setting (Location 2: right arm fails, left
+// succeeds), against Table 24's BSG, BGRA, BGLA, IRSRA, IRSLA.
+void add_bench_command(CLI::App& app) {
+  auto json = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand("bench", "Time the pipeline stages (medians, microseconds)");
+  cmd->add_flag("--json", *json, "Print one JSON document");
+  cmd->callback([json] {
+    const RobotModel robot = read_robot_model(default_robot_urdf());
+    const auto behaviors = experiment_behaviors();
+    Scene scene;
+    scene.objects.push_back({"box", Vec3(40, 0, -46), Vec3(18, 18, 12), "yellow"});
+    const Command command = parse_command("push the box to the right");
+    const int n = 51;
+    SequenceResult sequence;
+    const double bsg =
+        median_us([&] { sequence = find_sequence(BehaviorGraph(behaviors), command.goal); }, n);
+    std::vector<Behavior> seq;
+    for (const auto& name : sequence.sequence)
+      for (const auto& b : behaviors)
+        if (b.name == name) seq.push_back(b);
+    Task task;
+    task.target = scene.objects.front();
+    task.direction = "right";
+    std::vector<BehaviorMotion> motion[2];
+    double bg[2], irs[2];
+    for (Arm arm : kArms) {
+      const int i = arm == Arm::right ? 0 : 1;
+      KinematicsWorkspace ws;
+      forward_kinematics(robot, arm, robot.arm(arm).home, ws);
+      bg[i] = median_us([&] { motion[i] = generate_motion(seq, task, ws.tool_position); }, n);
+      irs[i] = median_us([&] { rehearse(robot, arm, motion[i], scene, task.target); }, n);
+    }
+    const double plan =
+        median_us([&] { plan_task(behaviors, {}, {}, robot, scene, "bench", command); }, n);
+    // All 128 cases of Experiment 3B, both arms each where needed.
+    const Json cases = read_json_file(data_path("experiments/3b.json")).at("cases");
+    std::vector<Scene> scenes;
+    for (const Json& c : cases) {
+      Scene s;
+      const JsonField f(c, "3b.json", c.at("id").get<std::string>());
+      s.objects.push_back({"box", f.at("box_position").vec3(), Vec3(18, 18, 12), "yellow"});
+      s.obstacles.push_back({"obstacle", f.at("obstacle").at("position").vec3(),
+                             f.at("obstacle").at("size").vec3(), "blue"});
+      scenes.push_back(s);
+    }
+    const double all_3b = median_us(
+        [&] {
+          for (const Scene& s : scenes) plan_task(behaviors, {}, {}, robot, s, "bench", command);
+        },
+        5);
+    // Issue 4's budget: generalizing the 16 bundled reaching demonstrations (scores, features,
+    // DMP, models) in under 5 ms.
+    const std::vector<DemonstrationFile> reaching =
+        set_files(bundled_set(read_demo_sets(data_path("demos")), "reaching"));
+    const double teach = median_us([&] { learn_behavior("reaching", reaching, {}); }, 15);
+    // The vision module on a 640 x 480 frame of this scene: ray-cast view, and eqs 11-18.
+    const Camera camera = default_camera();
+    RgbdFrame frame;
+    const double render_us = median_us([&] { frame = render(scene, camera); }, 5);
+    const double perceive_us = median_us([&] { perceive(frame, camera); }, 11);
+    const double dissertation_ms = 24.5251;
+    const Json report = {{"bsg_us", bsg},
+                         {"bg_right_us", bg[0]},
+                         {"bg_left_us", bg[1]},
+                         {"irs_right_us", irs[0]},
+                         {"irs_left_us", irs[1]},
+                         {"plan_us", plan},
+                         {"experiment_3b_all_cases_ms", all_3b / 1000},
+                         {"dissertation_total_ms", dissertation_ms},
+                         {"teach_16_reaching_ms", teach / 1000},
+                         {"render_640x480_ms", render_us / 1000},
+                         {"perceive_640x480_ms", perceive_us / 1000},
+                         {"speedup_vs_dissertation", dissertation_ms * 1000 / plan}};
+    if (*json) return print_json(report);
+    for (auto& [k, v] : report.items()) std::cout << k << ": " << v << "\n";
+  });
+}
+
+}  // namespace cogil::cli

@@ -1,0 +1,58 @@
+#include <fstream>
+
+#include "apps/cli/plan_inputs.h"
+#include "executive/plan_report.h"
+#include "core/error.h"
+#include "execution/executor.h"
+
+namespace cogil::cli {
+
+void add_execute_command(CLI::App& app) {
+  struct Options : PlanInputs {
+    std::string arm, save;
+    bool json = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "execute", "Plan, then run the chosen (or forced) arm in the MuJoCo physics simulation");
+  options->add_options(cmd);
+  cmd->add_option("--arm", options->arm, "Force this arm, even against the rehearsal")
+      ->check(CLI::IsMember({"right", "left"}));
+  cmd->add_option("--save", options->save, "Write the simulated trajectory (JSON) here");
+  cmd->add_flag("--json", options->json, "Print one JSON document");
+  cmd->callback([options] {
+    PlanOptions plan_options;
+    plan_options.rehearse_every_arm = !options->arm.empty();
+    const PlannedTask task = options->plan(plan_options);
+    const auto& [scene, robot, plan] = task;
+    const Command& command = plan.command;
+    Json report = plan_json(plan);
+    const Box* target = scene.find_object(command.object);
+    if (!target) target = &scene.objects.front();
+    ExecutionResult result;
+    if (options->arm.empty()) {
+      if (plan.decision == Decision::learn || plan.decision == Decision::refuse) {
+        report["execution"] = nullptr;
+        if (options->json) return print_json(report);
+        std::cout << plan.message << "\n";
+        return;
+      }
+      result = execute_plan(robot, scene, *target, plan);
+    } else {
+      if (plan.decision == Decision::learn)
+        throw_input_error(options->scene, "--arm", options->arm,
+                          "cannot be forced: " + plan.message);
+      const Attempt* forced = nullptr;
+      for (const Attempt& a : plan.attempts)
+        if (a.arm == options->arm) forced = &a;
+      result = execute(robot, scene, *target, *arm_from_string(options->arm), forced->motion,
+                       forced->rehearsal.joint_path);
+    }
+    report["execution"] = to_json(result, false);
+    if (!options->save.empty()) std::ofstream(options->save) << to_json(result, true).dump(1);
+    if (options->json) return print_json(report);
+    std::cout << plan.message << "\nexecution: " << report["execution"].dump() << "\n";
+  });
+}
+
+}  // namespace cogil::cli

@@ -1,0 +1,210 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/test/cli_run.h"
+
+namespace cogil::test {
+namespace {
+
+using nlohmann::json;
+
+std::string table4_library(const TempDir& dir) {
+  const std::string db = dir / "lib.db";
+  run_cogil("library --library " + db + " --add reaching --pre 0 --internal 0 --post 1");
+  run_cogil("library --library " + db + " --add \"pushing right\" --pre 1 --internal 0 --post 1");
+  return db;
+}
+
+std::string scene_file(const TempDir& dir, const std::string& name, const std::string& body) {
+  const std::string path = dir / name;
+  write_file(path, body);
+  return path;
+}
+
+TEST(PlanCli, SwitchesArmsAndExplains) {
+  TempDir dir("plan_switch");
+  const std::string db = table4_library(dir);
+  const std::string scene = scene_file(
+      dir, "s.json",
+      R"({"table_z": -46, "objects": [{"name": "box", "position": [40, 50, -46], "size": [18, 18, 12], "color": "yellow"}], "obstacles": []})");
+  const CliRun r = run_cogil("plan --library " + db + " --scene " + scene +
+                             " --command \"push the box to the right\" --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["decision"], "left");
+  ASSERT_EQ(j["attempts"].size(), 2u);
+  EXPECT_EQ(j["attempts"][0]["arm"], "right");
+  EXPECT_NE(j["attempts"][0]["verdict"], "ok");
+  EXPECT_TRUE(j["attempts"][0].contains("via_point"));
+  EXPECT_EQ(j["attempts"][1]["verdict"], "ok");
+  EXPECT_EQ(j["sequence"], json::array({"starting", "reaching", "pushing right", "ending"}));
+  ASSERT_EQ(j["trajectory"].size(), 2u);
+  EXPECT_EQ(j["trajectory"][0]["behavior"], "reaching");
+  EXPECT_EQ(j["trajectory"][0]["method"], "attractor");
+  EXPECT_EQ(j["trajectory"][0]["arm"], "left");
+  EXPECT_EQ(j["trajectory"][1]["points"][0].size(), 4u);
+  EXPECT_FALSE(j["message"].get<std::string>().empty());
+}
+
+TEST(PlanCli, LearnWhenTheBehaviorIsMissing) {
+  TempDir dir("plan_learn");
+  const std::string db = dir / "empty.db";
+  const std::string scene = scene_file(
+      dir, "s.json",
+      R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}]})");
+  const CliRun r = run_cogil("plan --library " + db + " --scene " + scene +
+                             " --command \"push the box to the right\" --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["decision"], "learn");
+  EXPECT_EQ(j["missing"], json::array({"pushing right"}));
+}
+
+TEST(PlanCli, BadScenesExitTwoNamingTheField) {
+  TempDir dir("plan_bad");
+  const std::string db = table4_library(dir);
+  struct Case {
+    const char* body;
+    const char* must_name;
+  };
+  const Case cases[] = {
+      {R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -20], "size": [18, 18, 12]}]})",
+       "objects[0].position[2]"},
+      {R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}],
+           "obstacles": [{"name": "post", "position": [45, -40, -46], "size": [5, 5, 20]}]})",
+       "overlap"},
+      {R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, -18, 12]}]})",
+       "objects[0].size[1]"},
+      {R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40], "size": [18, 18, 12]}]})",
+       "objects[0].position"},
+      {R"({"objects": []})", "table_z"},
+      {R"({"table_z": -46, "objects": [{"name": "ball", "position": [40, -40, -46], "size": [18, 18, 12]}]})",
+       "'box'"},
+      {R"({"table_z": -46, "objects": [)", "not valid JSON"},
+  };
+  int i = 0;
+  for (const Case& c : cases) {
+    const std::string scene = scene_file(dir, "bad" + std::to_string(i++) + ".json", c.body);
+    const CliRun r = run_cogil("plan --library " + db + " --scene " + scene +
+                               " --command \"push the box to the right\" --json");
+    EXPECT_EQ(r.status, 2) << c.body << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_NE(r.err.find(c.must_name), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(scene), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+// The physics part of a 3A/3B summary: every rehearsed arm executed in MuJoCo (rejected arms
+// forced); the rehearsal never approves a motion that touches the obstacle or hits the box early.
+void expect_safe_rehearsal(const json& j, int& trials, int& agree) {
+  const json& s = j["summary"];
+  EXPECT_EQ(s["unsafe_approvals"].get<int>(), 0) << s["disagreements"].dump(1);
+  EXPECT_EQ(s["disagreements"].size(),
+            static_cast<std::size_t>(s["arm_trials"].get<int>() -
+                                     s["rehearsal_physics_agree"].get<int>()));
+  for (const json& d : s["disagreements"]) EXPECT_NE(d["verdict"], "ok") << d.dump();
+  EXPECT_TRUE(j["rows"][0].contains("trials"));
+  trials += s["arm_trials"].get<int>();
+  agree += s["rehearsal_physics_agree"].get<int>();
+}
+
+// The experiments reproduce the dissertation's tables at the agreement the issue asks for, and
+// the rehearsal agrees with physics on nearly every arm: measured 262 of 276 arm trials; the 14
+// others are one geometric fact, the right arm missing the push start of a box at {40, 25} by
+// 2.6 mm, which the rehearsal calls unreachable (as Tables 6 and 9 reject that arm) and physics
+// forgives.
+TEST(ExperimentCli, ThreeAAndThreeBAgreeWithTheDissertationAndWithPhysics) {
+  TempDir dir("exp3");
+  int trials = 0, agree = 0;
+  CliRun r = run_cogil("experiment 3a --out " + (dir / "out") + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  json j = json::parse(r.out);
+  ASSERT_EQ(j["rows"].size(), 10u);
+  EXPECT_GE(j["summary"]["agree_with_table6"].get<int>(), 9);
+  expect_safe_rehearsal(j, trials, agree);
+  EXPECT_NE(slurp(dir / "out/3a.md").find("arm trials agree"), std::string::npos);
+  EXPECT_FALSE(slurp(dir / "out/3a.csv").empty());
+  r = run_cogil("experiment 3b --out " + (dir / "out") + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = json::parse(r.out);
+  ASSERT_EQ(j["rows"].size(), 128u);
+  EXPECT_GE(j["summary"]["feasibility_agrees_with_checked_outcome"].get<int>(), 109);  // 85 %
+  EXPECT_EQ(j["rows"][0]["id"], "3B-1a-1");
+  expect_safe_rehearsal(j, trials, agree);
+  EXPECT_EQ(trials, 2 * (10 + 128));
+  EXPECT_GE(agree, 262);
+  EXPECT_EQ(run_cogil("experiment 9z --out " + (dir / "out")).status, 2);
+}
+
+TEST(BenchCli, ReportsEveryStage) {
+  const CliRun r = run_cogil("bench --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* key :
+       {"bsg_us", "bg_right_us", "bg_left_us", "irs_right_us", "irs_left_us", "plan_us"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_GT(j[key].get<double>(), 0) << key;
+  }
+}
+
+}  // namespace
+}  // namespace cogil::test
+
+namespace cogil::test {
+namespace {
+
+TEST(ExecuteCli, PushMovesTheBoxInPhysicsAndAForcedArmRuns) {
+  TempDir dir("execute");
+  const std::string db = dir / "lib.db";
+  run_cogil("library --library " + db + " --add reaching --pre 0 --internal 0 --post 1");
+  run_cogil("library --library " + db + " --add \"pushing right\" --pre 1 --internal 0 --post 1");
+  const std::string scene = dir / "s.json";
+  write_file(
+      scene,
+      R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}]})");
+  CliRun r = run_cogil("execute --library " + db + " --scene " + scene +
+                       " --command \"push the box to the right\" --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["decision"], "right");
+  EXPECT_EQ(j["execution"]["arm"], "right");
+  EXPECT_TRUE(j["execution"]["success"]);
+  EXPECT_LT(j["execution"]["target_displacement"][1].get<double>(), -5.0);
+  EXPECT_FALSE(j["execution"]["obstacle_contact"]);
+  r = run_cogil("execute --library " + db + " --scene " + scene +
+                " --command \"push the box to the right\" --arm left --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["decision"], "right");
+  EXPECT_EQ(j["execution"]["arm"], "left");
+  EXPECT_EQ(run_cogil("execute --library " + db + " --scene " + scene +
+                      " --command \"push the box to the right\" --arm middle")
+                .status,
+            2);
+}
+
+// A scene whose boxes start inside one another cannot be simulated: exit 2 and one line naming
+// both. (A non-finite via point or joint angle is refused by the executor: execution_test's
+// Execute.RejectsBadInput.)
+TEST(ExecuteCli, InterpenetratingSceneExitsTwoWithOneLine) {
+  TempDir dir("execute_bad");
+  const std::string db = table4_library(dir);
+  for (
+      const char* body :
+      {R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}],
+            "obstacles": [{"name": "wall", "position": [45, -40, -46], "size": [5, 5, 20]}]})",
+       R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]},
+                                        {"name": "cup", "position": [45, -35, -46], "size": [5, 5, 5]}]})"}) {
+    const std::string scene = scene_file(dir, "s.json", body);
+    const CliRun r = run_cogil("execute --library " + db + " --scene " + scene +
+                               " --command \"push the box to the right\" --json");
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.err.find("interpenetrating"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace cogil::test

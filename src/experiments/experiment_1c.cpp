@@ -1,0 +1,96 @@
+#include "experiments/experiment_1c.h"
+
+#include <stdexcept>
+#include <tuple>
+
+#include "memory/library.h"
+#include "motion/task.h"
+
+namespace cogil {
+
+std::vector<CompensatorCase> experiment_1c_cases() {
+  const Vec3 right[] = {{40, -40, -46}, {55, -40, -46}, {70, -40, -46}, {55, -25, -46}};
+  std::vector<CompensatorCase> cases;
+  for (const auto& [arm, tag, direction, sign] :
+       {std::tuple{Arm::left, "L", "left", 1.0}, std::tuple{Arm::right, "R", "right", -1.0}}) {
+    for (int i = 0; i < 4; ++i) {
+      CompensatorCase c;
+      c.id = std::string("1C-") + tag + std::to_string(i + 1);
+      c.arm = arm;
+      c.direction = direction;
+      c.box = right[i];
+      c.box.y() *= -sign;  // the left arm's locations mirror the right arm's
+      cases.push_back(c);
+    }
+  }
+  return cases;
+}
+
+namespace {
+
+const Behavior& behavior(const std::vector<Behavior>& all, const std::string& name) {
+  for (const Behavior& b : all)
+    if (b.name == name) return b;
+  throw std::logic_error("Table 4 lacks '" + name + "'");
+}
+
+}  // namespace
+
+CompensatorExperiment experiment_1c(const RobotModel& robot, const ExecutionOptions& options) {
+  const std::vector<Behavior> table4 = table4_behaviors();
+  CompensatorExperiment out;
+  for (CompensatorCase c : experiment_1c_cases()) {
+    const Box box{"box", c.box, Vec3(18, 18, 12), "yellow"};
+    Scene scene;
+    scene.objects.push_back(box);
+    Task task;
+    task.target = box;
+    task.direction = c.direction;
+    KinematicsWorkspace ws;
+    forward_kinematics(robot, c.arm, robot.arm(c.arm).home, ws);
+    const std::vector<Behavior> sequence{behavior(table4, "reaching"),
+                                         behavior(table4, "pushing " + c.direction)};
+    auto reach = [&](const Vec3& compensation) {
+      task.compensation = compensation;
+      const BehaviorMotion m = generate_motion(sequence, task, ws.tool_position).front();
+      return execute(robot, scene, box, c.arm, {m}, {}, options);
+    };
+    const ExecutionResult without = reach(Vec3::Zero());
+    c.desired = without.reach_commanded;
+    c.actual_without = without.reach_actual;
+    c.error = compensation_error(without);        // eq 29, stored
+    const ExecutionResult with = reach(c.error);  // eq 30: Goal_new = Goal_original + error
+    c.actual_with = with.reach_actual;
+    c.error_without = (c.desired - c.actual_without).norm();
+    c.error_with = (c.desired - c.actual_with).norm();
+    out.cases.push_back(c);
+  }
+  for (const CompensatorCase& c : out.cases) {
+    out.mean_without += c.error_without / out.cases.size();
+    out.mean_with += c.error_with / out.cases.size();
+  }
+  return out;
+}
+
+Json to_json(const CompensatorExperiment& e) {
+  auto v = [](const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); };
+  Json rows = Json::array();
+  for (const CompensatorCase& c : e.cases)
+    rows.push_back({{"id", c.id},
+                    {"arm", to_string(c.arm)},
+                    {"direction", c.direction},
+                    {"box", v(c.box)},
+                    {"desired", v(c.desired)},
+                    {"actual_without", v(c.actual_without)},
+                    {"error", v(c.error)},
+                    {"actual_with", v(c.actual_with)},
+                    {"error_without", c.error_without},
+                    {"error_with", c.error_with},
+                    {"ratio", c.ratio()}});
+  return {{"rows", rows},
+          {"mean_without", e.mean_without},
+          {"mean_with", e.mean_with},
+          {"ratio", e.ratio()}};
+}
+
+}  // namespace cogil

@@ -1,0 +1,45 @@
+// server: the dashboard (the GUI of Fig. 51: the robot's status, the behavior library, the behavior
+// graph, the IRS view) as a web page and a JSON API over HTTP (cpp-httplib), on loopback unless
+// asked otherwise. Every request reads the library and the scene files afresh, so what another
+// `cogil` command stored shows at the next request.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <string>
+
+#include "core/json_field.h"
+
+namespace cogil {
+
+struct DashboardOptions {
+  std::string library;  // SQLite behavior library
+  std::string scene;    // scene JSON
+  std::string robot;    // URDF; empty: the bundled ISAC model
+};
+
+struct Reply {
+  int status = 200;
+  std::string type = "application/json";
+  std::string body;
+};
+
+// GET /                      the page
+//     /api/status            {"library", "scene", "behaviors", "robot"}
+//     /api/library           {"behaviors": [...]} as `cogil library --json`
+//     /api/graph             {"nodes", "edges"} as `cogil graph --json`
+//     /api/scene             the scene file
+//     /api/plan?command=...  CONTRACT.md's plan document, plus "scene" and each arm's "hand path"
+//     /api/view.png          the camera's view of the scene (perception/render.h)
+// Bad input (a command the grammar does not parse, a broken file) is 400 with {"error": line};
+// an unknown path 404.
+Reply dashboard_get(const DashboardOptions& options, const std::string& path,
+                    const std::map<std::string, std::string>& query);
+
+// Serves until `stop` turns true (checked about every 100 ms) or forever when null. Binds
+// host:port (port 0: any free one, written to `bound_port`); false when the address cannot be
+// bound.
+bool serve_dashboard(const DashboardOptions& options, const std::string& host, int port,
+                     std::atomic<bool>* stop = nullptr, std::atomic<int>* bound_port = nullptr);
+
+}  // namespace cogil

@@ -1,0 +1,141 @@
+#include "teaching/dialogue.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "executive/executive.h"
+#include "language/command.h"
+#include "language/dialogue.h"
+#include "planning/behavior_graph.h"
+#include "robot/robot_model.h"
+
+namespace cogil {
+namespace {
+
+bool is_path(const std::string& line) {
+  auto ends = [&](const char* ext) {
+    const std::string e(ext);
+    return line.size() > e.size() && line.compare(line.size() - e.size(), e.size(), e) == 0;
+  };
+  return ends(".json") || ends(".csv") || std::filesystem::is_regular_file(line);
+}
+
+std::string trimmed(const std::string& line) {
+  const auto b = line.find_first_not_of(" \t\r");
+  const auto e = line.find_last_not_of(" \t\r");
+  return b == std::string::npos ? "" : line.substr(b, e - b + 1);
+}
+
+std::string ordinal(int which) {
+  const auto& words = ordinal_words();
+  return words[static_cast<std::size_t>(std::clamp(which, 1, int(words.size())) - 1)];
+}
+
+}  // namespace
+
+Dialogue::Dialogue(std::string library, std::string scene)
+    : library_(std::move(library)), scene_(std::move(scene)) {}
+
+std::string Dialogue::reply(const std::string& raw) {
+  const std::string line = trimmed(raw);
+  if (const auto c = parse_dialogue_cue(line)) return cue(*c);
+  if (is_path(line)) return demonstration(line);
+  try {
+    const Command command = parse_command(line);
+    if (!command.learning) return answer(command);
+    name_ = command.goal;
+    files_.clear();
+    which_ = 0;
+    recording_ = false;
+    return "I will watch you demonstrate the '" + name_ +
+           "' behavior. Tell me which demonstration it is.";
+  } catch (const InputError& e) {
+    return std::string("Sorry, I did not understand: ") + e.what();
+  }
+}
+
+std::string Dialogue::cue(const DialogueCue& c) {
+  if (c.kind == CueKind::end_of_demonstrations) return finish();
+  if (name_.empty()) return "Tell me first which behavior you will show me.";
+  switch (c.kind) {
+    case CueKind::demonstration:
+      which_ = c.ordinal;
+      return "Show me the " + ordinal(which_) + " demonstration of '" + name_ +
+             "'. Say \"I am ready\" when you start.";
+    case CueKind::ready:
+      if (which_ == 0) which_ = int(files_.size()) + 1;
+      recording_ = true;
+      recorded_ = false;
+      return "Recording the " + ordinal(which_) + " demonstration.";
+    case CueKind::stop_recording: {
+      if (!recording_) return "I am not recording.";
+      recording_ = false;
+      const int which = which_;
+      which_ = 0;
+      if (!recorded_) return "I saw no demonstration while recording.";
+      const Demonstration& d = files_.back().demonstration;
+      char text[160];
+      std::snprintf(
+          text, sizeof text, "Stopped recording. The %s demonstration has %zu samples over %.1f s.",
+          ordinal(which).c_str(), d.samples.size(), d.samples.back().t - d.samples.front().t);
+      return text;
+    }
+    case CueKind::end_of_demonstrations:
+      break;
+  }
+  return "";
+}
+
+std::string Dialogue::demonstration(const std::string& path) {
+  if (!recording_) return "Say \"I am ready\" before you demonstrate.";
+  try {
+    files_.push_back(read_demonstration_file(path));
+    recorded_ = true;
+    return "I see the demonstration in " + path + ".";
+  } catch (const InputError& e) {
+    return std::string("I cannot use that demonstration: ") + e.what();
+  }
+}
+
+std::string Dialogue::finish() {
+  if (name_.empty()) return "You have not told me what you will show me.";
+  if (files_.empty()) return "I have seen no demonstration of '" + name_ + "' yet.";
+  const std::string name = name_;
+  name_.clear();
+  recording_ = false;
+  std::vector<DemonstrationFile> files = std::move(files_);
+  files_.clear();
+  try {
+    BehaviorLibrary library(library_);
+    const Lesson lesson = teach(library, name, files);
+    learned_.push_back(to_json(lesson, true));
+    const Behavior& b = lesson.behavior;
+    return "I learned '" + name + "' from " + std::to_string(lesson.files) +
+           " demonstrations: pre-condition " + std::to_string(b.pre) + " (" +
+           describe_condition(b.pre) + "), internal constraint " + std::to_string(b.internal) +
+           " (" + describe_internal(b.internal) + "), post-result " + std::to_string(b.post) +
+           " (" + describe_condition(b.post) + "). It is in my library.";
+  } catch (const InputError& e) {
+    return "I could not learn '" + name + "': " + e.what();
+  }
+}
+
+std::string Dialogue::answer(const Command& command) {
+  const BehaviorLibrary library(library_);
+  if (!scene_.empty()) {
+    const Scene scene = read_scene(scene_);
+    const RobotModel robot = read_robot_model(default_robot_urdf());
+    return plan_task(library, robot, scene, scene_, command).message;
+  }
+  const SequenceResult r = find_sequence(BehaviorGraph(library.behaviors()), command.goal);
+  if (!r.missing.empty())
+    return "I have not learned '" + r.missing.front() + "' yet. Please demonstrate it.";
+  if (r.sequence.empty()) return "I cannot build a behavior sequence: " + r.reason + ".";
+  std::string seq;
+  for (const auto& b : r.sequence) seq += (seq.empty() ? "" : ", ") + b;
+  return "I know how: " + seq + ". Give me a scene to plan the motion.";
+}
+
+}  // namespace cogil

@@ -1,0 +1,9 @@
+# The synthetic demonstration generator (a developer tool, outside the production libraries).
+# cogil_make_demos [DIR]: rewrites the bundled sets of data/demos (bundled_test checks them).
+add_library(cogil_demo_tools STATIC generator.cpp bundled_sets.cpp)
+target_include_directories(cogil_demo_tools PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cogil_demo_tools PUBLIC cogil::learning)
+add_executable(cogil_make_demos make_demos.cpp)
+target_link_libraries(cogil_make_demos PRIVATE cogil_demo_tools)
+cogil_test(demo_tools_test SOURCES test/generator_test.cpp test/bundled_test.cpp
+           DEPS cogil_demo_tools)
