@@ -49,7 +49,7 @@ void add_bench_command(CLI::App& app) {
         if (b.name == name) seq.push_back(b);
     Task task;
     task.target = scene.objects.front();
-    task.direction = "right";
+    task.direction = Direction::right;
     std::vector<BehaviorMotion> motion[2];
     double bg[2], irs[2];
     for (Arm arm : kArms) {

@@ -6,14 +6,13 @@
 #include <fstream>
 
 #include "apps/cli/common.h"
-#include "teaching/dialogue.h"
+#include "apps/cli/dialogue_turn.h"
 #include "experiments/experiments.h"
 #include "experiments/learning_experiments.h"
 #include "memory/behavior_report.h"
 #include "planning/graph_report.h"
 #include "core/files.h"
 #include "execution/executor.h"
-#include "perception/objects.h"
 #include "perception/objects.h"
 #include "speech/listen.h"
 #include "speech/speaker.h"
@@ -127,10 +126,11 @@ class Demo {
   }
 
   void teach_by_dialogue(const std::string& spoken_name, const std::string& set) {
-    Dialogue dialogue(library_path_, "");
+    BehaviorLibrary library(library_path_);
+    Dialogue dialogue(library);
     const auto files = set_files(bundled_set(sets_, set));
     auto turn = [&](const std::string& human, bool show) {
-      const std::string robot = dialogue.reply(human);
+      const std::string robot = dialogue_turn(dialogue, human);
       if (show) std::cout << "  teacher: " << human << "\n  robot:   " << robot << "\n";
     };
     turn("I will show you how to use the " + spoken_name + " behavior", true);
@@ -170,7 +170,7 @@ class Demo {
     const ExecutionResult r = execute_plan(robot_, scene, scene.objects.front(), plan);
     const Vec3& d = r.target_displacement;
     const std::string& object = scene.objects.front().name;
-    std::cout << "  " << r.arm << " arm, " << r.sim_time << " s simulated in " << r.wall_time
+    std::cout << "  " << to_string(r.arm) << " arm, " << r.sim_time << " s simulated in " << r.wall_time
               << " s\n  the " << object << " moved {" << d.x() << ", " << d.y() << ", " << d.z()
               << "} cm (right is -y, up is +z); reach error " << r.reach_error
               << " cm; obstacle contact " << (r.obstacle_contact ? "yes" : "no") << "; touched the "

@@ -1,11 +1,12 @@
-// `cogil dialogue`: Appendix E's learning dialogue and generation commands (apps/dialogue.h), one
+// `cogil dialogue`: Appendix E's learning dialogue and generation commands (teaching/dialogue.h), one
 // turn a line on stdin. A line naming a .wav file is a spoken turn: recognised (speech/listen.h)
 // and answered like the typed sentence, or "I did not understand" when it was not a sentence of
 // the grammar. With --speak DIR every answer is also spoken by espeak-ng into DIR/NN.wav.
 #include <filesystem>
 
 #include "apps/cli/common.h"
-#include "teaching/dialogue.h"
+#include "apps/cli/dialogue_turn.h"
+#include "robot/robot_model.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "speech/listen.h"
@@ -13,12 +14,6 @@
 
 namespace cogil::cli {
 namespace {
-
-std::string trimmed(const std::string& line) {
-  const auto b = line.find_first_not_of(" \t\r");
-  const auto e = line.find_last_not_of(" \t\r");
-  return b == std::string::npos ? "" : line.substr(b, e - b + 1);
-}
 
 bool is_wav(const std::string& line) {
   return line.size() > 4 && line.compare(line.size() - 4, 4, ".wav") == 0;
@@ -39,9 +34,13 @@ void add_dialogue_command(CLI::App& app) {
   cmd->add_option("--speak", options->speak, "Speak every answer into DIR/NN.wav (espeak-ng)");
   cmd->add_flag("--json", options->json, "Print one JSON document at the end");
   cmd->callback([options] {
-    if (!options->scene.empty()) read_scene(options->scene);  // a bad scene is bad input at once
+    std::optional<DialogueWorld> world;
+    if (!options->scene.empty())  // a bad scene is bad input at once
+      world = DialogueWorld{read_scene(options->scene), options->scene,
+                            read_robot_model(default_robot_urdf())};
     if (!options->speak.empty()) std::filesystem::create_directories(options->speak);
-    Dialogue dialogue(options->library, options->scene);
+    BehaviorLibrary library(options->library);
+    Dialogue dialogue(library, std::move(world));
     Json turns = Json::array();
     for (std::string raw; std::getline(std::cin, raw);) {
       const std::string line = trimmed(raw);
@@ -59,7 +58,7 @@ void add_dialogue_command(CLI::App& app) {
         said = heard.understood() ? dialogue.reply(heard.text)
                                   : "I did not understand: " + heard.reason + ".";
       } else {
-        said = dialogue.reply(line);
+        said = dialogue_turn(dialogue, line);
       }
       turn["robot"] = said;
       if (!options->speak.empty()) {

@@ -1,7 +1,7 @@
-cogil_module(core SOURCES error.cpp types.cpp json_field.cpp files.cpp
+cogil_module(core SOURCES error.cpp types.cpp features.cpp json_field.cpp files.cpp
              DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(cogil_core PRIVATE COGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # data_path()
-cogil_test(core_test SOURCES test/files_test.cpp DEPS cogil::core)
+cogil_test(core_test SOURCES test/files_test.cpp test/features_test.cpp DEPS cogil::core)
 # Test support: linked into a test, counts the whole program's heap allocations (heap_counter.h).
 add_library(cogil_heap_counter OBJECT test/heap_counter.cpp)
 target_include_directories(cogil_heap_counter PUBLIC ${PROJECT_BINARY_DIR}/include/core)

@@ -12,6 +12,45 @@ std::optional<Arm> arm_from_string(std::string_view text) {
   return std::nullopt;
 }
 
+const char* to_string(Direction d) {
+  switch (d) {
+    case Direction::right:
+      return "right";
+    case Direction::left:
+      return "left";
+    case Direction::forward:
+      return "forward";
+    case Direction::backward:
+      return "backward";
+    case Direction::none:
+      break;
+  }
+  return "";
+}
+
+std::optional<Direction> direction_from_string(std::string_view text) {
+  for (Direction d : {Direction::none, Direction::right, Direction::left, Direction::forward,
+                      Direction::backward})
+    if (text == to_string(d)) return d;
+  return std::nullopt;
+}
+
+Vec3 direction_vector(Direction d) {
+  switch (d) {
+    case Direction::right:
+      return -Vec3::UnitY();
+    case Direction::left:
+      return Vec3::UnitY();
+    case Direction::forward:
+      return Vec3::UnitX();
+    case Direction::backward:
+      return -Vec3::UnitX();
+    case Direction::none:
+      break;
+  }
+  return Vec3::Zero();
+}
+
 bool overlaps(const Box& a, const Box& b) {
   const Vec3 lo = a.min_corner().cwiseMax(b.min_corner());
   const Vec3 hi = a.max_corner().cwiseMin(b.max_corner());

@@ -83,14 +83,17 @@ Schedule make_schedule(const RobotModel& robot, const std::vector<BehaviorMotion
   return s;
 }
 
-// The behavior whose end eq 29 measures: the last "reaching" before the first push, else the
-// behavior before the first push, else the last one.
+// The behavior whose end eq 29 measures: the last reach (post-result 1, "minimize the distance
+// between the hand and the target", moving no object) before the first push, else the behavior
+// before the first push, else the last one.
 std::size_t reach_index(const std::vector<BehaviorMotion>& motion) {
   std::size_t push = motion.size();
   for (std::size_t b = 0; b < motion.size() && push == motion.size(); ++b)
     if (motion[b].pushes_target) push = b;
   for (std::size_t b = push; b-- > 0;)
-    if (motion[b].behavior == "reaching") return b;
+    if (motion[b].features.post == Condition::minimize_distance &&
+        motion[b].features.pre != Condition::object_in_hand)
+      return b;
   if (push > 0 && push < motion.size()) return push - 1;
   return push == motion.size() ? motion.size() - 1 : 0;
 }
@@ -127,7 +130,7 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
   }
 
   ExecutionResult r;
-  r.arm = one_arm ? to_string(arms.front()) : "both";
+  r.arm = one_arm ? strategy_of(arms.front()) : Strategy::both;
   double push_start = std::numeric_limits<double>::infinity();
   Vec3 push_direction = Vec3::Zero();
   for (std::size_t b = 0; b < motion.size(); ++b)
@@ -155,8 +158,10 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
   double next_record = 0;
   std::size_t active = 0;
   JointVector q_ref, qd_ref;
-  std::array<std::string, 2> hands;  // the end-effectors' geom labels (mjcf.cpp)
-  for (Arm arm : kArms) hands[index(arm)] = std::string(to_string(arm)) + " end-effector";
+  std::array<int, 2> hands{-1, -1};  // the end-effectors' geoms (labelled so by mjcf.cpp)
+  for (Arm arm : kArms)
+    for (int g = 0; g < m->ngeom; ++g)
+      if (world.label(g) == std::string(to_string(arm)) + " end-effector") hands[index(arm)] = g;
   while (d->time < t_end) {
     const double t = d->time;
     while (active + 1 < motion.size() && s.start[active + 1] <= t) ++active;
@@ -204,7 +209,7 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
       if (g1 != GeomRole::robot) continue;
       if (g2 == GeomRole::table) r.table_contact = true;
       const bool grasping = world.holding_target() ||
-                            (now.touches_target && world.label(robot_geom) == hands[a_active]);
+                            (now.touches_target && robot_geom == hands[a_active]);
       if (g2 == GeomRole::target && d->time < push_start && !grasping)
         r.early_target_contact = true;
       if (g2 == GeomRole::obstacle && !r.obstacle_contact) {
@@ -253,7 +258,7 @@ Json vec3(const Vec3& v) {
 }  // namespace
 
 Json to_json(const ExecutionResult& r, bool with_trajectory) {
-  Json j = {{"arm", r.arm},
+  Json j = {{"arm", to_string(r.arm)},
             {"success", r.success},
             {"target_displacement", vec3(r.target_displacement)},
             {"displacement_along", r.displacement_along},

@@ -73,7 +73,7 @@ struct BehaviorEnd {
 };
 
 struct ExecutionResult {
-  std::string arm;  // right | left | both
+  Strategy arm = Strategy::right;
   // The CONTRACT's success. A push: target moved >= success_distance along the push direction, no
   // obstacle contact, no early target contact. No push: no contact of either kind,
   // reach_error <= reach_threshold and, when a behavior holds the target, the hand took hold of it.

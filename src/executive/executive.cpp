@@ -20,6 +20,18 @@ const char* to_string(Decision d) {
   return "?";
 }
 
+const char* to_string(Strategy strategy) {
+  switch (strategy) {
+    case Strategy::right:
+      return "right";
+    case Strategy::left:
+      return "left";
+    case Strategy::both:
+      return "both";
+  }
+  return "unknown";
+}
+
 namespace {
 
 const Box& find_target(const Scene& scene, const std::string& scene_file, const Command& command) {
@@ -52,9 +64,9 @@ std::string what(const Rehearsal& r) {
 
 std::string task_words(const Command& c) {
   std::string s = c.verb.empty() ? c.goal : c.verb + " the " + c.object;
-  if (!c.direction.empty())
-    s += c.direction == "left" || c.direction == "right" ? " to the " + c.direction
-                                                         : " " + c.direction;
+  const std::string d = to_string(c.direction);
+  if (c.direction == Direction::left || c.direction == Direction::right) s += " to the " + d;
+  if (c.direction == Direction::forward || c.direction == Direction::backward) s += " " + d;
   return s;
 }
 
@@ -64,7 +76,7 @@ std::vector<std::vector<Behavior>> arm_chains(const std::vector<Behavior>& seque
   std::vector<std::vector<Behavior>> out;
   for (const Behavior& b : sequence) {
     if (b.is_terminal()) continue;
-    if (out.empty() || b.pre == 0) out.emplace_back();
+    if (out.empty() || b.pre == Condition::unnecessary) out.emplace_back();
     out.back().push_back(b);
   }
   return out;
@@ -106,7 +118,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   int chosen = -1;  // index into plan.attempts
   for (Arm arm : kArms) {
     auto motion = generate_for(arm, sequence);
-    Attempt attempt{to_string(arm), rehearse(robot, arm, motion, scene, target, options.rehearsal),
+    Attempt attempt{strategy_of(arm), rehearse(robot, arm, motion, scene, target, options.rehearsal),
                     motion};
     plan.attempts.push_back(std::move(attempt));
     if (chosen < 0 && plan.attempts.back().rehearsal.ok()) {
@@ -121,7 +133,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   }
   const Attempt& used = plan.attempts[chosen < 0 ? plan.attempts.size() - 1 : chosen];
   plan.motion = used.motion;
-  plan.motion_arms.assign(plan.motion.size(), used.arm == "right" ? Arm::right : Arm::left);
+  plan.motion_arms.assign(plan.motion.size(), used.arm == Strategy::left ? Arm::left : Arm::right);
   plan.joint_path = used.rehearsal.joint_path;
   if (plan.decision == Decision::right || plan.decision == Decision::left) return plan;
 
@@ -146,7 +158,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
       }
       all_ok = all_ok && part_ok;
     }
-    Attempt both{"both", {}, {}};
+    Attempt both{Strategy::both, {}, {}};
     both.rehearsal.verdict = all_ok ? Verdict::ok : plan.attempts.back().rehearsal.verdict;
     plan.attempts.push_back(both);
     if (all_ok) {

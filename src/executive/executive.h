@@ -16,8 +16,13 @@ namespace cogil {
 enum class Decision { right, left, both, refuse, learn };
 const char* to_string(Decision decision);
 
+// The arms an attempt rehearsed.
+enum class Strategy { right, left, both };
+const char* to_string(Strategy strategy);
+inline Strategy strategy_of(Arm arm) { return arm == Arm::right ? Strategy::right : Strategy::left; }
+
 struct Attempt {
-  std::string arm;  // right | left | both
+  Strategy arm = Strategy::right;
   Rehearsal rehearsal;
   std::vector<BehaviorMotion> motion;  // what was rehearsed (single-arm attempts)
 };

@@ -14,7 +14,7 @@ Json sequence_json(const Command& command, const SequenceResult& result) {
 
 
 Json attempt_json(const Attempt& a) {
-  Json j = {{"arm", a.arm}, {"verdict", to_string(a.rehearsal.verdict)}};
+  Json j = {{"arm", to_string(a.arm)}, {"verdict", to_string(a.rehearsal.verdict)}};
   if (!a.rehearsal.ok()) {
     j["via_point"] = a.rehearsal.via_point;
     if (!a.rehearsal.behavior.empty()) j["behavior"] = a.rehearsal.behavior;

@@ -1,5 +1,6 @@
 #include "language/command.h"
 
+#include <stdexcept>
 #include <algorithm>
 #include <map>
 #include <set>
@@ -9,6 +10,12 @@
 
 namespace cogil {
 namespace {
+
+// The grammar's direction phrases carry Direction's names (grammar.cpp).
+Direction grammar_direction(const std::string& value) {
+  if (const auto d = direction_from_string(value)) return *d;
+  throw std::logic_error("the grammar's direction '" + value + "' is not a Direction");
+}
 
 bool is_article(const std::string& w) {
   return w == "the" || w == "a" || w == "an";
@@ -104,7 +111,7 @@ class Matcher {
         c.object = value;
         break;
       case Slot::direction:
-        c.direction = value;
+        c.direction = grammar_direction(value);
         break;
       case Slot::verb2:
         c.subgoals.push_back({value, "", pending_relation_});
@@ -150,9 +157,9 @@ std::string join(const std::set<std::string>& items) {
 
 void finish(Command& c) {
   if (!c.learning) {
-    c.goal = behavior_for(c.verb, c.object, c.direction);
-  } else if (c.goal == "pushing" && !c.direction.empty()) {
-    c.goal += " " + c.direction;
+    c.goal = behavior_for(c.verb, c.object, to_string(c.direction));
+  } else if (c.goal == "pushing" && c.direction != Direction::none) {
+    c.goal += std::string(" ") + to_string(c.direction);
   }
 }
 
@@ -164,9 +171,13 @@ bool Command::wants(const std::string& verb2, const std::string& parameter) cons
 }
 
 Command parse_command(const std::string& text) {
+  return try_parse_command(text).value_or_throw();
+}
+
+Expected<Command> try_parse_command(const std::string& text) {
   const auto words = content_words(text);
   const std::string where = "command \"" + text + "\"";
-  if (words.empty()) throw_input_error(where, "", "", "is empty");
+  if (words.empty()) return Unexpected{input_error_text(where, "", "", "is empty")};
   Attempt furthest;
   bool any = false;
   for (const Form& form : forms()) {
@@ -184,15 +195,17 @@ Command parse_command(const std::string& text) {
     }
   }
   if (furthest.fail_at >= words.size())
-    throw_input_error(where, "", "", "ends too soon; expected one of: " + join(furthest.expected));
+    return Unexpected{
+        input_error_text(where, "", "", "ends too soon; expected one of: " + join(furthest.expected))};
   // Report the position among all the words typed, articles included.
   std::size_t position = 0, seen = 0;
   for (const auto& w : tokenize(text)) {
     ++position;
     if (!is_article(w) && seen++ == furthest.fail_at) break;
   }
-  throw_input_error(where, "word " + std::to_string(position), "'" + words[furthest.fail_at] + "'",
-                    "cannot be placed; expected one of: " + join(furthest.expected));
+  return Unexpected{input_error_text(where, "word " + std::to_string(position),
+                                     "'" + words[furthest.fail_at] + "'",
+                                     "cannot be placed; expected one of: " + join(furthest.expected))};
 }
 
 Json to_json(const Command& c) {
@@ -200,7 +213,7 @@ Json to_json(const Command& c) {
   if (!c.learning) {
     j["verb"] = c.verb;
     j["object"] = c.object;
-    j["direction"] = c.direction;
+    j["direction"] = to_string(c.direction);
     j["while"] = Json::array();
     for (const SubGoal& g : c.subgoals)
       j["while"].push_back(
@@ -209,7 +222,7 @@ Json to_json(const Command& c) {
     j["behavior"] = c.goal;
     j["parameters"] = Json::array();
     if (!c.object.empty()) j["parameters"].push_back(c.object);
-    if (!c.direction.empty()) j["parameters"].push_back(c.direction);
+    if (c.direction != Direction::none) j["parameters"].push_back(to_string(c.direction));
   }
   return j;
 }
@@ -247,7 +260,7 @@ std::vector<Sentence> generate_sentences() {
               c.object = p.value;
               break;
             case Slot::direction:
-              c.direction = p.value;
+              c.direction = grammar_direction(p.value);
               break;
             case Slot::verb2:
               c.subgoals.push_back({p.value, "", ""});

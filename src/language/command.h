@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "core/expected.h"
 #include "core/json_field.h"
+#include "core/types.h"
 
 namespace cogil {
 
@@ -22,13 +24,16 @@ struct Command {
   std::string goal;       // the behavior the main goal needs ("pushing right")
   std::string verb;       // verb 1 (generation commands)
   std::string object;     // Parameter 1
-  std::string direction;  // Parameter 2: left | right | forward | backward | ""
+  Direction direction = Direction::none;  // Parameter 2
   std::vector<SubGoal> subgoals;
 
   bool wants(const std::string& verb2, const std::string& parameter) const;
 };
 
-// Throws InputError naming the word that could not be placed and the words accepted there.
+// The command, or why the grammar rejects the sentence: the word that could not be placed and the
+// words accepted there.
+Expected<Command> try_parse_command(const std::string& text);
+// The same for a command given on the command line: InputError when the grammar rejects it.
 Command parse_command(const std::string& text);
 
 Json to_json(const Command& command);

@@ -4,7 +4,7 @@
 
 namespace cogil {
 
-PushPointModel fit_push_points(const std::vector<PushAttempt>& attempts, const Box& object) {
+Expected<PushPointModel> fit_push_points(const std::vector<PushAttempt>& attempts, const Box& object) {
   PushPointModel model;
   std::vector<Vec3> good;
   for (const PushAttempt& a : attempts) {
@@ -15,8 +15,9 @@ PushPointModel fit_push_points(const std::vector<PushAttempt>& attempts, const B
   }
   model.successes = good.size();
   if (good.size() < 2)
-    throw_input_error("push attempts", "success", std::to_string(good.size()) + " successful",
-                      "are too few to fit a Gaussian (need at least 2)");
+    return Unexpected{input_error_text("push attempts", "success",
+                                       std::to_string(good.size()) + " successful",
+                                       "are too few to fit a Gaussian (need at least 2)")};
   for (const Vec3& p : good) model.mean += p;
   model.mean /= static_cast<double>(good.size());
   for (const Vec3& p : good) model.covariance += (p - model.mean) * (p - model.mean).transpose();

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/expected.h"
 #include "core/types.h"
 
 namespace cogil {
@@ -26,7 +27,7 @@ struct PushPointModel {
 };
 
 // Fits the Gaussian to the successful attempts; `object` is where the coached object stood
-// (its centre is Box::centre(), halfway up). Throws InputError with fewer than two successes.
-PushPointModel fit_push_points(const std::vector<PushAttempt>& attempts, const Box& object);
+// (its centre is Box::centre(), halfway up). None, and why, with fewer than two successes.
+Expected<PushPointModel> fit_push_points(const std::vector<PushAttempt>& attempts, const Box& object);
 
 }  // namespace cogil

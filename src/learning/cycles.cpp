@@ -43,7 +43,7 @@ std::vector<double> principal_projection(const Demonstration& demo, Vec3* axis) 
 
 }  // namespace
 
-std::vector<Cycle> split_cycles(const Demonstration& cyclic) {
+Expected<std::vector<Cycle>> split_cycles(const Demonstration& cyclic) {
   Vec3 axis;
   const std::vector<double> x = principal_projection(cyclic, &axis);
   const auto [lo_it, hi_it] = std::minmax_element(x.begin(), x.end());
@@ -63,9 +63,9 @@ std::vector<Cycle> split_cycles(const Demonstration& cyclic) {
   }
   if (top) turns.push_back(best);
   if (turns.size() < 2 || range <= 0)
-    throw_input_error("cyclic demonstration", "samples",
-                      std::to_string(turns.size()) + " turning points",
-                      "show no repeated motion to split into cycles");
+    return Unexpected{input_error_text("cyclic demonstration", "samples",
+                                       std::to_string(turns.size()) + " turning points",
+                                       "show no repeated motion to split into cycles")};
   std::vector<Cycle> out;
   for (std::size_t k = 0; k + 1 < turns.size(); ++k) {
     Cycle c;

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "core/expected.h"
 #include "core/types.h"
 
 namespace cogil {
@@ -23,9 +24,9 @@ struct Cycle {
   Eigen::Matrix3Xd normalized;
 };
 
-// Cycles along the principal axis of the hand positions (its main direction of motion). Throws
-// InputError when the demonstration has no repeated motion (fewer than two turning points).
-std::vector<Cycle> split_cycles(const Demonstration& cyclic);
+// Cycles along the principal axis of the hand positions (its main direction of motion). None,
+// and why, when the demonstration has no repeated motion (fewer than two turning points).
+Expected<std::vector<Cycle>> split_cycles(const Demonstration& cyclic);
 
 // The mean of the normalized cycles (a generalized cycle to compare them with, Table 18).
 Eigen::Matrix3Xd mean_cycle(const std::vector<Cycle>& cycles);

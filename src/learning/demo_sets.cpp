@@ -12,9 +12,6 @@
 namespace cogil {
 
 namespace {
-Json features_json(const Features& f) {
-  return {{"pre", f.pre}, {"internal", f.internal}, {"post", f.post}};
-}
 
 // The demonstration's JSON with one sample a line: small diffs when the sets are regenerated.
 std::string one_sample_a_line(const Demonstration& demo) {
@@ -67,7 +64,9 @@ std::vector<DemoSet> read_demo_sets(const std::string& directory) {
     set.behavior = s.at("behavior").string();
     set.note = s.has("note") ? s.at("note").string() : "";
     const JsonField e = s.at("expected");
-    set.expected = {e.at("pre").integer(), e.at("internal").integer(), e.at("post").integer()};
+    set.expected = {parse_condition(e.at("pre").integer(), index_path, "expected.pre"),
+                    parse_internal(e.at("internal").integer(), index_path, "expected.internal"),
+                    parse_condition(e.at("post").integer(), index_path, "expected.post")};
     const JsonField files = s.at("files");
     for (std::size_t k = 0; k < files.size(); ++k)
       set.demonstrations.push_back(read_demonstration(directory + "/" + files.at(k).string()));

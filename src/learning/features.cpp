@@ -196,12 +196,9 @@ int argmax(const std::array<double, N>& scores, double threshold) {
 }  // namespace
 
 Features generalize(const FeatureScores& scores, double threshold) {
-  return {argmax(scores.pre, threshold), argmax(scores.internal, threshold),
-          argmax(scores.post, threshold)};
-}
-
-std::ostream& operator<<(std::ostream& out, const Features& f) {
-  return out << "{" << f.pre << ", " << f.internal << ", " << f.post << "}";
+  return {static_cast<Condition>(argmax(scores.pre, threshold)),
+          static_cast<InternalConstraint>(argmax(scores.internal, threshold)),
+          static_cast<Condition>(argmax(scores.post, threshold))};
 }
 
 }  // namespace cogil

@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <vector>
 
+#include "core/features.h"
 #include "core/types.h"
 
 namespace cogil {
@@ -15,12 +16,6 @@ struct FeatureScores {
   std::array<double, 3> internal{};
 };
 
-// Table 1's feature numbers (post-results read as 1..4), 0 = unnecessary.
-struct Features {
-  int pre = 0, internal = 0, post = 0;
-  bool operator==(const Features&) const = default;
-};
-std::ostream& operator<<(std::ostream& out, const Features& features);
 
 // The constants of the scores. Distances are to the nearest point of the object's box (zero
 // inside), so "at the object" does not depend on the object's size.

@@ -149,17 +149,18 @@ std::vector<Segment> segment(const Demonstration& sequence) {
   return segments;
 }
 
-std::vector<SegmentGroup> recognize(const std::vector<Demonstration>& sequences,
-                                    const std::vector<KnownBehavior>& known) {
-  if (sequences.empty()) throw_input_error("sequences", "", "", "is empty: nothing to segment");
+Expected<std::vector<SegmentGroup>> recognize(const std::vector<Demonstration>& sequences,
+                                              const std::vector<KnownBehavior>& known) {
+  if (sequences.empty())
+    return Unexpected{input_error_text("sequences", "", "", "is empty: nothing to segment")};
   std::vector<std::vector<Segment>> split;
   for (const Demonstration& d : sequences) split.push_back(segment(d));
   for (std::size_t i = 1; i < split.size(); ++i)
     if (split[i].size() != split[0].size())
-      throw_input_error("sequences", "[" + std::to_string(i) + "]",
-                        std::to_string(split[i].size()) + " segments",
-                        "differ from the first demonstration's " + std::to_string(split[0].size()) +
-                            ": demonstrate the same sequence");
+      return Unexpected{input_error_text(
+          "sequences", "[" + std::to_string(i) + "]", std::to_string(split[i].size()) + " segments",
+          "differ from the first demonstration's " + std::to_string(split[0].size()) +
+              ": demonstrate the same sequence")};
   std::vector<SegmentGroup> groups(split[0].size());
   for (std::size_t k = 0; k < groups.size(); ++k) {
     SegmentGroup& g = groups[k];

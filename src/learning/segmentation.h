@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/expected.h"
 #include "core/types.h"
 #include "learning/features.h"
 
@@ -60,9 +61,9 @@ struct SegmentGroup {
 // Segments every demonstration of the same sequence (Experiment 2 demonstrates it at five
 // locations), groups the k-th segments, generalizes each group and matches it against the
 // known behaviors: equal pre-condition and post-result, and equal internal constraint unless
-// the group has a single instance (one demonstration cannot show a shared shape). Throws
-// InputError when the demonstrations do not split into the same number of segments.
-std::vector<SegmentGroup> recognize(const std::vector<Demonstration>& sequences,
-                                    const std::vector<KnownBehavior>& known);
+// the group has a single instance (one demonstration cannot show a shared shape). No groups, and
+// why, when the demonstrations do not split into the same number of segments.
+Expected<std::vector<SegmentGroup>> recognize(const std::vector<Demonstration>& sequences,
+                                              const std::vector<KnownBehavior>& known);
 
 }  // namespace cogil

@@ -1,44 +1,36 @@
 #include "memory/behavior.h"
 
+#include "core/error.h"
+
 namespace cogil {
 
-const char* describe_condition(int value) {
-  switch (static_cast<Condition>(value)) {
-    case Condition::unnecessary:
-      return "unnecessary";
-    case Condition::minimize_distance:
-      return "minimize the distance between the hand and the target";
-    case Condition::keep_distance:
-      return "keep the distance between the hand and the target";
-    case Condition::object_in_hand:
-      return "object in hand";
-    case Condition::object_not_in_hand:
-      return "object not in hand";
-    case Condition::terminal:
-      return "end of a sequence";
-  }
-  return "unknown";
+Behavior manual_behavior(std::string name, Features features) {
+  Behavior b;
+  b.name = std::move(name);
+  b.pre = features.pre;
+  b.internal = features.internal;
+  b.post = features.post;
+  return b;
 }
 
-const char* describe_internal(int value) {
-  switch (static_cast<InternalConstraint>(value)) {
-    case InternalConstraint::unnecessary:
-      return "unnecessary";
-    case InternalConstraint::similar_dynamics:
-      return "keep similar dynamics";
-    case InternalConstraint::same_trajectory:
-      return "generate the same trajectory";
-    case InternalConstraint::obstacle_clearance:
-      return "keep the distance to the obstacle";
-  }
-  return "unknown";
+Behavior manual_behavior(std::string name, int pre, int internal, int post) {
+  return manual_behavior(std::move(name), table1(pre, internal, post));
 }
 
-bool is_valid_condition(int value) {
-  return (value >= 0 && value <= 4) || value == 999;
-}
-bool is_valid_internal(int value) {
-  return value >= 0 && value <= 3;
+LearnedModels parse_learned_models(const std::string& text, const std::string& where) {
+  LearnedModels m;
+  if (text.empty()) return m;
+  const Json json = Json::parse(text, nullptr, false);
+  if (json.is_discarded() || !json.is_object())
+    throw_input_error(where, "original_model", "'" + text.substr(0, 40) + "'",
+                      "is not a JSON object");
+  const JsonField field(json, where + " original_model");
+  if (field.has("dmp")) m.dmp = parse_dmp(field.at("dmp"));
+  if (field.has("reproduction")) m.reproduction = parse_reproduction(field.at("reproduction"));
+  if (field.has("displacement")) m.displacement = field.at("displacement").vec3();
+  if (field.has("coaching") && field.at("coaching").has("push_offset"))
+    m.push_offset = field.at("coaching").at("push_offset").vec3();
+  return m;
 }
 
 }  // namespace cogil
@@ -48,9 +40,9 @@ namespace cogil {
 Json to_json(const Behavior& b) {
   Json j = {{"id", b.id},
             {"name", b.name},
-            {"pre", b.pre},
-            {"post", b.post},
-            {"internal", b.internal},
+            {"pre", to_int(b.pre)},
+            {"post", to_int(b.post)},
+            {"internal", to_int(b.internal)},
             {"prerequisite", b.prerequisite ? Json(*b.prerequisite) : Json(nullptr)},
             {"demonstrations", b.demonstrations},
             {"source", b.source},

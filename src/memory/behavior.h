@@ -3,31 +3,29 @@
 
 #include <optional>
 #include <string>
-#include <utility>
+
+#include "core/features.h"
+#include "core/types.h"
+#include "primitives/dmp.h"
+#include "primitives/reproduction.h"
 
 namespace cogil {
 
-// Pre-conditions and post-results share one numbering (Table 1, post-results read as 1..4).
-enum class Condition : int {
-  unnecessary = 0,
-  minimize_distance = 1,   // minimize the distance between the hand and the target position
-  keep_distance = 2,       // keep the distance between the hand and the target position
-  object_in_hand = 3,      // post: grasp the object
-  object_not_in_hand = 4,  // post: release the object
-  terminal = 999,          // the pre-condition of "ending" (Table 4): provided by nothing
+// The models a behavior's generation methods need (the 3B record's original model), parsed once
+// from the stored JSON when the behavior is read (parse_learned_models).
+struct LearnedModels {
+  std::optional<Dmp> dmp;                    // "dmp": eqs 71-72 in the original space
+  std::optional<Reproduction> reproduction;  // "reproduction": eqs 68-70
+  // "displacement": where the demonstrations ended relative to where they started, when that and
+  // not the object set the goal (a lift, with the object in hand, goes as high as the teacher
+  // lifted it).
+  std::optional<Vec3> displacement;
+  std::optional<Vec3> push_offset;  // "coaching"."push_offset": the coached push point (Exp. 1B)
 };
 
-enum class InternalConstraint : int {
-  unnecessary = 0,
-  similar_dynamics = 1,    // keep similar dynamics
-  same_trajectory = 2,     // generate the same trajectory
-  obstacle_clearance = 3,  // keep the distance to the obstacle above a predefined value
-};
-
-const char* describe_condition(int value);
-const char* describe_internal(int value);
-bool is_valid_condition(int value);
-bool is_valid_internal(int value);
+// The models of `original_model` (JSON text; "" is none). InputError naming `where` when the
+// text is not a valid model.
+LearnedModels parse_learned_models(const std::string& original_model, const std::string& where);
 
 inline constexpr const char* kStarting = "starting";
 inline constexpr const char* kEnding = "ending";
@@ -35,33 +33,30 @@ inline constexpr const char* kEnding = "ending";
 struct Behavior {
   int id = 0;
   std::string name;
-  int pre = 0;
-  int internal = 0;
-  int post = 0;
+  Condition pre = Condition::unnecessary;
+  InternalConstraint internal = InternalConstraint::unnecessary;
+  Condition post = Condition::unnecessary;
   std::optional<std::string> prerequisite;  // Table 4's column, null for basic behaviors
   // The 3B record: models the generation methods need, as JSON text ("" when absent).
   std::string original_model;     // regression model in the original data space
   std::string latent_model;       // regression model in the latent (PCA) space
   std::string projection_matrix;  // PCA projection from the original to the latent space
+  LearnedModels models;           // original_model, parsed
   // Provenance.
   int demonstrations = 0;
   std::string source = "manual";  // manual | observation | coaching | synthetic | builtin
   std::string created;            // ISO 8601 UTC
   double cost = 1.0;              // weight of entering this behavior in the graph (Future Work)
 
+  Features features() const { return {pre, internal, post}; }
   bool is_terminal() const { return name == kStarting || name == kEnding; }
 };
 
 // A behavior entered by hand with its features only, as the teacher adds "grasping" in
 // Experiment 2 (source "manual", no models).
-inline Behavior manual_behavior(std::string name, int pre, int internal, int post) {
-  Behavior b;
-  b.name = std::move(name);
-  b.pre = pre;
-  b.internal = internal;
-  b.post = post;
-  return b;
-}
+Behavior manual_behavior(std::string name, Features features);
+// The same with Table 1's numbers; a number outside Table 1 is a programming error (logic_error).
+Behavior manual_behavior(std::string name, int pre, int internal, int post);
 
 }  // namespace cogil
 

@@ -33,13 +33,15 @@ Behavior read_row(const sql::Statement& s) {
   Behavior b;
   b.id = static_cast<int>(s.integer(0));
   b.name = s.text(1);
-  b.pre = static_cast<int>(s.integer(2));
-  b.post = static_cast<int>(s.integer(3));
-  b.internal = static_cast<int>(s.integer(4));
+  const std::string where = "behavior '" + b.name + "'";
+  b.pre = parse_condition(static_cast<int>(s.integer(2)), where, "pre");
+  b.post = parse_condition(static_cast<int>(s.integer(3)), where, "post");
+  b.internal = parse_internal(static_cast<int>(s.integer(4)), where, "internal");
   b.prerequisite = s.optional_text(5);
   b.original_model = s.text(6);
   b.latent_model = s.text(7);
   b.projection_matrix = s.text(8);
+  b.models = parse_learned_models(b.original_model, where);
   b.demonstrations = static_cast<int>(s.integer(9));
   b.source = s.text(10);
   b.created = s.text(11);
@@ -58,19 +60,13 @@ std::string now_utc() {
 
 void validate(const Behavior& b, const std::string& where) {
   if (b.name.empty()) throw_input_error(where, "name", "''", "is empty");
-  if (!is_valid_condition(b.pre))
-    throw_input_error(where, "pre", std::to_string(b.pre),
-                      "is not a pre-condition of Table 1 (0-4)");
-  if (!is_valid_condition(b.post) || b.post == 999)
-    throw_input_error(where, "post", std::to_string(b.post),
+  if (b.post == Condition::terminal)
+    throw_input_error(where, "post", std::to_string(to_int(b.post)),
                       "is not a post-result of Table 1 (0-4)");
-  if (!is_valid_internal(b.internal))
-    throw_input_error(where, "internal", std::to_string(b.internal),
-                      "is not an internal constraint of Table 1 (0-3)");
   if (!(b.cost > 0)) throw_input_error(where, "cost", std::to_string(b.cost), "is not positive");
 }
 
-Behavior terminal(const char* name, int pre) {
+Behavior terminal(const char* name, Condition pre) {
   Behavior b;
   b.name = name;
   b.pre = pre;
@@ -121,7 +117,7 @@ void BehaviorLibrary::migrate() {
 void BehaviorLibrary::ensure_terminals() {
   if (find(kStarting) && find(kEnding)) return;
   sql::Transaction transaction(*db_);
-  for (Behavior b : {terminal(kStarting, 0), terminal(kEnding, 999)})
+  for (Behavior b : {terminal(kStarting, Condition::unnecessary), terminal(kEnding, Condition::terminal)})
     if (!find(b.name)) write_behavior(b);
   transaction.commit();
 }
@@ -159,7 +155,8 @@ void BehaviorLibrary::write_behavior(Behavior& b) {
                    " projection_matrix=excluded.projection_matrix,"
                    " demonstrations=excluded.demonstrations, source=excluded.source,"
                    " created=excluded.created, cost=excluded.cost");
-  s.bind(1, b.name).bind(2, b.pre).bind(3, b.post).bind(4, b.internal).bind(5, b.prerequisite);
+  s.bind(1, b.name).bind(2, to_int(b.pre)).bind(3, to_int(b.post)).bind(4, to_int(b.internal));
+  s.bind(5, b.prerequisite);
   s.bind(6, b.original_model).bind(7, b.latent_model).bind(8, b.projection_matrix);
   s.bind(9, b.demonstrations).bind(10, b.source).bind(11, b.created).bind(12, b.cost);
   s.run();
@@ -234,15 +231,29 @@ std::vector<Behavior> table4_behaviors() {
   struct Row {
     const char* name;
     int pre, post, internal;
+    const char* model;  // what the behavior does beyond its features (LearnedModels)
   };
+  // Table 4 gives lifting and dropping the features of reaching ({0, 0, 1}); how far they move
+  // the hand is this project's choice, as if demonstrated: up 15 cm, down 10 cm.
   const Row rows[] = {
-      {"reaching", 0, 1, 0},        {"pushing left", 1, 1, 0}, {"pushing right", 1, 1, 0},
-      {"pushing forward", 1, 1, 0}, {"moving", 0, 1, 0},       {"lifting", 0, 1, 0},
-      {"dropping", 0, 1, 0},        {"releasing", 3, 4, 0},    {"grasping", 1, 3, 0},
-      {"yo-yo motion", 3, 0, 1},
+      {"reaching", 0, 1, 0, ""},
+      {"pushing left", 1, 1, 0, ""},
+      {"pushing right", 1, 1, 0, ""},
+      {"pushing forward", 1, 1, 0, ""},
+      {"moving", 0, 1, 0, ""},
+      {"lifting", 0, 1, 0, R"({"displacement": [0, 0, 15]})"},
+      {"dropping", 0, 1, 0, R"({"displacement": [0, 0, -10]})"},
+      {"releasing", 3, 4, 0, ""},
+      {"grasping", 1, 3, 0, ""},
+      {"yo-yo motion", 3, 0, 1, ""},
   };
   std::vector<Behavior> behaviors;
-  for (const Row& r : rows) behaviors.push_back(manual_behavior(r.name, r.pre, r.internal, r.post));
+  for (const Row& r : rows) {
+    Behavior b = manual_behavior(r.name, r.pre, r.internal, r.post);
+    b.original_model = r.model;
+    b.models = parse_learned_models(b.original_model, "Table 4");
+    behaviors.push_back(std::move(b));
+  }
   return behaviors;
 }
 

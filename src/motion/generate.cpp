@@ -10,37 +10,34 @@
 
 namespace cogil {
 
-Vec3 direction_vector(const std::string& direction) {
-  if (direction == "right") return -Vec3::UnitY();
-  if (direction == "left") return Vec3::UnitY();
-  if (direction == "forward") return Vec3::UnitX();
-  if (direction == "backward") return -Vec3::UnitX();
-  throw_input_error("task", "direction", "'" + direction + "'",
-                    "is not right, left, forward or backward");
+Vec3 push_contact(const Task& task, const Vec3& direction) {
+  const Vec3 half = task.target.size / 2;
+  return task.target.centre() - direction.cwiseProduct(half) + task.push_offset;
 }
 
-Vec3 push_contact(const Task& task) {
-  const Vec3 d = direction_vector(task.direction);
-  const Vec3 half = task.target.size / 2;
-  Vec3 contact = task.target.centre() - d.cwiseProduct(half);
-  return contact + task.push_offset;
+Vec3 push_direction(const Behavior& b, const Task& task) {
+  if (b.pre != Condition::minimize_distance || b.post != Condition::minimize_distance)
+    return Vec3::Zero();
+  if (task.direction != Direction::none) return direction_vector(task.direction);
+  if (!b.models.displacement) return Vec3::Zero();
+  const Vec3 flat(b.models.displacement->x(), b.models.displacement->y(), 0);
+  return flat.norm() > 1e-9 ? Vec3(flat / flat.norm()) : Vec3::Zero();
 }
 
 namespace {
 
-bool is_push(const Behavior& b) {
-  return b.name.rfind("pushing", 0) == 0;
+bool is_push(const Behavior& b, const Task& task) {
+  return !push_direction(b, task).isZero();
 }
 
 // The point a behavior's post-result "minimize the distance between the hand and the
 // object-related position" refers to, given the behavior that follows.
 Vec3 related_position(const Behavior* next, const Task& task, const Vec3& hand) {
-  if (next && is_push(*next) && !task.direction.empty())
-    return push_contact(task) - direction_vector(task.direction) * task.clearance;
-  if (next && (next->post == static_cast<int>(Condition::object_in_hand) ||
-               next->pre == static_cast<int>(Condition::minimize_distance)))
-    return task.target.centre() + Vec3(0, 0, task.target.size.z() / 2);  // the grasp point on top
-  if (next) return task.target.centre() + Vec3(0, 0, task.target.size.z() / 2);
+  if (next && is_push(*next, task)) {
+    const Vec3 d = push_direction(*next, task);
+    return push_contact(task, d) - d * task.clearance;
+  }
+  if (next) return task.target.centre() + Vec3(0, 0, task.target.size.z() / 2);  // on top
   return hand;
 }
 
@@ -81,11 +78,8 @@ Trajectory reach(const Vec3& from, const Vec3& to, const Task& task, double grip
   return t;
 }
 
-Trajectory learned_dmp(const Behavior& b, const Vec3& from, const Vec3& to, const Task& task,
+Trajectory learned_dmp(const Dmp& dmp, const Vec3& from, const Vec3& to, const Task& task,
                        double grip, bool avoid) {
-  const Json json = Json::parse(b.original_model);
-  const Dmp dmp = parse_dmp(JsonField(json.contains("dmp") ? json["dmp"] : json,
-                                      "behavior '" + b.name + "'", "original_model"));
   RolloutSpec spec = demonstrated_spec(dmp);
   spec.start = from;
   // A behavior whose post-result sets no goal of its own (the yo-yo motion {3, 1, 3}) ends where
@@ -117,21 +111,24 @@ std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequenc
     const bool avoid = task.avoid_obstacles && !task.obstacles.empty();
     BehaviorMotion m;
     m.behavior = b.name;
-    m.method =
-        method_for(b.internal, b.post, avoid, b.pre == static_cast<int>(Condition::object_in_hand));
-    const int in_hand = static_cast<int>(Condition::object_in_hand);
-    m.holds_target = b.pre == in_hand;
-    m.touches_target = m.holds_target || b.post == in_hand || (next && next->post == in_hand);
+    m.features = b.features();
+    const bool in_hand = b.pre == Condition::object_in_hand;
+    m.method = method_for(b.internal, b.post, avoid, in_hand);
+    m.holds_target = in_hand;
+    m.touches_target = m.holds_target || b.post == Condition::object_in_hand ||
+                       (next && next->post == Condition::object_in_hand);
     Vec3 goal = hand;
-    if (is_push(b)) {
+    if (is_push(b, task)) {
       m.pushes_target = true;
-      m.push_direction = direction_vector(b.name.substr(std::string("pushing ").size()));
+      m.push_direction = push_direction(b, task);
       goal = hand + m.push_direction * (task.clearance + task.push_distance);
-    } else if (b.post == static_cast<int>(Condition::minimize_distance)) {
-      goal = related_position(next, task, hand);
-      if (b.name == "lifting") goal = hand + Vec3(0, 0, 15);
-      if (b.name == "dropping") goal = hand - Vec3(0, 0, 10);
-      goal += task.compensation;  // eq 30: Goal_new = Goal_original + error
+    } else if (b.post == Condition::minimize_distance) {
+      // Toward the object, or as far as the demonstrations moved the hand when that and not the
+      // object set their goal; eq 30: Goal_new = Goal_original + error.
+      const auto& moved = b.models.displacement;
+      goal = (moved ? Vec3(hand + *moved) : related_position(next, task, hand)) + task.compensation;
+    } else if (in_hand && b.models.displacement) {
+      goal = hand + *b.models.displacement;  // the object moves with the hand
     }
     switch (m.method) {
       case GenerationMethod::close_gripper:
@@ -141,23 +138,23 @@ std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequenc
         break;
       case GenerationMethod::dmp:
       case GenerationMethod::potential_field_dmp:
-        m.trajectory = b.original_model.empty()
+        m.trajectory = !b.models.dmp
                            ? attract(hand, goal, task, grip, m.method,
                                      m.pushes_target ? task.push_speed : task.speed)
-                           : learned_dmp(b, hand, goal, task, grip,
+                           : learned_dmp(*b.models.dmp, hand, goal, task, grip,
                                          m.method == GenerationMethod::potential_field_dmp);
         break;
       case GenerationMethod::rhythmic_dmp:
       case GenerationMethod::reproduction:
-        if (!b.original_model.empty()) {
-          m.trajectory = learned_dmp(b, hand, hand, task, grip, false);
+        if (b.models.dmp) {
+          m.trajectory = learned_dmp(*b.models.dmp, hand, hand, task, grip, false);
           break;
         }
         [[fallthrough]];
       default:
         m.trajectory = m.pushes_target
                            ? attract(hand, goal, task, grip, m.method, task.push_speed)
-                           : reach(hand, goal, task, grip, m.method, next && is_push(*next));
+                           : reach(hand, goal, task, grip, m.method, next && is_push(*next, task));
     }
     hand = m.trajectory.points.back();
     motions.push_back(std::move(m));

@@ -13,14 +13,10 @@
 
 namespace cogil {
 
-// Unit vector of a push direction in the robot base frame (right = -y, left = +y,
-// forward = +x, backward = -x). InputError for anything else.
-Vec3 direction_vector(const std::string& direction);
-
 // The task parameters θ of eq 52 that generation needs.
 struct Task {
   Box target;
-  std::string direction;  // "" when the goal has none
+  Direction direction = Direction::none;
   std::vector<Box> obstacles;
   bool avoid_obstacles = false;  // the command's "while avoiding obstacles"
   double push_distance = 3.0;    // cm the tool point travels past the pushed face (the target
@@ -38,7 +34,8 @@ struct Task {
 
 // One behavior's share of the motion.
 struct BehaviorMotion {
-  std::string behavior;
+  std::string behavior;  // its name, for reports
+  Features features;
   GenerationMethod method = GenerationMethod::attractor;
   Trajectory trajectory;
   bool pushes_target = false;   // the hand may touch the target, which then moves
@@ -47,9 +44,15 @@ struct BehaviorMotion {
   Vec3 push_direction = Vec3::Zero();
 };
 
-// Where the pushing hand touches the target: the centre of the face opposite the direction, at
-// half the target's height, shifted by the coaching offset.
-Vec3 push_contact(const Task& task);
+// Where the pushing hand touches the target when pushing it along `direction` (a unit vector):
+// the centre of the face opposite the direction, at half the target's height, shifted by the
+// coaching offset.
+Vec3 push_contact(const Task& task, const Vec3& direction);
+
+// A behavior that starts with the hand at the object and ends with it there (pre-condition and
+// post-result 1) moves the object with the hand: it pushes, along the command's direction or,
+// when the command gives none, the way its demonstrations moved. Zero when it does not push.
+Vec3 push_direction(const Behavior& behavior, const Task& task);
 
 // The motion of `sequence` (its "starting" and "ending" are skipped) for a hand starting at
 // `hand`. Learned models stored with a behavior are used where its method needs them.

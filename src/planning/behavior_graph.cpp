@@ -46,14 +46,14 @@ bool BehaviorGraph::has_edge(std::size_t from, std::size_t to) const {
 std::vector<std::size_t> BehaviorGraph::successors(std::size_t from) const {
   std::vector<std::size_t> out;
   if (from == ending_) return out;
-  auto add = [&](int pre) {
+  auto add = [&](Condition pre) {
     const auto it = by_pre_.find(pre);
     if (it == by_pre_.end()) return;
     for (std::size_t i : it->second)
       if (i != from) out.push_back(i);
   };
-  add(0);
-  if (nodes_[from].post != 0) add(nodes_[from].post);
+  add(Condition::unnecessary);
+  if (nodes_[from].post != Condition::unnecessary) add(nodes_[from].post);
   out.push_back(ending_);
   return out;
 }
@@ -68,15 +68,16 @@ std::vector<std::pair<std::size_t, std::size_t>> BehaviorGraph::edges() const {
 namespace {
 
 // A pre-condition that nothing reachable provides, found by walking back from `value`.
-std::optional<int> unprovided(const BehaviorGraph& graph, int value, const std::set<int>& reached,
-                              std::set<int>& visited) {
+std::optional<Condition> unprovided(const BehaviorGraph& graph, Condition value,
+                                    const std::set<Condition>& reached,
+                                    std::set<Condition>& visited) {
   if (!visited.insert(value).second) return std::nullopt;
   bool provided = false;
   for (const auto& [pre_post, index] : graph.cheapest()) {
     if (pre_post.second != value) continue;
     provided = true;
-    const int pre = pre_post.first;
-    if (pre == 0 || reached.count(pre)) continue;
+    const Condition pre = pre_post.first;
+    if (pre == Condition::unnecessary || reached.count(pre)) continue;
     if (auto deeper = unprovided(graph, pre, reached, visited)) return deeper;
   }
   if (!provided) return value;
@@ -103,17 +104,17 @@ SequenceResult find_sequence(const BehaviorGraph& graph, const std::string& goal
   // Dijkstra over post-result values: state v means "the last behavior provided v".
   struct Arrival {
     double cost = std::numeric_limits<double>::infinity();
-    int from = -1;            // previous state, -1 at the start
+    std::optional<Condition> from;  // previous state, none at the start
     std::size_t through = 0;  // the behavior entered to get here
   };
-  std::map<int, Arrival> best;
-  using Item = std::pair<double, int>;
+  std::map<Condition, Arrival> best;
+  using Item = std::pair<double, Condition>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  const int start = nodes[graph.starting()].post;
+  const Condition start = nodes[graph.starting()].post;
   best[start].cost = 0;
   open.push({0, start});
-  std::set<int> done;
-  std::optional<int> last;
+  std::set<Condition> done;
+  std::optional<Condition> last;
   while (!open.empty()) {
     const auto [cost, state] = open.top();
     open.pop();
@@ -124,7 +125,7 @@ SequenceResult find_sequence(const BehaviorGraph& graph, const std::string& goal
     }
     for (const auto& [pre_post, index] : graph.cheapest()) {
       if (!accepts(state, pre_post.first)) continue;
-      const int next = pre_post.second;
+      const Condition next = pre_post.second;
       const double c = cost + nodes[index].cost;
       Arrival& a = best[next];
       if (c < a.cost) {
@@ -134,14 +135,14 @@ SequenceResult find_sequence(const BehaviorGraph& graph, const std::string& goal
     }
   }
   if (!last) {
-    std::set<int> visited;
+    std::set<Condition> visited;
     const auto value = unprovided(graph, target.pre, done, visited).value_or(target.pre);
-    result.reason = "no behavior provides pre-condition " + std::to_string(value) + " (" +
-                    describe_condition(value) + ") on the way to '" + goal + "'";
+    result.reason = "no behavior provides pre-condition " + std::to_string(to_int(value)) +
+                    " (" + describe(value) + ") on the way to '" + goal + "'";
     return result;
   }
   std::vector<std::string> reversed = {kEnding, goal};
-  for (int s = *last; best[s].from != -1; s = best[s].from)
+  for (Condition s = *last; best[s].from; s = *best[s].from)
     reversed.push_back(nodes[best[s].through].name);
   reversed.push_back(kStarting);
   result.sequence.assign(reversed.rbegin(), reversed.rend());

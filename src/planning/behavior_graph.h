@@ -14,8 +14,8 @@ namespace cogil {
 
 // The matching rule of Fig. 43: behavior i may follow behavior j when j's post-result is i's
 // pre-condition. A pre-condition of 0 ("unnecessary") accepts any predecessor.
-inline bool accepts(int post_of_previous, int pre_of_next) {
-  return pre_of_next == 0 || pre_of_next == post_of_previous;
+inline bool accepts(Condition post_of_previous, Condition pre_of_next) {
+  return pre_of_next == Condition::unnecessary || pre_of_next == post_of_previous;
 }
 
 // Nodes are the library's behaviors. Edges j -> i wherever accepts(post_j, pre_i), except into
@@ -35,13 +35,13 @@ class BehaviorGraph {
   std::vector<std::pair<std::size_t, std::size_t>> edges() const;
 
   // The cheapest behavior for each (pre, post) pair: the condensed graph Dijkstra runs on.
-  const std::map<std::pair<int, int>, std::size_t>& cheapest() const { return cheapest_; }
+  const std::map<std::pair<Condition, Condition>, std::size_t>& cheapest() const { return cheapest_; }
 
  private:
   std::vector<Behavior> nodes_;
   std::unordered_map<std::string, std::size_t> by_name_;
-  std::map<int, std::vector<std::size_t>> by_pre_;  // behaviors a sequence may enter
-  std::map<std::pair<int, int>, std::size_t> cheapest_;
+  std::map<Condition, std::vector<std::size_t>> by_pre_;  // behaviors a sequence may enter
+  std::map<std::pair<Condition, Condition>, std::size_t> cheapest_;
   std::size_t starting_ = 0;
   std::size_t ending_ = 0;
 };

@@ -14,8 +14,9 @@ std::string graph_dot(const BehaviorGraph& graph) {
   auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
   std::string out = "digraph behaviors {\n  rankdir=LR;\n";
   for (const Behavior& b : graph.nodes())
-    out += "  " + quoted(b.name) + " [label=\"" + b.name + "\\n" + std::to_string(b.pre) + " / " +
-           std::to_string(b.internal) + " / " + std::to_string(b.post) + "\"];\n";
+    out += "  " + quoted(b.name) + " [label=\"" + b.name + "\\n" + std::to_string(to_int(b.pre)) +
+           " / " + std::to_string(to_int(b.internal)) + " / " + std::to_string(to_int(b.post)) +
+           "\"];\n";
   for (auto [from, to] : graph.edges())
     out +=
         "  " + quoted(graph.nodes()[from].name) + " -> " + quoted(graph.nodes()[to].name) + ";\n";

@@ -38,13 +38,24 @@ GenerationMethod method_for(int internal, int post, bool obstacles_present, bool
   if (post < 0 || post > 4)
     throw_input_error("Table 5", "post-result", std::to_string(post),
                       "is not one of 0..4 (Table 1)");
-  if (internal == 2) return GenerationMethod::reproduction;
-  if (post == 3 && holding) return method_for(internal, 1, obstacles_present);
-  if (post == 3) return GenerationMethod::close_gripper;
-  if (post == 4) return GenerationMethod::open_gripper;
-  if (internal == 1 && post == 0) return GenerationMethod::rhythmic_dmp;
-  const bool avoid = post == 2 || internal == 3 || obstacles_present;
-  if (internal == 1) return avoid ? GenerationMethod::potential_field_dmp : GenerationMethod::dmp;
+  return method_for(static_cast<InternalConstraint>(internal), static_cast<Condition>(post),
+                    obstacles_present, holding);
+}
+
+GenerationMethod method_for(InternalConstraint internal, Condition post, bool obstacles_present,
+                            bool holding) {
+  using I = InternalConstraint;
+  if (internal == I::same_trajectory) return GenerationMethod::reproduction;
+  if (post == Condition::object_in_hand && holding)
+    return method_for(internal, Condition::minimize_distance, obstacles_present);
+  if (post == Condition::object_in_hand) return GenerationMethod::close_gripper;
+  if (post == Condition::object_not_in_hand) return GenerationMethod::open_gripper;
+  if (internal == I::similar_dynamics && post == Condition::unnecessary)
+    return GenerationMethod::rhythmic_dmp;
+  const bool avoid =
+      post == Condition::keep_distance || internal == I::obstacle_clearance || obstacles_present;
+  if (internal == I::similar_dynamics)
+    return avoid ? GenerationMethod::potential_field_dmp : GenerationMethod::dmp;
   return avoid ? GenerationMethod::potential_field : GenerationMethod::attractor;
 }
 

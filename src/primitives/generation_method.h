@@ -5,6 +5,8 @@
 #include <optional>
 #include <string_view>
 
+#include "core/features.h"
+
 namespace cogil {
 
 enum class GenerationMethod {
@@ -39,7 +41,9 @@ std::optional<GenerationMethod> generation_method_from_string(std::string_view t
 //   is closed already, so the motion is the post-1 row's (dmp for internal 1). Table 5 prints
 //   close_gripper for internal 1, post 3, but Experiment 2 generates the learned yo-yo motion
 //   {3, 1, 3} "by DMP"; the gripper stays closed.
-// InputError for internal outside 0..3 or post outside 0..4.
+GenerationMethod method_for(InternalConstraint internal, Condition post,
+                            bool obstacles_present = false, bool holding = false);
+// The same with Table 1's numbers: InputError for internal outside 0..3 or post outside 0..4.
 GenerationMethod method_for(int internal, int post, bool obstacles_present = false,
                             bool holding = false);
 

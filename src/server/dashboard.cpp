@@ -38,7 +38,7 @@ Reply plan_reply(const DashboardOptions& o, const std::string& command) {
     Json path = Json::array();
     for (const BehaviorMotion& m : a.motion)
       for (const Vec3& p : m.trajectory.points) path.push_back({p.x(), p.y(), p.z()});
-    j["hand_paths"][a.arm] = std::move(path);
+    j["hand_paths"][to_string(a.arm)] = std::move(path);
   }
   return json_reply(j);
 }

@@ -1,7 +1,6 @@
 #include "teaching/dialogue.h"
 
 #include <algorithm>
-#include <filesystem>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -14,20 +13,6 @@
 namespace cogil {
 namespace {
 
-bool is_path(const std::string& line) {
-  auto ends = [&](const char* ext) {
-    const std::string e(ext);
-    return line.size() > e.size() && line.compare(line.size() - e.size(), e.size(), e) == 0;
-  };
-  return ends(".json") || ends(".csv") || std::filesystem::is_regular_file(line);
-}
-
-std::string trimmed(const std::string& line) {
-  const auto b = line.find_first_not_of(" \t\r");
-  const auto e = line.find_last_not_of(" \t\r");
-  return b == std::string::npos ? "" : line.substr(b, e - b + 1);
-}
-
 std::string ordinal(int which) {
   const auto& words = ordinal_words();
   return words[static_cast<std::size_t>(std::clamp(which, 1, int(words.size())) - 1)];
@@ -35,25 +20,20 @@ std::string ordinal(int which) {
 
 }  // namespace
 
-Dialogue::Dialogue(std::string library, std::string scene)
-    : library_(std::move(library)), scene_(std::move(scene)) {}
+Dialogue::Dialogue(BehaviorLibrary& library, std::optional<DialogueWorld> world)
+    : library_(&library), world_(std::move(world)) {}
 
-std::string Dialogue::reply(const std::string& raw) {
-  const std::string line = trimmed(raw);
-  if (const auto c = parse_dialogue_cue(line)) return cue(*c);
-  if (is_path(line)) return demonstration(line);
-  try {
-    const Command command = parse_command(line);
-    if (!command.learning) return answer(command);
-    name_ = command.goal;
-    files_.clear();
-    which_ = 0;
-    recording_ = false;
-    return "I will watch you demonstrate the '" + name_ +
-           "' behavior. Tell me which demonstration it is.";
-  } catch (const InputError& e) {
-    return std::string("Sorry, I did not understand: ") + e.what();
-  }
+std::string Dialogue::reply(const std::string& sentence) {
+  if (const auto c = parse_dialogue_cue(sentence)) return cue(*c);
+  const Expected<Command> command = try_parse_command(sentence);
+  if (!command) return "Sorry, I did not understand: " + command.error();
+  if (!command->learning) return answer(*command);
+  name_ = command->goal;
+  files_.clear();
+  which_ = 0;
+  recording_ = false;
+  return "I will watch you demonstrate the '" + name_ +
+         "' behavior. Tell me which demonstration it is.";
 }
 
 std::string Dialogue::cue(const DialogueCue& c) {
@@ -88,15 +68,12 @@ std::string Dialogue::cue(const DialogueCue& c) {
   return "";
 }
 
-std::string Dialogue::demonstration(const std::string& path) {
+std::string Dialogue::reply(const Expected<DemonstrationFile>& demonstration) {
   if (!recording_) return "Say \"I am ready\" before you demonstrate.";
-  try {
-    files_.push_back(read_demonstration_file(path));
-    recorded_ = true;
-    return "I see the demonstration in " + path + ".";
-  } catch (const InputError& e) {
-    return std::string("I cannot use that demonstration: ") + e.what();
-  }
+  if (!demonstration) return "I cannot use that demonstration: " + demonstration.error();
+  files_.push_back(*demonstration);
+  recorded_ = true;
+  return "I see the demonstration in " + demonstration->path + ".";
 }
 
 std::string Dialogue::finish() {
@@ -107,29 +84,31 @@ std::string Dialogue::finish() {
   recording_ = false;
   std::vector<DemonstrationFile> files = std::move(files_);
   files_.clear();
+  // The demonstrations are the teacher's input: when they cannot be generalized, say why.
   try {
-    BehaviorLibrary library(library_);
-    const Lesson lesson = teach(library, name, files);
+    const Lesson lesson = teach(*library_, name, files);
     learned_.push_back(to_json(lesson, true));
     const Behavior& b = lesson.behavior;
     return "I learned '" + name + "' from " + std::to_string(lesson.files) +
-           " demonstrations: pre-condition " + std::to_string(b.pre) + " (" +
-           describe_condition(b.pre) + "), internal constraint " + std::to_string(b.internal) +
-           " (" + describe_internal(b.internal) + "), post-result " + std::to_string(b.post) +
-           " (" + describe_condition(b.post) + "). It is in my library.";
+           " demonstrations: pre-condition " + std::to_string(to_int(b.pre)) + " (" +
+           describe(b.pre) + "), internal constraint " + std::to_string(to_int(b.internal)) +
+           " (" + describe(b.internal) + "), post-result " + std::to_string(to_int(b.post)) +
+           " (" + describe(b.post) + "). It is in my library.";
   } catch (const InputError& e) {
     return "I could not learn '" + name + "': " + e.what();
   }
 }
 
 std::string Dialogue::answer(const Command& command) {
-  const BehaviorLibrary library(library_);
-  if (!scene_.empty()) {
-    const Scene scene = read_scene(scene_);
-    const RobotModel robot = read_robot_model(default_robot_urdf());
-    return plan_task(library, robot, scene, scene_, command).message;
+  if (world_) {
+    try {
+      return plan_task(*library_, world_->robot, world_->scene, world_->scene_name, command)
+          .message;
+    } catch (const InputError& e) {  // the command names an object the scene lacks
+      return std::string("Sorry, I did not understand: ") + e.what();
+    }
   }
-  const SequenceResult r = find_sequence(BehaviorGraph(library.behaviors()), command.goal);
+  const SequenceResult r = find_sequence(BehaviorGraph(library_->behaviors()), command.goal);
   if (!r.missing.empty())
     return "I have not learned '" + r.missing.front() + "' yet. Please demonstrate it.";
   if (r.sequence.empty()) return "I cannot build a behavior sequence: " + r.reason + ".";

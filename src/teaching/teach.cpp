@@ -72,7 +72,7 @@ std::vector<KnownBehavior> known_features(const std::vector<Behavior>& known,
                                           const std::string& name) {
   std::vector<KnownBehavior> out;
   for (const Behavior& b : known)
-    if (!b.is_terminal() && b.name != name) out.push_back({b.name, {b.pre, b.internal, b.post}});
+    if (!b.is_terminal() && b.name != name) out.push_back({b.name, b.features()});
   return out;
 }
 
@@ -102,30 +102,34 @@ Json provenance(const std::vector<DemonstrationFile>& files) {
   return j;
 }
 
-// The unit direction a "pushing X" behavior moves the object (zero when X is no direction).
-Vec3 push_direction(const std::string& name) {
-  const std::string prefix = "pushing ";
-  if (name.rfind(prefix, 0) != 0) return Vec3::Zero();
-  const std::string dir = name.substr(prefix.size());
-  if (dir == "left") return Vec3::UnitY();
-  if (dir == "right") return -Vec3::UnitY();
-  if (dir == "forward") return Vec3::UnitX();
-  if (dir == "backward") return -Vec3::UnitX();
-  return Vec3::Zero();
+// A behavior with the hand at the object before and after (pre-condition and post-result 1)
+// moves the object with the hand: a push.
+bool pushes(const Behavior& b) {
+  return b.pre == Condition::minimize_distance && b.post == Condition::minimize_distance;
+}
+
+// The way the demonstrations moved the object, as the nearest of the command's directions
+// (eq 54's Parameter 2); zero when the object did not move.
+Vec3 demonstrated_push(const std::vector<Demonstration>& examples) {
+  Vec3 moved = Vec3::Zero();
+  for (const Demonstration& e : examples) moved += e.target.end - e.target.start;
+  Direction best = Direction::none;
+  double along = 0;
+  for (Direction d : {Direction::right, Direction::left, Direction::forward, Direction::backward})
+    if (const double a = moved.dot(direction_vector(d)); a > along) along = a, best = d;
+  return direction_vector(best);
 }
 
 // Experiment 1B: each coached push is an attempt at the point where the hand met the object
 // (the start of the push), relative to the object's centre; it worked when the object moved
 // kPushSuccess along the push direction.
-std::optional<PushPointModel> fit_coaching(const std::string& name,
+std::optional<PushPointModel> fit_coaching(const Vec3& d,
                                            const std::vector<Demonstration>& examples) {
-  if (name.rfind("pushing", 0) != 0) return std::nullopt;
-  const Vec3 d = push_direction(name);
+  if (d.isZero()) return std::nullopt;
   std::vector<PushAttempt> attempts;
   for (const Demonstration& e : examples) {
     const Vec3 moved = e.target.end - e.target.start;
-    const Vec3 flat(moved.x(), moved.y(), 0);
-    const Vec3 dir_e = !d.isZero() ? d : flat.norm() > 1e-9 ? Vec3(flat / flat.norm()) : d;
+    const Vec3& dir_e = d;
     const std::size_t k = std::max<std::size_t>(
         1, static_cast<std::size_t>(generalization::kEndFraction * e.samples.size()));
     Vec3 contact = Vec3::Zero();
@@ -135,15 +139,12 @@ std::optional<PushPointModel> fit_coaching(const std::string& name,
   }
   const Box origin{"", Vec3(0, 0, -examples.front().target.size.z() / 2),
                    examples.front().target.size, ""};
-  try {
-    return fit_push_points(attempts, origin);
-  } catch (const InputError&) {  // fewer than two successes: nothing to fit, nothing wrong
-    return std::nullopt;
-  }
+  Expected<PushPointModel> fitted = fit_push_points(attempts, origin);
+  if (!fitted) return std::nullopt;  // fewer than two successes: nothing to fit, nothing wrong
+  return std::move(fitted).value();
 }
 
-Json coaching_json(const PushPointModel& m, const std::string& name, const Vec3& size) {
-  const Vec3 d = push_direction(name);
+Json coaching_json(const PushPointModel& m, const Vec3& d, const Vec3& size) {
   Json cov = Json::array();
   for (int r = 0; r < 3; ++r)
     cov.push_back({m.covariance(r, 0), m.covariance(r, 1), m.covariance(r, 2)});
@@ -216,6 +217,22 @@ std::pair<Json, Json> latent_models(const std::vector<Trajectory>& trajectories,
   return {{{"dmp", to_json(learn_dmp(latent, options))}, {"dimensions", q}}, projection};
 }
 
+// Where the demonstrations ended relative to where they started, for a behavior that starts with
+// the object in hand: it moves with the hand, so the start and not the object sets the goal (a
+// lift goes as high as the teacher lifted). Post-result 1 means the hand ends at the object, so
+// other behaviors' goals stay the object's. A fitted DMP's own start and goal give it, so that
+// the DMP ends there (motion/generate.cpp).
+std::optional<Vec3> demonstrated_displacement(const Behavior& b,
+                                              const std::vector<Trajectory>& trajectories,
+                                              const std::optional<Dmp>& dmp) {
+  if (trajectories.empty() || b.pre != Condition::object_in_hand) return std::nullopt;
+  if (dmp) return Vec3(dmp->goal - dmp->start);
+  Vec3 moved = Vec3::Zero();
+  for (const Trajectory& t : trajectories)
+    moved += (t.points.back() - t.points.front()) / double(trajectories.size());
+  return moved;
+}
+
 void fit_models(Lesson& lesson, const std::vector<DemonstrationFile>& files) {
   Behavior& b = lesson.behavior;
   std::vector<Trajectory> raw, trajectories;
@@ -226,11 +243,11 @@ void fit_models(Lesson& lesson, const std::vector<DemonstrationFile>& files) {
     duration += raw.back().duration();
   }
   Json original = {{"provenance", provenance(files)}};
+  std::optional<Dmp> fitted;
   // Table 5: internal 0 is generated by an attractor or the gripper, which need no model; a
   // single demonstration keeps its DMP (it cannot show a shared shape, but may be reproduced).
-  const bool shaped = b.internal == static_cast<int>(InternalConstraint::similar_dynamics) ||
-                      b.internal == static_cast<int>(InternalConstraint::same_trajectory) ||
-                      trajectories.size() == 1;
+  const bool shaped = b.internal == InternalConstraint::similar_dynamics ||
+                      b.internal == InternalConstraint::same_trajectory || trajectories.size() == 1;
   const bool movable = std::all_of(trajectories.begin(), trajectories.end(),
                                    [](const Trajectory& t) { return t.size() >= 3; });
   if (shaped && movable) {
@@ -238,24 +255,27 @@ void fit_models(Lesson& lesson, const std::vector<DemonstrationFile>& files) {
     options.basis_count = std::clamp(
         static_cast<int>(std::lround(kBasisPerSecond * duration / double(trajectories.size()))),
         kMinBasis, kMaxBasis);
-    const Dmp dmp = learn_dmp(trajectories, options);
+    const Dmp& dmp = fitted.emplace(learn_dmp(trajectories, options));
     lesson.dmp_rms = dmp_error(dmp, trajectories, raw);
     original["dmp"] = to_json(dmp);
     original["rms_cm"] = lesson.dmp_rms;
-    if (b.internal == static_cast<int>(InternalConstraint::same_trajectory))
+    if (b.internal == InternalConstraint::same_trajectory)
       original["reproduction"] = to_json(learn_reproduction(trajectories));
-    if (b.internal == static_cast<int>(InternalConstraint::similar_dynamics) ||
-        b.internal == static_cast<int>(InternalConstraint::same_trajectory)) {
+    if (b.internal == InternalConstraint::similar_dynamics ||
+        b.internal == InternalConstraint::same_trajectory) {
       const auto [latent, projection] = latent_models(trajectories, options);
       b.latent_model = latent.dump();
       b.projection_matrix = projection.dump();
     }
   }
-  if (b.source == "coaching") lesson.coaching = fit_coaching(b.name, lesson.examples);
+  if (const auto moved = demonstrated_displacement(b, trajectories, fitted))
+    original["displacement"] = to_json(*moved);
+  const Vec3 push = pushes(b) ? demonstrated_push(lesson.examples) : Vec3::Zero();
+  if (b.source == "coaching") lesson.coaching = fit_coaching(push, lesson.examples);
   if (lesson.coaching)
-    original["coaching"] =
-        coaching_json(*lesson.coaching, b.name, lesson.examples.front().target.size);
+    original["coaching"] = coaching_json(*lesson.coaching, push, lesson.examples.front().target.size);
   b.original_model = original.dump();
+  b.models = parse_learned_models(b.original_model, "behavior '" + b.name + "'");
 }
 
 }  // namespace
@@ -283,13 +303,10 @@ Lesson learn_behavior(const std::string& name, const std::vector<DemonstrationFi
 
   // No file names the behavior itself: they may demonstrate a whole sequence (Experiment 2).
   if (!any_named) {
-    std::vector<SegmentGroup> groups;
-    std::string why = " (the demonstrations do not split into the same segments)";
-    try {
-      groups = recognize(demos, known_features(known, name));
-      why = "";
-    } catch (const InputError&) {
-    }
+    const Expected<std::vector<SegmentGroup>> recognized =
+        recognize(demos, known_features(known, name));
+    std::string why = recognized ? "" : " (the demonstrations do not split into the same segments)";
+    const std::vector<SegmentGroup> groups = recognized ? *recognized : std::vector<SegmentGroup>{};
     const auto unknown = std::count_if(groups.begin(), groups.end(),
                                        [](const SegmentGroup& g) { return g.matches.empty(); });
     if (groups.size() >= 2 && unknown == 1) {
@@ -311,14 +328,11 @@ Lesson learn_behavior(const std::string& name, const std::vector<DemonstrationFi
   if (lesson.kind == LessonKind::demonstrations) {
     lesson.examples = demos;
     if (demos.size() == 1 && looks_cyclic(demos.front())) {
-      try {
-        const std::vector<Cycle> cycles = split_cycles(demos.front());
-        if (cycles.size() >= 2) {
-          lesson.kind = LessonKind::cycles;
-          lesson.examples.clear();
-          for (const Cycle& c : cycles) lesson.examples.push_back(c.demonstration);
-        }
-      } catch (const InputError&) {  // no repeated motion: one demonstration of it
+      // Without a repeated motion it stays one demonstration of the behavior.
+      if (const auto cycles = split_cycles(demos.front()); cycles && cycles->size() >= 2) {
+        lesson.kind = LessonKind::cycles;
+        lesson.examples.clear();
+        for (const Cycle& c : *cycles) lesson.examples.push_back(c.demonstration);
       }
     }
   }
@@ -360,23 +374,20 @@ Json to_json(const Lesson& lesson, bool stored) {
   Json j = {{"behavior", b.name},
             {"demonstrations", lesson.files},
             {"scores", scores_json(lesson.scores)},
-            {"features", {{"pre", b.pre}, {"internal", b.internal}, {"post", b.post}}},
+            {"features", features_json(b.features())},
             {"stored", stored},
             {"kind", to_string(lesson.kind)},
             {"examples", lesson.examples.size()},
             {"source", b.source},
-            {"method", to_string(method_for(b.internal, b.post, false, b.pre == 3))},
+            {"method",
+             to_string(method_for(b.internal, b.post, false, b.pre == Condition::object_in_hand))},
             {"models", models},
             {"dmp_rms_cm", lesson.dmp_rms}};
   if (stored) j["id"] = b.id;
   if (lesson.kind == LessonKind::segments) {
     j["segments"] = Json::array();
     for (const SegmentSummary& s : lesson.segments)
-      j["segments"].push_back({{"features",
-                                {{"pre", s.features.pre},
-                                 {"internal", s.features.internal},
-                                 {"post", s.features.post}}},
-                               {"matches", s.matches}});
+      j["segments"].push_back({{"features", features_json(s.features)}, {"matches", s.matches}});
   }
   if (original.contains("coaching")) j["coaching"] = original["coaching"];
   return j;

@@ -48,7 +48,7 @@ DemoSet reaching_set(DemoGenerator& g) {
   DemoSet set{"reaching",
               "reaching",
               "Experiment 1A, Figs 53-54: two locations, both arms, two styles",
-              {0, 0, 1},
+              table1(0, 0, 1),
               {}};
   for (Arm arm : kArms)
     for (const Vec3& at : {Vec3(42, -12, kTable), Vec3(48, 10, kTable)}) {
@@ -70,7 +70,7 @@ DemoSet pushing_set(DemoGenerator& g, double sign, int count, const std::string&
   DemoSet set{(sign > 0 ? "pushing_left" : "pushing_right") + suffix,
               name,
               suffix.empty() ? "Experiment 1A, Figs 55-56" : "Experiment 1B coaching, Table 26",
-              {1, 0, 1},
+              table1(1, 0, 1),
               {}};
   for (int i = 0; i < count; ++i) {
     const Vec3& at = kPushLocations[i % 4];
@@ -109,7 +109,7 @@ std::vector<DemoSet> bundled_demo_sets(std::uint64_t seed) {
   std::vector<DemoSet> sets;
   sets.push_back(reaching_set(g));
   DemoSet reach_coached{
-      "reaching_coaching", "reaching", "Table 25 physical coaching", {0, 0, 1}, {}};
+      "reaching_coaching", "reaching", "Table 25 physical coaching", table1(0, 0, 1), {}};
   const std::vector<double> coached_distances = spread(coached, 4);
   for (int i = 0; i < 4; ++i) {
     const Box object = box("box", 42 + 4 * (i / 2), -12 + 6 * (i % 2), kTable, kBoxSize);
@@ -123,20 +123,20 @@ std::vector<DemoSet> bundled_demo_sets(std::uint64_t seed) {
   sets.push_back(pushing_set(g, -1, 8, ""));
   sets.push_back(pushing_set(coached, +1, 4, "_coaching"));
   sets.push_back(pushing_set(coached, -1, 4, "_coaching"));
-  sets.push_back(five("grasping", "grasping", "Experiment 2's grasping of the yo-yo", {1, 0, 3},
+  sets.push_back(five("grasping", "grasping", "Experiment 2's grasping of the yo-yo", table1(1, 0, 3),
                       [&](int i, const Vec3& at) {
                         return g.grasping(i % 2 ? kT2 : kT1, Arm::right,
                                           box("yo-yo", at.x(), at.y(), at.z(), kYoyoSize));
                       }));
   sets.push_back(
-      five("releasing", "releasing", "Table 4's releasing", {3, 0, 4}, [&](int i, const Vec3& at) {
+      five("releasing", "releasing", "Table 4's releasing", table1(3, 0, 4), [&](int i, const Vec3& at) {
         return g.releasing(i % 2 ? kT2 : kT1, Arm::right,
                            box("cube", at.x(), at.y(), at.z(), kCubeSize));
       }));
   // Table 4 stores lifting as {0, 0, 1} by hand; generalized from demonstrations that hold the
   // object from start to end, Table 2's criteria give "object in hand" at both ends.
   sets.push_back(five("lifting", "lifting", "Table 4's lifting (the object stays in hand)",
-                      {3, 0, 3}, [&](int i, const Vec3& at) {
+                      table1(3, 0, 3), [&](int i, const Vec3& at) {
                         return g.lifting(i % 2 ? kT2 : kT1, Arm::right,
                                          box("cube", at.x(), at.y(), at.z(), kCubeSize),
                                          g.uniform(15, 20));
@@ -148,7 +148,7 @@ std::vector<DemoSet> bundled_demo_sets(std::uint64_t seed) {
   sets.push_back(five("yoyo_playing", "yo-yo playing",
                       "Experiment 2, Fig 69: reaching, grasping, yo-yo motion at five locations; "
                       "expected = the yo-yo motion segment",
-                      {3, 1, 3}, [&](int i, const Vec3& at) {
+                      table1(3, 1, 3), [&](int i, const Vec3& at) {
                         const Box yoyo = box("yo-yo", at.x(), at.y(), at.z(), kYoyoSize);
                         const double d = yoyo_distances[static_cast<std::size_t>(i)];
                         return g.yoyo_playing(i % 3 == 2 ? kT3 : kT1, Arm::right,
@@ -157,7 +157,7 @@ std::vector<DemoSet> bundled_demo_sets(std::uint64_t seed) {
   DemoSet cyclic{"yoyo_cyclic",
                  "yo-yo motion",
                  "Chapter V, Figs 95-97: five yo-yo motions in one demonstration",
-                 {3, 1, 3},
+                 table1(3, 1, 3),
                  {}};
   cyclic.demonstrations.push_back(
       g.cyclic_yoyo(kT1, Arm::right, box("yo-yo", 40, -25, -20, kYoyoSize), 5));

@@ -23,7 +23,7 @@ struct Setup {
       if (b.name == "reaching" || b.name == "pushing right") sequence.push_back(b);
     Task task;
     task.target = box;
-    task.direction = "right";
+    task.direction = Direction::right;
     KinematicsWorkspace ws;
     forward_kinematics(robot, Arm::right, robot.arm(Arm::right).home, ws);
     motion = generate_motion(sequence, task, ws.tool_position);

@@ -30,7 +30,7 @@ TEST(Compensator, ReducesAKnownInjectedError) {
 
   Task task;
   task.target = kBox;
-  task.direction = "right";
+  task.direction = Direction::right;
   task.compensation = compensation_error(off);
   KinematicsWorkspace ws;
   forward_kinematics(robot(), Arm::right, robot().arm(Arm::right).home, ws);

@@ -32,7 +32,7 @@ TEST(Execute, PushRightMovesTheBoxRight) {
   EXPECT_FALSE(r.obstacle_contact);
   EXPECT_FALSE(r.early_target_contact);
   EXPECT_LT(r.reach_error, 1.0);  // a calibrated body tracks the rehearsed joint path
-  EXPECT_EQ(r.arm, "right");
+  EXPECT_EQ(r.arm, Strategy::right);
   EXPECT_GT(r.sim_time, r.samples.back().t - 1e-9);
 }
 
@@ -87,7 +87,7 @@ TEST(Execute, BothArmsTakeTurns) {
   const ExecutionOptions options;
   const ExecutionResult r =
       execute(robot(), scene, far, motion, {Arm::right, Arm::left}, {}, options);
-  EXPECT_EQ(r.arm, "both");
+  EXPECT_EQ(r.arm, Strategy::both);
   EXPECT_TRUE(r.success);
   EXPECT_EQ(r.reach_commanded, Vec3(45, 30, -25));  // the last reaching, by the left arm
   EXPECT_LT(r.reach_error, 0.5);

@@ -41,7 +41,7 @@ inline PushPlan push_plan(const Box& box, Arm arm, const std::string& direction 
   p.scene.obstacles = obstacles;
   Task task;
   task.target = box;
-  task.direction = direction;
+  task.direction = *direction_from_string(direction);
   task.obstacles = obstacles;
   KinematicsWorkspace ws;
   forward_kinematics(robot(), arm, robot().arm(arm).home, ws);

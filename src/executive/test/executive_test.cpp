@@ -15,7 +15,7 @@ std::vector<Behavior> library_behaviors(bool with_push = true) {
   std::vector<Behavior> all(2);
   all[0].name = kStarting;
   all[1].name = kEnding;
-  all[1].pre = 999;
+  all[1].pre = Condition::terminal;
   for (const Behavior& b : table4_behaviors())
     if (with_push || b.name.rfind("pushing", 0) != 0) all.push_back(b);
   return all;
@@ -36,7 +36,7 @@ TEST(Executive, RightArmFirstWhenItCan) {
   const Plan p = plan(box_at(40, -40), "push the box to the right");
   EXPECT_EQ(p.decision, Decision::right);
   ASSERT_EQ(p.attempts.size(), 1u);
-  EXPECT_EQ(p.attempts[0].arm, "right");
+  EXPECT_EQ(p.attempts[0].arm, Strategy::right);
   EXPECT_EQ(p.sequence.sequence,
             (std::vector<std::string>{"starting", "reaching", "pushing right", "ending"}));
   ASSERT_EQ(p.motion.size(), 2u);
@@ -77,7 +77,7 @@ TEST(Executive, DecisionsFollowTheRehearsalOnAGrid) {
     for (double y : {-60.0, -20.0, 20.0, 60.0, 100.0}) {
       const Plan p = plan(box_at(x, y), "push the box to the left");
       ASSERT_FALSE(p.attempts.empty());
-      EXPECT_EQ(p.attempts[0].arm, "right");
+      EXPECT_EQ(p.attempts[0].arm, Strategy::right);
       if (p.decision == Decision::right) {
         EXPECT_TRUE(p.attempts[0].rehearsal.ok());
       }
@@ -95,8 +95,8 @@ TEST(Executive, ArmChainsFollowPreConditions) {
   auto b = [](const char* name, int pre, int post) {
     Behavior x;
     x.name = name;
-    x.pre = pre;
-    x.post = post;
+    x.pre = *condition_from_int(pre);
+    x.post = *condition_from_int(post);
     return x;
   };
   const auto chains = arm_chains({b("starting", 0, 0), b("reaching", 0, 1), b("grasping", 1, 3),

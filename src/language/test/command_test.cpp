@@ -14,7 +14,7 @@ TEST(Command, PushTheBoxToTheRight) {
   EXPECT_EQ(c.goal, "pushing right");
   EXPECT_EQ(c.verb, "push");
   EXPECT_EQ(c.object, "box");
-  EXPECT_EQ(c.direction, "right");
+  EXPECT_EQ(c.direction, Direction::right);
   EXPECT_TRUE(c.subgoals.empty());
 }
 

@@ -17,7 +17,7 @@ TEST(Coaching, GaussianOfTheSuccessfulPoints) {
                                              {Vec3(56, y, -42), true},  {Vec3(58, y, -40), true},
                                              {Vec3(56, y, -25), false}, {Vec3(48, y, -40), false},
                                              {Vec3(64, y, -30), false}};
-  const PushPointModel m = fit_push_points(attempts, kBox);
+  const PushPointModel m = fit_push_points(attempts, kBox).value();
   EXPECT_EQ(m.successes, 4u);
   EXPECT_EQ(m.failures, 3u);
   EXPECT_TRUE(m.mean.isApprox(Vec3(56.5, y, -40)));
@@ -34,7 +34,7 @@ TEST(Coaching, GaussianOfTheSuccessfulPoints) {
 }
 
 TEST(Coaching, TooFewSuccessesIsAnInputError) {
-  EXPECT_THROW(fit_push_points({{Vec3(1, 2, 3), true}, {Vec3(1, 2, 4), false}}, kBox), InputError);
+  EXPECT_FALSE(fit_push_points({{Vec3(1, 2, 3), true}, {Vec3(1, 2, 4), false}}, kBox));
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ TEST(Cycles, FiveThrowsMakeFiveCycles) {
   const double depths[] = {20, 23, 18, 21, 19}, periods[] = {0.9, 1.0, 0.85, 0.95, 0.9};
   for (int i = 0; i < 5; ++i) h.throw_down(depths[i], periods[i]).hold(0.05 * i);
   const Demonstration d = h.hold(0.3).done(kYoyo);
-  const std::vector<Cycle> cycles = split_cycles(d);
+  const std::vector<Cycle> cycles = split_cycles(d).value();
   ASSERT_EQ(cycles.size(), 5u);
   double expected_start = 0.3;
   for (int i = 0; i < 5; ++i) {
@@ -37,13 +37,13 @@ TEST(Cycles, FiveThrowsMakeFiveCycles) {
   // Generalized together (Fig 97): similar dynamics, the yo-yo in hand before and after.
   std::vector<Demonstration> demos;
   for (const Cycle& c : cycles) demos.push_back(c.demonstration);
-  EXPECT_EQ(generalize(score(demos)), (Features{3, 1, 3}));
+  EXPECT_EQ(generalize(score(demos)), table1(3, 1, 3));
 }
 
 TEST(Cycles, AReachIsNotCyclic) {
   const Box box = test::table_box(42, -12);
   const Demonstration d = HandMade(Vec3(10, -40, -10)).move_to(Vec3(42, -12, -31), 1.5).done(box);
-  EXPECT_THROW(split_cycles(d), InputError);
+  EXPECT_FALSE(split_cycles(d));
 }
 
 }  // namespace

@@ -49,14 +49,14 @@ TEST(Generalize, ScatteredReachingIsMinimizeDistanceAtTheEndOnly) {
   const FeatureScores s = score(scattered_reaches());
   EXPECT_LT(s.internal[0], 0.2);  // straight reaches: no dynamics of their own
   EXPECT_LT(s.internal[1], 0.2);  // and no common path
-  EXPECT_EQ(generalize(s), (Features{0, 0, 1}));
+  EXPECT_EQ(generalize(s), table1(0, 0, 1));
 }
 
 TEST(Generalize, RepeatedYoyoKeepsSimilarDynamics) {
   const FeatureScores s = score(repeated_yoyo());
   EXPECT_GT(s.internal[0], 0.8);
   EXPECT_LT(s.internal[1], 0.5);  // five places: not the same trajectory
-  EXPECT_EQ(generalize(s), (Features{3, 1, 3}));
+  EXPECT_EQ(generalize(s), table1(3, 1, 3));
 }
 
 TEST(Generalize, PushingMinimizesDistanceAtBothEnds) {
@@ -70,7 +70,7 @@ TEST(Generalize, PushingMinimizesDistanceAtBothEnds) {
                         .hold(0.3)
                         .done(box, box.position + Vec3(0, 20, 0)));
   }
-  EXPECT_EQ(features_of(demos), (Features{1, 0, 1}));
+  EXPECT_EQ(features_of(demos), table1(1, 0, 1));
 }
 
 TEST(Generalize, GraspingAndReleasing) {
@@ -87,8 +87,8 @@ TEST(Generalize, GraspingAndReleasing) {
                            .move_to(g + Vec3(0, 0, 12), 0.7)
                            .done(yoyo));
   }
-  EXPECT_EQ(features_of(grasps), (Features{1, 0, 3}));
-  EXPECT_EQ(features_of(releases), (Features{3, 0, 4}));
+  EXPECT_EQ(features_of(grasps), table1(1, 0, 3));
+  EXPECT_EQ(features_of(releases), table1(3, 0, 4));
 }
 
 TEST(Generalize, AConsistentStandoffKeepsTheDistance) {
@@ -102,8 +102,8 @@ TEST(Generalize, AConsistentStandoffKeepsTheDistance) {
   }
   const FeatureScores s = score(demos);
   EXPECT_GT(s.pre[1], 0.8);
-  EXPECT_EQ(generalize(s).pre, 2);
-  EXPECT_EQ(generalize(s).post, 2);
+  EXPECT_EQ(to_int(generalize(s).pre), 2);
+  EXPECT_EQ(to_int(generalize(s).post), 2);
 }
 
 TEST(Generalize, ObstacleAvoidedByADetour) {
@@ -122,7 +122,7 @@ TEST(Generalize, ObstacleAvoidedByADetour) {
   }
   const FeatureScores s = score(demos);
   EXPECT_EQ(s.internal[2], 1.0);
-  EXPECT_EQ(generalize(s), (Features{0, 3, 1}));
+  EXPECT_EQ(generalize(s), table1(0, 3, 1));
   // The same set without the obstacle in the record: no clearance to keep.
   for (Demonstration& d : demos) d.obstacles.clear();
   EXPECT_EQ(score(demos).internal[2], 0.0);
@@ -139,7 +139,7 @@ TEST(Generalize, TheSamePathRepeatedIsTheSameTrajectory) {
                         .done(box));
   const FeatureScores s = score(demos);
   EXPECT_GT(s.internal[1], 0.8);
-  EXPECT_EQ(generalize(s), (Features{0, 2, 1}));
+  EXPECT_EQ(generalize(s), table1(0, 2, 1));
 }
 
 TEST(Generalize, ScoresAreInvariantToTheOrderOfDemonstrations) {
@@ -162,7 +162,7 @@ TEST(Generalize, OneDemonstrationShowsNoSharedShape) {
   EXPECT_EQ(s.internal[0], 0.0);
   EXPECT_EQ(s.internal[1], 0.0);
   EXPECT_LT(s.pre[1], 0.01);
-  EXPECT_EQ(generalize(s), (Features{3, 0, 3}));
+  EXPECT_EQ(generalize(s), table1(3, 0, 3));
 }
 
 TEST(Generalize, EmptySetIsAnInputError) {
@@ -174,10 +174,10 @@ TEST(Generalize, ArgmaxThresholdAndTies) {
   s.pre = {0.49, 0.3, 0, 0};
   s.internal = {0.6, 0.7, 0.1};
   s.post = {0.95, 0, 1.0, 0};
-  EXPECT_EQ(generalize(s), (Features{0, 2, 3}));
+  EXPECT_EQ(generalize(s), table1(0, 2, 3));
   s.post = {1.0, 0, 1.0, 0};  // tie: the more specific feature 3 (object in hand)
-  EXPECT_EQ(generalize(s).post, 3);
-  EXPECT_EQ(generalize(s, 0.4).pre, 1);
+  EXPECT_EQ(to_int(generalize(s).post), 3);
+  EXPECT_EQ(to_int(generalize(s, 0.4).pre), 1);
   EXPECT_EQ(generalize(s, 0.75).internal, 0);
 }
 

@@ -55,9 +55,9 @@ TEST(Segmentation, TwoGripperEventsAndACarry) {
   const Demonstration& carry = segments[2].demonstration;
   EXPECT_LT((carry.target.start - kYoyo.position).norm(), 1.5);
   EXPECT_LT((carry.target.end - (kYoyo.position + Vec3(0, 20, 0))).norm(), 1.5);
-  EXPECT_EQ(generalize(score({segments[1].demonstration})), (Features{1, 0, 3}));
-  EXPECT_EQ(generalize(score({segments[3].demonstration})), (Features{3, 0, 4}));
-  EXPECT_EQ(generalize(score({segments[2].demonstration})).pre, 3);  // object in hand
+  EXPECT_EQ(generalize(score({segments[1].demonstration})), table1(1, 0, 3));
+  EXPECT_EQ(generalize(score({segments[3].demonstration})), table1(3, 0, 4));
+  EXPECT_EQ(to_int(generalize(score({segments[2].demonstration})).pre), 3);  // object in hand
 }
 
 TEST(Segmentation, ARestWithoutGripperEventSplitsAtItsSpeedMinimum) {
@@ -70,8 +70,8 @@ TEST(Segmentation, ARestWithoutGripperEventSplitsAtItsSpeedMinimum) {
   ASSERT_EQ(segments.size(), 2u);
   EXPECT_GT(d.samples[segments[0].end].t, 1.7);
   EXPECT_LT(d.samples[segments[0].end].t, 2.3);
-  EXPECT_EQ(generalize(score({segments[0].demonstration})), (Features{0, 0, 1}));  // reaching
-  EXPECT_EQ(generalize(score({segments[1].demonstration})), (Features{1, 0, 1}));  // pushing
+  EXPECT_EQ(generalize(score({segments[0].demonstration})), table1(0, 0, 1));  // reaching
+  EXPECT_EQ(generalize(score({segments[1].demonstration})), table1(1, 0, 1));  // pushing
 }
 
 TEST(Segmentation, YoyoThrowsAreNotSplit) {
@@ -95,21 +95,21 @@ TEST(Segmentation, RecognizesKnownBehaviorsAcrossDemonstrations) {
     sequences.push_back(h.done(yoyo, whole.samples.back().hand - (yoyo.centre() - yoyo.position)));
   }
   const std::vector<KnownBehavior> known = {
-      {"reaching", {0, 0, 1}}, {"grasping", {1, 0, 3}}, {"pushing left", {1, 0, 1}}};
-  const std::vector<SegmentGroup> groups = recognize(sequences, known);
+      {"reaching", table1(0, 0, 1)}, {"grasping", table1(1, 0, 3)}, {"pushing left", table1(1, 0, 1)}};
+  const std::vector<SegmentGroup> groups = recognize(sequences, known).value();
   ASSERT_EQ(groups.size(), 3u);
-  EXPECT_EQ(groups[0].features, (Features{0, 0, 1}));
+  EXPECT_EQ(groups[0].features, table1(0, 0, 1));
   EXPECT_EQ(groups[0].matches, std::vector<std::string>{"reaching"});
   EXPECT_EQ(groups[1].matches, std::vector<std::string>{"grasping"});
   EXPECT_TRUE(groups[2].matches.empty());  // the new behavior to learn
-  EXPECT_EQ(groups[2].features, (Features{3, 1, 3}));
+  EXPECT_EQ(groups[2].features, table1(3, 1, 3));
   EXPECT_EQ(groups[2].instances.size(), 4u);
 }
 
 TEST(Segmentation, DifferentSequencesAreAnInputError) {
   const Demonstration a = yoyo_playing(Vec3(10, -45, -15), 1).done(kYoyo);
   const Demonstration b = HandMade(Vec3(10, -45, -15)).move_to(kYoyo.centre(), 1.5).done(kYoyo);
-  EXPECT_THROW(recognize({a, b}, {}), InputError);
+  EXPECT_FALSE(recognize({a, b}, {}));
 }
 
 TEST(Segmentation, ExtractRejectsEmptyRanges) {

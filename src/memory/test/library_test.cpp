@@ -41,7 +41,7 @@ TEST_F(LibraryTest, NewLibraryHoldsStartingAndEnding) {
   BehaviorLibrary library(path_);
   ASSERT_TRUE(library.find("starting"));
   ASSERT_TRUE(library.find("ending"));
-  EXPECT_EQ(library.find("ending")->pre, 999);
+  EXPECT_EQ(library.find("ending")->pre, Condition::terminal);
   EXPECT_EQ(library.behaviors().size(), 2u);
   EXPECT_EQ(library.schema_version(), BehaviorLibrary::kSchemaVersion);
 }

@@ -18,7 +18,7 @@ std::vector<Behavior> push_sequence(const std::string& direction) {
 Task box_task(const Vec3& at, const std::string& direction) {
   Task task;
   task.target = {"box", at, Vec3(18, 18, 12), "yellow"};
-  task.direction = direction;
+  task.direction = *direction_from_string(direction);
   return task;
 }
 
@@ -29,9 +29,9 @@ TEST(Motion, ReachThenPushInEveryDirection) {
     const auto motions = generate_motion(push_sequence(dir), task, Vec3(20, -30, -20));
     ASSERT_EQ(motions.size(), 2u) << dir;
     EXPECT_EQ(motions[0].method, GenerationMethod::attractor);
-    const Vec3 d = direction_vector(dir);
+    const Vec3 d = direction_vector(*direction_from_string(dir));
     const Vec3 reach_end = motions[0].trajectory.points.back();
-    EXPECT_NEAR((reach_end - (push_contact(task) - d * task.clearance)).norm(), 0, 1e-9) << dir;
+    EXPECT_NEAR((reach_end - (push_contact(task, d) - d * task.clearance)).norm(), 0, 1e-9) << dir;
     // Outside the box before the push: the hand is `clearance` from the face.
     const Vec3 rel = reach_end - task.target.centre();
     EXPECT_NEAR(rel.dot(d), -(task.target.size.cwiseProduct(d).cwiseAbs().sum() / 2 + 6), 1e-9);
@@ -55,8 +55,11 @@ TEST(Motion, CompensationShiftsEveryGoal) {
       0, 1e-9);
 }
 
-TEST(Motion, BadDirectionIsAnInputError) {
-  EXPECT_THROW(direction_vector("up"), InputError);
+TEST(Motion, OnlyTheCommandsDirectionsAreDirections) {
+  EXPECT_FALSE(direction_from_string("up"));
+  for (Direction d : {Direction::right, Direction::left, Direction::forward, Direction::backward})
+    EXPECT_EQ(direction_from_string(to_string(d)), d);
+  EXPECT_EQ(direction_vector(Direction::none), Vec3::Zero());
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ std::vector<Behavior> library_of(std::size_t n) {
   Behavior start, end;
   start.name = kStarting;
   end.name = kEnding;
-  end.pre = 999;
+  end.pre = Condition::terminal;
   all.push_back(start);
   for (const Behavior& b : table4_behaviors()) all.push_back(b);
   std::mt19937 rng(42);
@@ -22,8 +22,8 @@ std::vector<Behavior> library_of(std::size_t n) {
   while (all.size() + 1 < n) {
     Behavior b;
     b.name = "behavior " + std::to_string(all.size());
-    b.pre = value(rng);
-    b.post = value(rng);
+    b.pre = static_cast<Condition>(value(rng));
+    b.post = static_cast<Condition>(value(rng));
     all.push_back(b);
   }
   all.push_back(end);

@@ -13,8 +13,8 @@ namespace {
 Behavior make(const std::string& name, int pre, int post, double cost = 1) {
   Behavior b;
   b.name = name;
-  b.pre = pre;
-  b.post = post;
+  b.pre = static_cast<Condition>(pre);  // any value: the graph does not read its meaning
+  b.post = static_cast<Condition>(post);
   b.cost = cost;
   return b;
 }

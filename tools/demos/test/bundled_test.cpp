@@ -32,15 +32,15 @@ class Bundled : public ::testing::Test {
 std::map<std::string, DemoSet> Bundled::sets_;
 
 TEST_F(Bundled, Table27BasicBehaviors) {
-  const std::map<std::string, Features> expected = {{"reaching", {0, 0, 1}},
-                                                    {"reaching_coaching", {0, 0, 1}},
-                                                    {"pushing_left", {1, 0, 1}},
-                                                    {"pushing_right", {1, 0, 1}},
-                                                    {"pushing_left_coaching", {1, 0, 1}},
-                                                    {"pushing_right_coaching", {1, 0, 1}},
-                                                    {"grasping", {1, 0, 3}},
-                                                    {"releasing", {3, 0, 4}},
-                                                    {"lifting", {3, 0, 3}}};
+  const std::map<std::string, Features> expected = {{"reaching", table1(0, 0, 1)},
+                                                    {"reaching_coaching", table1(0, 0, 1)},
+                                                    {"pushing_left", table1(1, 0, 1)},
+                                                    {"pushing_right", table1(1, 0, 1)},
+                                                    {"pushing_left_coaching", table1(1, 0, 1)},
+                                                    {"pushing_right_coaching", table1(1, 0, 1)},
+                                                    {"grasping", table1(1, 0, 3)},
+                                                    {"releasing", table1(3, 0, 4)},
+                                                    {"lifting", table1(3, 0, 3)}};
   for (const auto& [name, features] : expected) {
     EXPECT_EQ(set(name).expected, features) << name;
     EXPECT_EQ(generalize(score(set(name).demonstrations)), features) << name;
@@ -56,30 +56,31 @@ TEST_F(Bundled, ReachingPerArmAsFigs53And54) {
   for (const auto* demos : {&left, &right}) {
     const FeatureScores s = score(*demos);
     EXPECT_LT(s.internal[0], 0.3);  // scattered starts, two styles: no common dynamics
-    EXPECT_EQ(generalize(s), (Features{0, 0, 1}));
+    EXPECT_EQ(generalize(s), table1(0, 0, 1));
   }
 }
 
 TEST_F(Bundled, YoyoPlayingSegmentsIntoReachingGraspingAndANewBehavior) {
-  const std::vector<KnownBehavior> known = {{"reaching", {0, 0, 1}}, {"grasping", {1, 0, 3}}};
-  const std::vector<SegmentGroup> groups = recognize(set("yoyo_playing").demonstrations, known);
+  const std::vector<KnownBehavior> known = {{"reaching", table1(0, 0, 1)}, {"grasping", table1(1, 0, 3)}};
+  const std::vector<SegmentGroup> groups =
+      recognize(set("yoyo_playing").demonstrations, known).value();
   ASSERT_EQ(groups.size(), 3u);
   EXPECT_EQ(groups[0].matches, std::vector<std::string>{"reaching"});
   EXPECT_EQ(groups[1].matches, std::vector<std::string>{"grasping"});
   EXPECT_TRUE(groups[2].matches.empty());
   EXPECT_GT(groups[2].scores.internal[0], 0.7);  // a repeated yo-yo motion: high
   EXPECT_EQ(groups[2].features, set("yoyo_playing").expected);
-  EXPECT_EQ(groups[2].features, (Features{3, 1, 3}));
+  EXPECT_EQ(groups[2].features, table1(3, 1, 3));
 }
 
 TEST_F(Bundled, CyclicYoyoSplitsIntoFiveSimilarCycles) {
-  const std::vector<Cycle> cycles = split_cycles(set("yoyo_cyclic").demonstrations.at(0));
+  const std::vector<Cycle> cycles = split_cycles(set("yoyo_cyclic").demonstrations.at(0)).value();
   ASSERT_EQ(cycles.size(), 5u);
   std::vector<Demonstration> demos;
   for (const Cycle& c : cycles) demos.push_back(c.demonstration);
   const FeatureScores s = score(demos);
   EXPECT_GT(s.internal[0], s.internal[1]);  // similar dynamics rather than the same trajectory
-  EXPECT_EQ(generalize(s), (Features{3, 1, 3}));
+  EXPECT_EQ(generalize(s), table1(3, 1, 3));
 }
 
 TEST_F(Bundled, FilesAreWhatTheGeneratorWrites) {
