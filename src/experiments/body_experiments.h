@@ -1,5 +1,5 @@
-// experiments: the experiments' plans run on the simulated body (execution/executor.h). Every arm the
-// executive rehearsed is executed, the rejected ones forced against the rehearsal, so a table
+// experiments: the experiments' plans run on the simulated body (execution/executor.h). Every arm
+// the executive rehearsed is executed, the rejected ones forced against the rehearsal, so a table
 // shows how often the rehearsal's verdict agrees with physics (rehearsal ok <=> physics success)
 // and whether the rehearsal ever approved a motion that touched an obstacle or hit the target
 // before the push ("unsafe approval").
@@ -10,6 +10,7 @@
 
 #include "core/json_field.h"
 #include "execution/executor.h"
+#include "experiments/table.h"
 
 namespace cogil {
 
@@ -72,9 +73,9 @@ PushEvaluation evaluate_push(const std::string& id, const RobotModel& robot, con
                              const std::vector<Demonstration>& demonstrations,
                              const ExecutionOptions& options);
 
-// Table 15 beside the dissertation's numbers (markdown), and its averages in `summary.table15`.
-std::string table15_markdown(const std::vector<PushEvaluation>& pushes);
+// Table 15 as a table `id` (a row per push, the averages, the dissertation's averages beside
+// data/experiments/printed.json's), and as JSON ({pushes, average, dissertation_average}).
+Table table15(const std::string& id, const std::vector<PushEvaluation>& pushes);
 Json table15_json(const std::vector<PushEvaluation>& pushes);
-std::string table15_csv(const std::vector<PushEvaluation>& pushes);  // a row per push, averages
 
 }  // namespace cogil

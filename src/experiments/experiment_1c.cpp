@@ -1,8 +1,10 @@
 #include "experiments/experiment_1c.h"
 
+#include <cstdio>
 #include <stdexcept>
 #include <tuple>
 
+#include "experiments/printed.h"
 #include "memory/library.h"
 #include "motion/task.h"
 
@@ -91,6 +93,27 @@ Json to_json(const CompensatorExperiment& e) {
           {"mean_without", e.mean_without},
           {"mean_with", e.mean_with},
           {"ratio", e.ratio()}};
+}
+
+ExperimentReport experiment_1c_report(const RobotModel& robot) {
+  const CompensatorExperiment e = experiment_1c(robot);
+  ExperimentReport r{"1c", "Experiment 1C: the compensator (eqs 29-30, Table 16)"};
+  r.rows = to_json(e)["rows"];
+  r.summary = {{"mean_without_cm", e.mean_without},
+               {"mean_with_cm", e.mean_with},
+               {"error_left", e.ratio()}};
+  Table t("1c", "", {"case", "arm", "error without (cm)", "error with (cm)", "left (%)"});
+  for (const CompensatorCase& c : e.cases)
+    t.add({c.id, to_string(c.arm), Cell(c.error_without, 2), Cell(c.error_with, 2),
+           Cell(100 * c.ratio(), 1)});
+  char total[160];
+  std::snprintf(total, sizeof total,
+                "Mean error %.2f cm without, %.2f cm with the compensator: %.1f %% left (the "
+                "dissertation: %.1f %%).",
+                e.mean_without, e.mean_with, 100 * e.ratio(), 100 * printed().table16_ratio);
+  t.notes = {total};
+  r.tables.push_back(std::move(t));
+  return r;
 }
 
 }  // namespace cogil

@@ -6,6 +6,7 @@
 
 #include "core/json_field.h"
 #include "execution/compensator.h"
+#include "experiments/table.h"
 
 namespace cogil {
 
@@ -28,7 +29,7 @@ struct CompensatorCase {
 struct CompensatorExperiment {
   std::vector<CompensatorCase> cases;
   double mean_without = 0, mean_with = 0;
-  double ratio() const { return mean_without > 0 ? mean_with / mean_without : 0; }  // seed: 19.9%
+  double ratio() const { return mean_without > 0 ? mean_with / mean_without : 0; }
 };
 
 // Table 16's 8 cases: the 18 x 18 x 12 cm box at 4 locations per arm (the seed's Figure 66 does
@@ -42,5 +43,8 @@ CompensatorExperiment experiment_1c(const RobotModel& robot,
                                     const ExecutionOptions& options = with_isac_body_error());
 
 Json to_json(const CompensatorExperiment& experiment);
+
+// Runs experiment_1c and tabulates it beside Table 16's printed ratio.
+ExperimentReport experiment_1c_report(const RobotModel& robot);
 
 }  // namespace cogil

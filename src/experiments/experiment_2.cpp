@@ -1,19 +1,20 @@
-// Experiment 2 (the yo-yo), split from learning_experiments.cpp.
+// Experiment 2: the yo-yo (Figs 69-73, Tables 17-18).
 #include <algorithm>
 #include <cstdio>
 
-#include "experiments/experiment_format.h"
-#include "experiments/learning_experiments.h"
-#include "core/error.h"
 #include "core/files.h"
 #include "execution/executor.h"
+#include "experiments/common.h"
+#include "experiments/learning_experiments.h"
+#include "experiments/printed.h"
+#include "language/command.h"
 #include "learning/cycles.h"
 #include "learning/dtw.h"
 #include "primitives/dmp.h"
 
 namespace cogil {
 
-using namespace experiment_format;
+using namespace experiment;
 
 namespace {
 
@@ -51,97 +52,94 @@ std::vector<Similarity> against_dmp(const Lesson& lesson) {
   return out;
 }
 
-void similarity_rows(ExperimentTable& t, const std::string& part, const std::string& label,
-                     const std::vector<Similarity>& rows, const char* table, const char* unit) {
-  t.markdown += "\n| " + std::string(table) +
-                " | DTW distance | path length | ratio | < 2 % |\n|---|---|---|---|---|\n";
+std::string percent(double ratio) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g %%", 100 * ratio);
+  return text;
+}
+
+Table similarity_table(ExperimentReport& r, const std::string& part, const std::string& label,
+                       const std::vector<Similarity>& rows, const std::string& title,
+                       const char* unit, const std::vector<double>& printed_ratios) {
+  const double criterion = printed().table17_criterion;
+  Table t(r.id + "_" + part, title,
+          {"name", "DTW distance", "path length", "unit", "ratio (%)", "< " + percent(criterion),
+           "dissertation (%)"});
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Similarity& s = rows[i];
-    const bool pass = s.ratio() < experiment2::kCriterion;
+    const bool pass = s.ratio() < criterion;
     const std::string name = label + " " + std::to_string(i + 1);
-    t.rows.push_back({{"part", part},
+    r.rows.push_back({{"part", part},
                       {"name", name},
                       {"dtw", s.dtw},
                       {"path_length", s.length},
                       {"unit", unit},
                       {"ratio", s.ratio()},
                       {"similar", pass}});
-    t.markdown += "| " + name + " | " + num(s.dtw, 3) + " " + unit + " | " + num(s.length, 2) +
-                  " " + unit + " | " + num(100 * s.ratio(), 2) + " % | " + (pass ? "yes" : "no") +
-                  " |\n";
-    t.csv += part + "," + name + ",,," + num(s.dtw, 3) + "," + num(s.length, 2) + "," +
-             num(s.ratio(), 5) + "," + (pass ? "1" : "0") + "\n";
+    t.add({name, Cell(s.dtw, 3), Cell(s.length, 2), unit, Cell(100 * s.ratio(), 2), pass,
+           i < printed_ratios.size() ? Cell(100 * printed_ratios[i], 2) : Cell()});
   }
+  return t;
 }
 
 }  // namespace
 
-ExperimentTable experiment_2(const RobotModel& robot) {
+ExperimentReport experiment_2(const RobotModel& robot) {
   const std::vector<DemoSet> sets = read_demo_sets(data_path("demos"));
-  ExperimentTable t;
-  t.id = "2";
+  const PrintedNumbers& p = printed();
+  ExperimentReport r{"2", "Experiment 2: yo-yo playing (Figs 69-73, Tables 17-18)"};
   std::vector<Behavior> library = with_terminals(
       {learn_behavior("reaching", set_files(bundled_set(sets, "reaching")), {}).behavior,
        manual_behavior("grasping", 1, 0, 3)});  // added by the teacher, as in the dissertation
   const Lesson yoyo =
       learn_behavior("yo-yo motion", set_files(bundled_set(sets, "yoyo_playing")), library);
   library.push_back(yoyo.behavior);
-  t.markdown =
-      "# Experiment 2: yo-yo playing (Figs 69-73, Tables 17-18)\n\n| segment | features | "
-      "recognised as |\n|---|---|---|\n";
-  t.csv = "part,name,features,matches,dtw,path_length,ratio,similar\n";
+  Table segments("2", "Segmentation", {"segment", "features", "recognised as"});
   int recognised = 0;
   for (std::size_t i = 0; i < yoyo.segments.size(); ++i) {
     const SegmentSummary& s = yoyo.segments[i];
-    std::string m;
-    for (const auto& x : s.matches) m += (m.empty() ? "" : ", ") + x;
     recognised += !s.matches.empty();
-    if (m.empty()) m = "new: yo-yo motion";
-    t.rows.push_back({{"part", "segmentation"},
+    r.rows.push_back({{"part", "segmentation"},
                       {"segment", i + 1},
                       {"features", features_json(s.features)},
                       {"matches", s.matches}});
-    t.markdown += "| " + std::to_string(i + 1) + " | " + str(s.features) + " | " + m + " |\n";
-    t.csv += "segmentation," + std::to_string(i + 1) + ",\"" + str(s.features) + "\",\"" + m +
-             "\",,,,\n";
+    segments.add(
+        {i + 1, str(s.features), s.matches.empty() ? "new: yo-yo motion" : joined(s.matches)});
   }
   // Generation (Figs 72-73): the graph's sequence, planned at three of the yo-yo's locations.
   const Command play = parse_command("play the yo-yo");
-  std::string seq;
-  t.markdown +=
-      "\n| yo-yo at | sequence | methods | decision | on the body |\n|---|---|---|---|---|\n";
+  Table generation("2_generation", "Generation",
+                   {"yo-yo at", "sequence", "methods", "decision", "on the body"});
   for (const Vec3& at : {Vec3(35, -30, -46), Vec3(42, -22, -46), Vec3(48, -35, -46)}) {
     const Box box{"yo-yo", at, Vec3(6, 4, 6), "yellow"};
     const Plan plan = plan_task(library, {}, {}, robot, scene_with(box), "experiment 2", play);
-    seq.clear();
-    for (const auto& b : plan.sequence.sequence) seq += (seq.empty() ? "" : ", ") + b;
-    std::string methods;
-    for (const BehaviorMotion& m : plan.motion)
-      methods += (methods.empty() ? "" : ", ") + std::string(to_string(m.method));
+    std::vector<std::string> methods;
+    for (const BehaviorMotion& m : plan.motion) methods.push_back(to_string(m.method));
     Json row = {{"part", "generation"},
                 {"position", to_json(at)},
                 {"sequence", plan.sequence.sequence},
-                {"decision", to_string(plan.decision)},
+                {"decision", decision_of(plan)},
                 {"attempts", attempts_json(plan)}};
     std::string body = "not executed";
     if (!plan.motion.empty()) {  // executed in MuJoCo: the gripper takes the toy, the toy follows
       ExecutionOptions o;
       o.record_dt = 0;
-      const ExecutionResult r = execute_plan(robot, scene_with(box), box, plan, o);
-      row["execution"] = to_json(r, false);
+      const ExecutionResult e = execute_plan(robot, scene_with(box), box, plan, o);
+      row["execution"] = to_json(e, false);
       char moved[96];
       std::snprintf(moved, sizeof moved, "%s, %s, toy rose %.1f cm",
-                    r.success ? "success" : "failed", r.grasped ? "grasped" : "not grasped",
-                    r.target_displacement.z());
+                    e.success ? "success" : "failed", e.grasped ? "grasped" : "not grasped",
+                    e.target_displacement.z());
       body = moved;
     }
-    t.rows.push_back(std::move(row));
-    t.markdown += "| " + vec(at, 0) + " | " + seq + " | " + methods + " | " +
-                  to_string(plan.decision) + " | " + body + " |\n";
+    r.rows.push_back(std::move(row));
+    generation.add(
+        {vec(at, 0), joined(plan.sequence.sequence), joined(methods), decision_of(plan), body});
   }
   // Table 17: the learned DMP from each demonstration's start to its end, against it.
   const std::vector<Similarity> generated = against_dmp(yoyo);
-  similarity_rows(t, "table17", "generated trajectory", generated, "Table 17", "cm");
+  Table table17 = similarity_table(r, "table17", "generated trajectory", generated, "Table 17",
+                                   "cm", p.table17_ratios);
   // Table 18: the cyclic demonstration's five yo-yo motions normalized as Fig 96 (start-
   // subtracted, divided by their amplitude) against their mean, the generalized motion.
   const Demonstration& cyclic = bundled_set(sets, "yoyo_cyclic").demonstrations.at(0);
@@ -151,19 +149,20 @@ ExperimentTable experiment_2(const RobotModel& robot) {
   for (const Cycle& c : cycles) cyclic_rows.push_back({dtw(c.normalized, mean), path_length(mean)});
   const Lesson cyclic_lesson =
       learn_behavior("yo-yo motion", {{"data/demos/yoyo_cyclic/01.json", cyclic}}, {});
-  similarity_rows(t, "table18", "yo-yo motion", cyclic_rows, "Table 18", "amplitudes");
+  Table table18 = similarity_table(r, "table18", "yo-yo motion", cyclic_rows, "Table 18",
+                                   "amplitudes", p.table18_ratios);
 
   double worst = 0;
   int similar = 0, at_goal = 0;
   for (const Similarity& s : generated) {
     worst = std::max(worst, s.ratio());
-    similar += s.ratio() < experiment2::kCriterion;
-    at_goal += s.ratio() < experiment2::kGoal;
+    similar += s.ratio() < p.table17_criterion;
+    at_goal += s.ratio() < p.table17_goal;
   }
   int cyclic_similar = 0;
-  for (const Similarity& s : cyclic_rows) cyclic_similar += s.ratio() < experiment2::kCriterion;
+  for (const Similarity& s : cyclic_rows) cyclic_similar += s.ratio() < p.table17_criterion;
   const int known_segments = static_cast<int>(yoyo.segments.size()) - 1;
-  t.summary = {{"recognised", recognised},
+  r.summary = {{"recognised", recognised},
                {"known_segments", known_segments},
                {"yoyo_features", features_json(yoyo.features)},
                {"cyclic_features", features_json(cyclic_lesson.features)},
@@ -174,17 +173,20 @@ ExperimentTable experiment_2(const RobotModel& robot) {
                {"generated", generated.size()},
                {"dmp_rms_cm", yoyo.dmp_rms},
                {"cyclic_similar", cyclic_similar}};
-  t.summary["sequence"] = find_sequence(BehaviorGraph(library), play.goal).sequence;
-  t.markdown += "\nSearching the library recognised " + std::to_string(recognised) + " of " +
-                std::to_string(known_segments) + " known segments; yo-yo motion learned as " +
-                str(yoyo.features) + " (cyclic demonstration: " + str(cyclic_lesson.features) +
-                " from " + std::to_string(cyclic_lesson.examples.size()) + " cycles); " +
-                std::to_string(similar) + " of " + std::to_string(generated.size()) +
-                " generated yo-yo motions within 2 % (worst " + num(100 * worst, 2) + " %), " +
-                std::to_string(at_goal) + " within 0.2 %; " + std::to_string(cyclic_similar) +
-                " of " + std::to_string(cyclic_rows.size()) +
-                " cyclic yo-yo motions within 2 % of their mean.\n";
-  return t;
+  r.summary["sequence"] = find_sequence(BehaviorGraph(library), play.goal).sequence;
+  const std::string criterion = percent(p.table17_criterion);
+  table18.notes = {"Searching the library recognised " + std::to_string(recognised) + " of " +
+                   std::to_string(known_segments) + " known segments; yo-yo motion learned as " +
+                   str(yoyo.features) + " (cyclic demonstration: " + str(cyclic_lesson.features) +
+                   " from " + std::to_string(cyclic_lesson.examples.size()) + " cycles); " +
+                   std::to_string(similar) + " of " + std::to_string(generated.size()) +
+                   " generated yo-yo motions within " + criterion + " (worst " +
+                   num(100 * worst, 2) + " %), " + std::to_string(at_goal) + " within " +
+                   percent(p.table17_goal) + "; " + std::to_string(cyclic_similar) + " of " +
+                   std::to_string(cyclic_rows.size()) + " cyclic yo-yo motions within " +
+                   criterion + " of their mean."};
+  r.tables = {std::move(segments), std::move(generation), std::move(table17), std::move(table18)};
+  return r;
 }
 
 }  // namespace cogil

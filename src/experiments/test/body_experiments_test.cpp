@@ -5,9 +5,9 @@
 #include <iostream>
 #include <random>
 
+#include "core/error.h"
 #include "experiments/body_experiments.h"
 #include "experiments/experiments.h"
-#include "core/error.h"
 #include "language/command.h"
 
 namespace cogil {

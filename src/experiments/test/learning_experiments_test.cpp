@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "core/test/cli_run.h"
+#include "experiments/printed.h"
 #include "robot/robot_model.h"
 
 namespace cogil {
@@ -17,7 +18,7 @@ const RobotModel& robot() {
 }
 
 TEST(LearningExperiments, OneAStoresTable27AndPlansThePushes) {
-  const ExperimentTable t = experiment_1a(robot());
+  const ExperimentReport t = experiment_1a(robot());
   EXPECT_EQ(t.summary["features_agree_with_table27"], t.summary["sets"]);
   EXPECT_EQ(t.summary["pushes"], 8);
   EXPECT_GE(t.summary["pushes_planned"].get<int>(), 6);  // the seed: location 4 is at the edge
@@ -28,15 +29,15 @@ TEST(LearningExperiments, OneAStoresTable27AndPlansThePushes) {
     EXPECT_GT(post[0].get<double>(), 0.8) << row["set"];
     EXPECT_LT(row["scores"]["internal"][0].get<double>(), 0.5) << row["set"];
   }
-  EXPECT_NE(t.markdown.find("| reaching, left arm |"), std::string::npos);
-  EXPECT_NE(t.csv.find("generation,"), std::string::npos);
+  EXPECT_NE(to_markdown(t).find("| reaching, left arm |"), std::string::npos);
+  EXPECT_NE(to_csv(t.table("1a_generation")).find("push the box to the"), std::string::npos);
 }
 
 // Table 15: the planned pushes executed on 1C's miscalibrated body without the compensator. As in
 // the seed none fails, the reach misses by a few cm (under the 12 cm threshold) and the pushes
 // follow the demonstrated ones within a few cm of DTW distance.
 TEST(LearningExperiments, OneAExecutesItsPushesAsTable15) {
-  const ExperimentTable t = experiment_1a(robot());
+  const ExperimentReport t = experiment_1a(robot());
   const Json& table15 = t.summary["table15"];
   ASSERT_EQ(table15["pushes"].size(), t.summary["pushes_planned"].get<std::size_t>());
   for (const Json& p : table15["pushes"]) {
@@ -49,11 +50,11 @@ TEST(LearningExperiments, OneAExecutesItsPushesAsTable15) {
   const Json& average = table15["average"];
   EXPECT_GT(average["pushing_dtw"].get<double>(), 0.0);
   EXPECT_LT(average["overall_box"].get<double>(), 12.0);
-  EXPECT_NE(t.markdown.find("| 1-R4 |"), std::string::npos);
+  EXPECT_NE(to_markdown(t).find("| 1-R4 |"), std::string::npos);
 }
 
 TEST(LearningExperiments, OneBFitsTheGaussianOfSuccessfulPushPoints) {
-  const ExperimentTable t = experiment_1b(robot());
+  const ExperimentReport t = experiment_1b(robot());
   const Json& s = t.summary;
   EXPECT_GT(s["successes"].get<int>(), 5);
   EXPECT_GT(s["failures"].get<int>(), 5);
@@ -68,7 +69,7 @@ TEST(LearningExperiments, OneBFitsTheGaussianOfSuccessfulPushPoints) {
 }
 
 TEST(LearningExperiments, TwoFindsTheYoyoSequenceAndReproducesTheMotion) {
-  const ExperimentTable t = experiment_2(robot());
+  const ExperimentReport t = experiment_2(robot());
   const Json& s = t.summary;
   EXPECT_EQ(s["recognised"], 2);
   EXPECT_EQ(s["known_segments"], 2);
@@ -77,14 +78,14 @@ TEST(LearningExperiments, TwoFindsTheYoyoSequenceAndReproducesTheMotion) {
   EXPECT_EQ(s["cycles"], 5);
   EXPECT_EQ(s["sequence"], (Json{"starting", "reaching", "grasping", "yo-yo motion", "ending"}));
   EXPECT_EQ(s["similar"], s["generated"]);  // Table 17's criterion: every ratio below 2 %
-  EXPECT_LT(s["worst_ratio"].get<double>(), experiment2::kCriterion);
+  EXPECT_LT(s["worst_ratio"].get<double>(), printed().table17_criterion);
   // Table 18: the five throws of one demonstration differ by their timing and the camera's
   // jitter (0.7 cm RMS of a 40 cm cycle) more than the dissertation's 0.02-0.18 %.
   EXPECT_GE(s["cyclic_similar"].get<int>(), 2);
   int executed = 0;
   for (const Json& row : t.rows) {
     if (row["part"] == "table18") {
-      EXPECT_LT(row["ratio"].get<double>(), 2 * experiment2::kCriterion);
+      EXPECT_LT(row["ratio"].get<double>(), 2 * printed().table17_criterion);
     }
     if (row["part"] == "generation" && row.contains("execution")) {  // on the MuJoCo body
       const Json& e = row["execution"];

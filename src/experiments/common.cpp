@@ -1,0 +1,129 @@
+#include "experiments/common.h"
+
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "executive/plan_report.h"
+#include "experiments/experiments.h"
+#include "experiments/learning_experiments.h"
+#include "language/command.h"
+
+namespace cogil {
+
+std::vector<Behavior> experiment_behaviors() {
+  std::vector<Behavior> all(2);
+  all[0].name = kStarting;
+  all[1].name = kEnding;
+  all[1].pre = 999;
+  for (const Behavior& b : table4_behaviors()) all.push_back(b);
+  return all;
+}
+
+const DemoSet& bundled_set(const std::vector<DemoSet>& sets, const std::string& name) {
+  for (const DemoSet& s : sets)
+    if (s.name == name) return s;
+  throw_input_error(data_path("demos/index.json"), "sets", "'" + name + "'", "is missing");
+}
+
+std::vector<DemonstrationFile> set_files(const DemoSet& set) {
+  std::vector<DemonstrationFile> files;
+  for (std::size_t i = 0; i < set.demonstrations.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/%02zu.json", i + 1);
+    files.push_back({"data/demos/" + set.name + name, set.demonstrations[i]});
+  }
+  return files;
+}
+
+namespace experiment {
+
+std::string num(double v, int digits) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+std::string str(const Features& f) {
+  return "{" + std::to_string(f.pre) + ", " + std::to_string(f.internal) + ", " +
+         std::to_string(f.post) + "}";
+}
+
+std::string vec(const Vec3& v, int digits) {
+  return "{" + num(v.x(), digits) + ", " + num(v.y(), digits) + ", " + num(v.z(), digits) + "}";
+}
+
+std::string joined(const std::vector<std::string>& items, const char* sep) {
+  std::string s;
+  for (const std::string& item : items) s += (s.empty() ? "" : sep) + item;
+  return s;
+}
+
+Json features_json(const Features& f) {
+  return {{"pre", f.pre}, {"internal", f.internal}, {"post", f.post}};
+}
+
+Json attempts_json(const Plan& plan) {
+  Json out = Json::array();
+  for (const Attempt& a : plan.attempts) out.push_back(attempt_json(a));
+  return out;
+}
+
+std::string verdicts(const Plan& plan) {
+  std::vector<std::string> each;
+  for (const Attempt& a : plan.attempts)
+    each.push_back(a.arm + ": " + to_string(a.rehearsal.verdict));
+  return joined(each, "; ");
+}
+
+std::string decision_of(const Plan& plan) {
+  return to_string(plan.decision);
+}
+
+Scene scene_with(const Box& object) {
+  Scene scene;
+  scene.objects.push_back(object);
+  return scene;
+}
+
+std::vector<Behavior> with_terminals(std::vector<Behavior> learned) {
+  const std::vector<Behavior> table4 = experiment_behaviors();
+  std::vector<Behavior> all(table4.begin(), table4.begin() + 2);  // "starting", "ending"
+  for (Behavior& b : learned) all.push_back(std::move(b));
+  return all;
+}
+
+Trajectory trajectory_of(const Demonstration& d) {
+  Trajectory t;
+  t.reserve(d.samples.size());
+  for (const Sample& s : d.samples) t.push_back(s.t - d.samples.front().t, s.hand, s.grip);
+  return t;
+}
+
+Scene table_scene(const Json& data) {
+  Scene scene;
+  scene.table_z = data.value("table_z", -46.0);
+  return scene;
+}
+
+PushTrial push_trial(const RobotModel& robot, const Scene& scene, const Json& data,
+                     const std::string& case_id, TrialTally& tally) {
+  static const std::vector<Behavior> behaviors = experiment_behaviors();
+  PlanOptions options;
+  options.rehearse_every_arm = true;
+  const std::string command = data.value("command", "push the box to the right");
+  PushTrial t;
+  t.plan =
+      plan_task(behaviors, {}, {}, robot, scene, "experiment", parse_command(command), options);
+  t.trials = arm_trials(robot, scene, scene.objects.front(), t.plan);
+  tally.add(case_id, t.trials);
+  return t;
+}
+
+std::string reported_decision(const Json& reported) {
+  if (!reported.value("feasible", false)) return "refuse";
+  return reported["arm"].is_string() ? reported["arm"].get<std::string>() : "refuse";
+}
+
+}  // namespace experiment
+}  // namespace cogil

@@ -1,0 +1,59 @@
+// Experiment 3B: push the box to the right past an obstacle, the 128 cases of Tables 7-14.
+#include "core/files.h"
+#include "experiments/common.h"
+#include "experiments/experiments.h"
+
+namespace cogil {
+
+using namespace experiment;
+
+ExperimentReport experiment_3b(const RobotModel& robot) {
+  const std::string file = data_path("experiments/3b.json");
+  const Json data = read_json_file(file);
+  ExperimentReport r{"3b",
+                     "Experiment 3B: push the box to the right past an obstacle (Tables 7-14, "
+                     "28-43)"};
+  Table t("3b", "",
+          {"case", "decision", "attempts", "Tables 7-14", "Appendix C", "checked feasible",
+           "agrees", "physics"});
+  int agree = 0, n = 0;
+  TrialTally tally;
+  for (const Json& c : data.at("cases")) {
+    Scene scene = table_scene(data);
+    const std::string id = c.at("id").get<std::string>();
+    const JsonField field(c, file, id);
+    scene.objects.push_back({"box", field.at("box_position").vec3(), Vec3(18, 18, 12), "yellow"});
+    const JsonField obstacle = field.at("obstacle");
+    scene.obstacles.push_back(
+        {"obstacle", obstacle.at("position").vec3(), obstacle.at("size").vec3(), "blue"});
+    const PushTrial trial = push_trial(robot, scene, data, id, tally);
+    const Plan& plan = trial.plan;
+    const std::string reported = reported_decision(c.at("reported"));
+    const std::string evaluation = c.at("appendix_c").value("evaluation", "");
+    const bool expected_feasible = c.at("expected").value("feasible", false);
+    const bool feasible = plan.decision == Decision::right || plan.decision == Decision::left ||
+                          plan.decision == Decision::both;
+    const bool agrees = feasible == expected_feasible;
+    agree += agrees;
+    ++n;
+    r.rows.push_back({{"id", id},
+                      {"decision", decision_of(plan)},
+                      {"attempts", attempts_json(plan)},
+                      {"reported", reported},
+                      {"appendix_c", evaluation},
+                      {"expected_feasible", expected_feasible},
+                      {"agrees", agrees},
+                      {"trials", to_json(trial.trials)}});
+    t.add({id, decision_of(plan), verdicts(plan), reported, evaluation, expected_feasible, agrees,
+           describe(trial.trials)});
+  }
+  r.summary = {{"cases", n}, {"feasibility_agrees_with_checked_outcome", agree}};
+  tally.write_summary(r.summary);
+  t.notes = {"Feasibility agrees with the dissertation's checked outcome (Appendix C) in " +
+                 std::to_string(agree) + " of " + std::to_string(n) + " cases.",
+             tally.markdown()};
+  r.tables.push_back(std::move(t));
+  return r;
+}
+
+}  // namespace cogil
