@@ -73,8 +73,9 @@ PushEvaluation evaluate_push(const std::string& id, const RobotModel& robot, con
                              const std::vector<Demonstration>& demonstrations,
                              const ExecutionOptions& options);
 
-// Table 15 as a table `id` (a row per push, the averages, the dissertation's averages beside
-// data/experiments/printed.json's), and as JSON ({pushes, average, dissertation_average}).
+// Table 15 as table `id`: a row per push beside the printed one, this run's averages and the
+// printed averages (data/experiments/printed.json); and as JSON {pushes, average,
+// dissertation_average}.
 Table table15(const std::string& id, const std::vector<PushEvaluation>& pushes);
 Json table15_json(const std::vector<PushEvaluation>& pushes);
 
