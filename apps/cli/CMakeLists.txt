@@ -3,7 +3,7 @@ add_executable(cogil main.cpp library_cmd.cpp graph_cmd.cpp sequence_cmd.cpp pla
                      execute_cmd.cpp teach_cmd.cpp dialogue_cmd.cpp listen_cmd.cpp render_cmd.cpp
                      perceive_cmd.cpp serve_cmd.cpp experiment_cmd.cpp bench_cmd.cpp demo_cmd.cpp)
 target_include_directories(cogil PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(cogil PRIVATE cogil::experiments cogil::server cogil::speech CLI11::CLI11)
+target_link_libraries(cogil PRIVATE cogil::demo cogil::server CLI11::CLI11)
 set_target_properties(cogil PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 foreach(t cli_test plan_cli_test teach_cli_test vision_cli_test)

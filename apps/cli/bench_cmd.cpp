@@ -2,12 +2,12 @@
 #include <chrono>
 
 #include "apps/cli/common.h"
+#include "core/files.h"
 #include "experiments/experiments.h"
 #include "experiments/learning_experiments.h"
-#include "teaching/teach.h"
-#include "core/files.h"
 #include "language/command.h"
 #include "perception/objects.h"
+#include "teaching/teach.h"
 
 namespace cogil::cli {
 namespace {

@@ -1,16 +1,17 @@
-// `cogil dialogue`: Appendix E's learning dialogue and generation commands (teaching/dialogue.h), one
-// turn a line on stdin. A line naming a .wav file is a spoken turn: recognised (speech/listen.h)
-// and answered like the typed sentence, or "I did not understand" when it was not a sentence of
-// the grammar. With --speak DIR every answer is also spoken by espeak-ng into DIR/NN.wav.
+// `cogil dialogue`: Appendix E's learning dialogue and generation commands (teaching/dialogue.h),
+// one turn a line on stdin. A line naming a .wav file is a spoken turn: recognised
+// (speech/listen.h) and answered like the typed sentence, or "I did not understand" when it was not
+// a sentence of the grammar. With --speak DIR every answer is also spoken by espeak-ng into
+// DIR/NN.wav.
 #include <filesystem>
 
 #include "apps/cli/common.h"
-#include "apps/cli/dialogue_turn.h"
-#include "robot/robot_model.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "robot/robot_model.h"
 #include "speech/listen.h"
 #include "speech/speaker.h"
+#include "teaching/dialogue_lines.h"
 
 namespace cogil::cli {
 namespace {

@@ -1,9 +1,9 @@
 #include <fstream>
 
 #include "apps/cli/plan_inputs.h"
-#include "executive/plan_report.h"
 #include "core/error.h"
 #include "execution/executor.h"
+#include "executive/plan_report.h"
 
 namespace cogil::cli {
 
@@ -44,7 +44,7 @@ void add_execute_command(CLI::App& app) {
                           "cannot be forced: " + plan.message);
       const Attempt* forced = nullptr;
       for (const Attempt& a : plan.attempts)
-        if (a.arm == options->arm) forced = &a;
+        if (to_string(a.arm) == options->arm) forced = &a;
       result = execute(robot, scene, *target, *arm_from_string(options->arm), forced->motion,
                        forced->rehearsal.joint_path);
     }

@@ -1,6 +1,6 @@
 #include "apps/cli/common.h"
-#include "planning/graph_report.h"
 #include "memory/library.h"
+#include "planning/graph_report.h"
 
 namespace cogil::cli {
 

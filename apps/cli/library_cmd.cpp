@@ -1,6 +1,6 @@
 #include "apps/cli/common.h"
-#include "memory/behavior_report.h"
 #include "core/error.h"
+#include "memory/behavior_report.h"
 #include "memory/library.h"
 
 namespace cogil::cli {
@@ -27,9 +27,10 @@ void add_library_command(CLI::App& app) {
     if (!options->add.empty()) {
       Behavior b;
       b.name = options->add;
-      b.pre = options->pre;
-      b.internal = options->internal;
-      b.post = options->post;
+      const std::string where = options->library + ": behavior '" + b.name + "'";
+      b.pre = parse_condition(options->pre, where, "pre");
+      b.internal = parse_internal(options->internal, where, "internal");
+      b.post = parse_condition(options->post, where, "post");
       b.source = "manual";
       report["added"] = to_json(library.store(b));
     }

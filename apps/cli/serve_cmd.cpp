@@ -4,10 +4,10 @@
 #include <thread>
 
 #include "apps/cli/common.h"
-#include "server/dashboard.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "memory/library.h"
+#include "server/dashboard.h"
 
 namespace cogil::cli {
 

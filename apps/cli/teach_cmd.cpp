@@ -2,8 +2,8 @@
 #include <filesystem>
 
 #include "apps/cli/common.h"
-#include "teaching/teach.h"
 #include "memory/behavior.h"
+#include "teaching/teach.h"
 
 namespace cogil::cli {
 
@@ -55,9 +55,9 @@ void add_teach_command(CLI::App& app) {
     const Behavior& b = lesson.behavior;
     std::cout << "stored '" << b.name << "' " << lesson.features << " from " << lesson.files
               << " demonstration(s) (" << to_string(lesson.kind) << ": " << lesson.examples.size()
-              << ")\n  pre-condition " << b.pre << ": " << describe_condition(b.pre)
-              << "\n  internal " << b.internal << ": " << describe_internal(b.internal)
-              << "\n  post-result " << b.post << ": " << describe_condition(b.post)
+              << ")\n  pre-condition " << to_int(b.pre) << ": " << describe(b.pre)
+              << "\n  internal " << to_int(b.internal) << ": " << describe(b.internal)
+              << "\n  post-result " << to_int(b.post) << ": " << describe(b.post)
               << "\n  scores pre [" << numbers(lesson.scores.pre.data(), 4) << "] internal ["
               << numbers(lesson.scores.internal.data(), 3) << "] post ["
               << numbers(lesson.scores.post.data(), 4)

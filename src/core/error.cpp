@@ -2,8 +2,8 @@
 
 namespace cogil {
 
-std::string input_error_text(std::string_view where, std::string_view field,
-                             std::string_view value, std::string_view why) {
+std::string input_error_text(std::string_view where, std::string_view field, std::string_view value,
+                             std::string_view why) {
   std::string message(where);
   if (!field.empty()) message += ": " + std::string(field);
   message += ": ";

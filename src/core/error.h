@@ -15,8 +15,8 @@ class InputError : public std::runtime_error {
 };
 
 // "<where>: <field>: <value> <why>", e.g. "scene.json: objects[0].size[2]: -3 is negative".
-std::string input_error_text(std::string_view where, std::string_view field,
-                             std::string_view value, std::string_view why);
+std::string input_error_text(std::string_view where, std::string_view field, std::string_view value,
+                             std::string_view why);
 // Throws InputError(input_error_text(...)).
 [[noreturn]] void throw_input_error(std::string_view where, std::string_view field,
                                     std::string_view value, std::string_view why);

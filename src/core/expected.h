@@ -21,7 +21,7 @@ struct Unexpected {
 template <class T>
 class Expected {
  public:
-  Expected(T value) : state_(std::move(value)) {}            // NOLINT: implicit, as a return value
+  Expected(T value) : state_(std::move(value)) {}  // NOLINT: implicit, as a return value
   Expected(Unexpected failure) : state_(std::move(failure)) {}  // NOLINT
 
   bool has_value() const { return state_.index() == 0; }

@@ -79,6 +79,8 @@ Json features_json(const Features& f) {
   return {{"pre", to_int(f.pre)}, {"internal", to_int(f.internal)}, {"post", to_int(f.post)}};
 }
 
-std::ostream& operator<<(std::ostream& out, const Features& f) { return out << to_string(f); }
+std::ostream& operator<<(std::ostream& out, const Features& f) {
+  return out << to_string(f);
+}
 
 }  // namespace cogil

@@ -28,8 +28,12 @@ enum class InternalConstraint : int {
   obstacle_clearance = 3,  // keep the distance to the obstacle above a predefined value
 };
 
-constexpr int to_int(Condition c) { return static_cast<int>(c); }
-constexpr int to_int(InternalConstraint c) { return static_cast<int>(c); }
+constexpr int to_int(Condition c) {
+  return static_cast<int>(c);
+}
+constexpr int to_int(InternalConstraint c) {
+  return static_cast<int>(c);
+}
 
 // Table 1's number, or nothing when `value` is not one (conditions 0..4 and 999, internal 0..3).
 std::optional<Condition> condition_from_int(int value);

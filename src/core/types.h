@@ -21,7 +21,7 @@ inline Arm other(Arm arm) {
 // Parameter 2 of a command (eq 54): a push direction in the robot base frame, right = -y,
 // left = +y, forward = +x, backward = -x; none when the command gives none.
 enum class Direction { none, right, left, forward, backward };
-const char* to_string(Direction direction);  // "" for none
+const char* to_string(Direction direction);                             // "" for none
 std::optional<Direction> direction_from_string(std::string_view text);  // "" is none
 Vec3 direction_vector(Direction direction);                             // zero for none
 

@@ -208,8 +208,8 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
       if (g1 == GeomRole::obstacle && g2 == GeomRole::target) r.target_obstacle_contact = true;
       if (g1 != GeomRole::robot) continue;
       if (g2 == GeomRole::table) r.table_contact = true;
-      const bool grasping = world.holding_target() ||
-                            (now.touches_target && robot_geom == hands[a_active]);
+      const bool grasping =
+          world.holding_target() || (now.touches_target && robot_geom == hands[a_active]);
       if (g2 == GeomRole::target && d->time < push_start && !grasping)
         r.early_target_contact = true;
       if (g2 == GeomRole::obstacle && !r.obstacle_contact) {

@@ -118,8 +118,8 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   int chosen = -1;  // index into plan.attempts
   for (Arm arm : kArms) {
     auto motion = generate_for(arm, sequence);
-    Attempt attempt{strategy_of(arm), rehearse(robot, arm, motion, scene, target, options.rehearsal),
-                    motion};
+    Attempt attempt{strategy_of(arm),
+                    rehearse(robot, arm, motion, scene, target, options.rehearsal), motion};
     plan.attempts.push_back(std::move(attempt));
     if (chosen < 0 && plan.attempts.back().rehearsal.ok()) {
       chosen = static_cast<int>(plan.attempts.size()) - 1;

@@ -19,7 +19,9 @@ const char* to_string(Decision decision);
 // The arms an attempt rehearsed.
 enum class Strategy { right, left, both };
 const char* to_string(Strategy strategy);
-inline Strategy strategy_of(Arm arm) { return arm == Arm::right ? Strategy::right : Strategy::left; }
+inline Strategy strategy_of(Arm arm) {
+  return arm == Arm::right ? Strategy::right : Strategy::left;
+}
 
 struct Attempt {
   Strategy arm = Strategy::right;

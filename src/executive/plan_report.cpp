@@ -12,7 +12,6 @@ Json sequence_json(const Command& command, const SequenceResult& result) {
   return j;
 }
 
-
 Json attempt_json(const Attempt& a) {
   Json j = {{"arm", to_string(a.arm)}, {"verdict", to_string(a.rehearsal.verdict)}};
   if (!a.rehearsal.ok()) {

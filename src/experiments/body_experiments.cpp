@@ -14,19 +14,19 @@ std::vector<ArmTrial> arm_trials(const RobotModel& robot, const Scene& scene, co
   std::vector<ArmTrial> out;
   const std::string chosen = to_string(plan.decision);
   for (const Attempt& a : plan.attempts) {
-    if (a.arm == "both") continue;
+    if (a.arm == Strategy::both) continue;
     const Rehearsal& r = a.rehearsal;
-    ArmTrial t{a.arm,
-               a.arm == chosen ? "chosen"
-               : r.ok()        ? "approved"
-                               : "forced",
+    ArmTrial t{to_string(a.arm),
+               to_string(a.arm) == chosen ? "chosen"
+               : r.ok()                   ? "approved"
+                                          : "forced",
                r.verdict,
                "",
                {}};
     if (!r.link.empty()) t.where = r.link + " against " + r.obstacle + " ";
     if (!r.ok()) t.where += "at via point " + std::to_string(r.via_point) + " of " + r.behavior;
     t.execution =
-        execute(robot, scene, target, *arm_from_string(a.arm), a.motion, a.rehearsal.joint_path, o);
+        execute(robot, scene, target, *arm_from_string(t.arm), a.motion, a.rehearsal.joint_path, o);
     out.push_back(std::move(t));
   }
   if (plan.decision == Decision::both)

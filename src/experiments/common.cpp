@@ -15,7 +15,7 @@ std::vector<Behavior> experiment_behaviors() {
   std::vector<Behavior> all(2);
   all[0].name = kStarting;
   all[1].name = kEnding;
-  all[1].pre = 999;
+  all[1].pre = Condition::terminal;
   for (const Behavior& b : table4_behaviors()) all.push_back(b);
   return all;
 }
@@ -44,11 +44,6 @@ std::string num(double v, int digits) {
   return text;
 }
 
-std::string str(const Features& f) {
-  return "{" + std::to_string(f.pre) + ", " + std::to_string(f.internal) + ", " +
-         std::to_string(f.post) + "}";
-}
-
 std::string vec(const Vec3& v, int digits) {
   return "{" + num(v.x(), digits) + ", " + num(v.y(), digits) + ", " + num(v.z(), digits) + "}";
 }
@@ -57,10 +52,6 @@ std::string joined(const std::vector<std::string>& items, const char* sep) {
   std::string s;
   for (const std::string& item : items) s += (s.empty() ? "" : sep) + item;
   return s;
-}
-
-Json features_json(const Features& f) {
-  return {{"pre", f.pre}, {"internal", f.internal}, {"post", f.post}};
 }
 
 Json attempts_json(const Plan& plan) {
@@ -72,7 +63,7 @@ Json attempts_json(const Plan& plan) {
 std::string verdicts(const Plan& plan) {
   std::vector<std::string> each;
   for (const Attempt& a : plan.attempts)
-    each.push_back(a.arm + ": " + to_string(a.rehearsal.verdict));
+    each.push_back(std::string(to_string(a.arm)) + ": " + to_string(a.rehearsal.verdict));
   return joined(each, "; ");
 }
 
@@ -91,13 +82,6 @@ std::vector<Behavior> with_terminals(std::vector<Behavior> learned) {
   std::vector<Behavior> all(table4.begin(), table4.begin() + 2);  // "starting", "ending"
   for (Behavior& b : learned) all.push_back(std::move(b));
   return all;
-}
-
-Trajectory trajectory_of(const Demonstration& d) {
-  Trajectory t;
-  t.reserve(d.samples.size());
-  for (const Sample& s : d.samples) t.push_back(s.t - d.samples.front().t, s.hand, s.grip);
-  return t;
 }
 
 Scene table_scene(const Json& data) {

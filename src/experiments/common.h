@@ -12,10 +12,8 @@
 namespace cogil::experiment {
 
 std::string num(double v, int digits = 4);
-std::string str(const Features& f);  // "{0, 0, 1}"
 std::string vec(const Vec3& v, int digits = 2);
 std::string joined(const std::vector<std::string>& items, const char* sep = ", ");
-Json features_json(const Features& f);
 
 Json attempts_json(const Plan& plan);    // executive/plan_report.h's attempt_json of each
 std::string verdicts(const Plan& plan);  // "right: ok; left: collision_obstacle"
@@ -24,7 +22,6 @@ std::string decision_of(const Plan& plan);
 Scene scene_with(const Box& object);
 // `learned` after Table 4's "starting" and "ending".
 std::vector<Behavior> with_terminals(std::vector<Behavior> learned);
-Trajectory trajectory_of(const Demonstration& d);  // time from the first sample
 
 // Experiment 3: the scene of a case on the table of `data` (3a.json, 3b.json), the plan with
 // every arm rehearsed (the decision stays the same) so that each can be executed, and the

@@ -66,7 +66,7 @@ ExperimentReport experiment_1a(const RobotModel& robot) {
     add_scores(row, s.pre);
     add_scores(row, s.internal);
     add_scores(row, s.post);
-    row.insert(row.end(), {str(f), str(set.expected),
+    row.insert(row.end(), {to_string(f), to_string(set.expected),
                            list(p.pre) + " / " + list(p.internal) + " / " + list(p.post)});
     t.add(std::move(row));
   }

@@ -45,7 +45,7 @@ ExperimentReport experiment_1b(const RobotModel& robot) {
   const std::vector<DemoSet> sets = read_demo_sets(data_path("demos"));
   ExperimentReport r{"1b", "Experiment 1B: push points from physical coaching (Figs 63-64)"};
   const CoachingSession session = coaching_session();
-  const PushPointModel model = fit_push_points(session.attempts, session.box);
+  const PushPointModel model = fit_push_points(session.attempts, session.box).value();
   Table attempts("1b_attempts", "The coaching session's pushes", {"x", "y", "z", "success"});
   for (const PushAttempt& a : session.attempts) {
     r.rows.push_back({{"part", "attempt"}, {"point", to_json(a.point)}, {"success", a.success}});
@@ -83,12 +83,12 @@ ExperimentReport experiment_1b(const RobotModel& robot) {
   // Generation (Fig 65): push at the session's mean, as an offset from the pushed face's centre.
   PlanOptions options;
   options.task_defaults.push_offset = model.offset + Vec3(0, session.box.size.y() / 2, 0);
-  options.task_defaults.direction = "left";
+  options.task_defaults.direction = Direction::left;
   const Plan plan = plan_task(with_terminals(learned), {}, {}, robot, scene_with(session.box),
                               "experiment 1b", parse_command("push the box to the left"), options);
   Task task = options.task_defaults;
   task.target = session.box;
-  const Vec3 contact = push_contact(task);
+  const Vec3 contact = push_contact(task, direction_vector(task.direction));
   r.rows.push_back({{"part", "generation"},
                     {"decision", decision_of(plan)},
                     {"attempts", attempts_json(plan)},

@@ -47,7 +47,7 @@ CompensatorExperiment experiment_1c(const RobotModel& robot, const ExecutionOpti
     scene.objects.push_back(box);
     Task task;
     task.target = box;
-    task.direction = c.direction;
+    task.direction = *direction_from_string(c.direction);
     KinematicsWorkspace ws;
     forward_kinematics(robot, c.arm, robot.arm(c.arm).home, ws);
     const std::vector<Behavior> sequence{behavior(table4, "reaching"),

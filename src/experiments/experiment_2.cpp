@@ -39,8 +39,10 @@ struct Similarity {
 // The lesson's DMP from each example's start to its end, against the example: DTW distance (the
 // RMS distance of matched samples) over the generated path's length.
 std::vector<Similarity> against_dmp(const Lesson& lesson) {
-  const Json model = Json::parse(lesson.behavior.original_model);
-  const Dmp dmp = parse_dmp(JsonField(model.at("dmp"), lesson.behavior.name, "original_model.dmp"));
+  if (!lesson.behavior.models.dmp)
+    throw std::logic_error("Experiment 2: '" + lesson.behavior.name +
+                           "' was learned without a DMP");
+  const Dmp& dmp = *lesson.behavior.models.dmp;
   std::vector<Similarity> out;
   for (const Demonstration& e : lesson.examples) {
     const Trajectory demo = trajectory_of(e);
@@ -103,8 +105,8 @@ ExperimentReport experiment_2(const RobotModel& robot) {
                       {"segment", i + 1},
                       {"features", features_json(s.features)},
                       {"matches", s.matches}});
-    segments.add(
-        {i + 1, str(s.features), s.matches.empty() ? "new: yo-yo motion" : joined(s.matches)});
+    segments.add({i + 1, to_string(s.features),
+                  s.matches.empty() ? "new: yo-yo motion" : joined(s.matches)});
   }
   // Generation (Figs 72-73): the graph's sequence, planned at three of the yo-yo's locations.
   const Command play = parse_command("play the yo-yo");
@@ -143,7 +145,7 @@ ExperimentReport experiment_2(const RobotModel& robot) {
   // Table 18: the cyclic demonstration's five yo-yo motions normalized as Fig 96 (start-
   // subtracted, divided by their amplitude) against their mean, the generalized motion.
   const Demonstration& cyclic = bundled_set(sets, "yoyo_cyclic").demonstrations.at(0);
-  const std::vector<Cycle> cycles = split_cycles(cyclic);
+  const std::vector<Cycle> cycles = split_cycles(cyclic).value();
   const Eigen::Matrix3Xd mean = mean_cycle(cycles);
   std::vector<Similarity> cyclic_rows;
   for (const Cycle& c : cycles) cyclic_rows.push_back({dtw(c.normalized, mean), path_length(mean)});
@@ -175,16 +177,16 @@ ExperimentReport experiment_2(const RobotModel& robot) {
                {"cyclic_similar", cyclic_similar}};
   r.summary["sequence"] = find_sequence(BehaviorGraph(library), play.goal).sequence;
   const std::string criterion = percent(p.table17_criterion);
-  table18.notes = {"Searching the library recognised " + std::to_string(recognised) + " of " +
-                   std::to_string(known_segments) + " known segments; yo-yo motion learned as " +
-                   str(yoyo.features) + " (cyclic demonstration: " + str(cyclic_lesson.features) +
-                   " from " + std::to_string(cyclic_lesson.examples.size()) + " cycles); " +
-                   std::to_string(similar) + " of " + std::to_string(generated.size()) +
-                   " generated yo-yo motions within " + criterion + " (worst " +
-                   num(100 * worst, 2) + " %), " + std::to_string(at_goal) + " within " +
-                   percent(p.table17_goal) + "; " + std::to_string(cyclic_similar) + " of " +
-                   std::to_string(cyclic_rows.size()) + " cyclic yo-yo motions within " +
-                   criterion + " of their mean."};
+  table18.notes = {
+      "Searching the library recognised " + std::to_string(recognised) + " of " +
+      std::to_string(known_segments) + " known segments; yo-yo motion learned as " +
+      to_string(yoyo.features) + " (cyclic demonstration: " + to_string(cyclic_lesson.features) +
+      " from " + std::to_string(cyclic_lesson.examples.size()) + " cycles); " +
+      std::to_string(similar) + " of " + std::to_string(generated.size()) +
+      " generated yo-yo motions within " + criterion + " (worst " + num(100 * worst, 2) + " %), " +
+      std::to_string(at_goal) + " within " + percent(p.table17_goal) + "; " +
+      std::to_string(cyclic_similar) + " of " + std::to_string(cyclic_rows.size()) +
+      " cyclic yo-yo motions within " + criterion + " of their mean."};
   r.tables = {std::move(segments), std::move(generation), std::move(table17), std::move(table18)};
   return r;
 }

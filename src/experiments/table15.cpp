@@ -24,7 +24,7 @@ PushEvaluation evaluate_push(const std::string& id, const RobotModel& robot, con
   e.displacement = r.target_displacement;
   const Attempt* used = nullptr;
   for (const Attempt& a : plan.attempts)
-    if (a.arm == to_string(plan.decision)) used = &a;
+    if (to_string(a.arm) == std::string(to_string(plan.decision))) used = &a;
   if (used) e.overall_box = (r.target_displacement - used->rehearsal.target_displacement).norm();
   double sum = 0;
   int n = 0;

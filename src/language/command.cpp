@@ -1,9 +1,9 @@
 #include "language/command.h"
 
-#include <stdexcept>
 #include <algorithm>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "language/grammar.h"
@@ -195,17 +195,17 @@ Expected<Command> try_parse_command(const std::string& text) {
     }
   }
   if (furthest.fail_at >= words.size())
-    return Unexpected{
-        input_error_text(where, "", "", "ends too soon; expected one of: " + join(furthest.expected))};
+    return Unexpected{input_error_text(
+        where, "", "", "ends too soon; expected one of: " + join(furthest.expected))};
   // Report the position among all the words typed, articles included.
   std::size_t position = 0, seen = 0;
   for (const auto& w : tokenize(text)) {
     ++position;
     if (!is_article(w) && seen++ == furthest.fail_at) break;
   }
-  return Unexpected{input_error_text(where, "word " + std::to_string(position),
-                                     "'" + words[furthest.fail_at] + "'",
-                                     "cannot be placed; expected one of: " + join(furthest.expected))};
+  return Unexpected{input_error_text(
+      where, "word " + std::to_string(position), "'" + words[furthest.fail_at] + "'",
+      "cannot be placed; expected one of: " + join(furthest.expected))};
 }
 
 Json to_json(const Command& c) {

@@ -19,11 +19,11 @@ struct SubGoal {
 
 struct Command {
   std::string text;
-  std::string form;       // the equation of the grammar it matched, "54" ... "59"
-  bool learning = false;  // eq 53 L(b, p1..pn) instead of eq 52
-  std::string goal;       // the behavior the main goal needs ("pushing right")
-  std::string verb;       // verb 1 (generation commands)
-  std::string object;     // Parameter 1
+  std::string form;                       // the equation of the grammar it matched, "54" ... "59"
+  bool learning = false;                  // eq 53 L(b, p1..pn) instead of eq 52
+  std::string goal;                       // the behavior the main goal needs ("pushing right")
+  std::string verb;                       // verb 1 (generation commands)
+  std::string object;                     // Parameter 1
   Direction direction = Direction::none;  // Parameter 2
   std::vector<SubGoal> subgoals;
 

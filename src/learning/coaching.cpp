@@ -4,7 +4,8 @@
 
 namespace cogil {
 
-Expected<PushPointModel> fit_push_points(const std::vector<PushAttempt>& attempts, const Box& object) {
+Expected<PushPointModel> fit_push_points(const std::vector<PushAttempt>& attempts,
+                                         const Box& object) {
   PushPointModel model;
   std::vector<Vec3> good;
   for (const PushAttempt& a : attempts) {

@@ -28,6 +28,7 @@ struct PushPointModel {
 
 // Fits the Gaussian to the successful attempts; `object` is where the coached object stood
 // (its centre is Box::centre(), halfway up). None, and why, with fewer than two successes.
-Expected<PushPointModel> fit_push_points(const std::vector<PushAttempt>& attempts, const Box& object);
+Expected<PushPointModel> fit_push_points(const std::vector<PushAttempt>& attempts,
+                                         const Box& object);
 
 }  // namespace cogil

@@ -16,7 +16,6 @@ struct FeatureScores {
   std::array<double, 3> internal{};
 };
 
-
 // The constants of the scores. Distances are to the nearest point of the object's box (zero
 // inside), so "at the object" does not depend on the object's size.
 namespace generalization {

@@ -14,7 +14,10 @@ Behavior manual_behavior(std::string name, Features features) {
 }
 
 Behavior manual_behavior(std::string name, int pre, int internal, int post) {
-  return manual_behavior(std::move(name), table1(pre, internal, post));
+  const std::string where = "behavior '" + name + "'";
+  return manual_behavior(std::move(name), {parse_condition(pre, where, "pre"),
+                                           parse_internal(internal, where, "internal"),
+                                           parse_condition(post, where, "post")});
 }
 
 LearnedModels parse_learned_models(const std::string& text, const std::string& where) {

@@ -55,7 +55,8 @@ struct Behavior {
 // A behavior entered by hand with its features only, as the teacher adds "grasping" in
 // Experiment 2 (source "manual", no models).
 Behavior manual_behavior(std::string name, Features features);
-// The same with Table 1's numbers; a number outside Table 1 is a programming error (logic_error).
+// The same with Table 1's numbers, as a teacher enters them: InputError for a number outside
+// Table 1.
 Behavior manual_behavior(std::string name, int pre, int internal, int post);
 
 }  // namespace cogil

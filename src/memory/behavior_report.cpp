@@ -9,7 +9,8 @@ std::string behavior_table(const std::vector<Behavior>& behaviors) {
   char line[160];
   for (const Behavior& b : behaviors) {
     std::snprintf(line, sizeof line, "%4d  %-16s %4d  %4d  %8d  %s\n", b.id, b.name.c_str(),
-                  to_int(b.pre), to_int(b.post), to_int(b.internal), b.prerequisite ? b.prerequisite->c_str() : "null");
+                  to_int(b.pre), to_int(b.post), to_int(b.internal),
+                  b.prerequisite ? b.prerequisite->c_str() : "null");
     out += line;
   }
   return out;

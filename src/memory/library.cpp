@@ -60,7 +60,9 @@ std::string now_utc() {
 
 void validate(const Behavior& b, const std::string& where) {
   if (b.name.empty()) throw_input_error(where, "name", "''", "is empty");
-  if (b.post == Condition::terminal)
+  parse_condition(to_int(b.pre), where, "pre");
+  parse_internal(to_int(b.internal), where, "internal");
+  if (parse_condition(to_int(b.post), where, "post") == Condition::terminal)
     throw_input_error(where, "post", std::to_string(to_int(b.post)),
                       "is not a post-result of Table 1 (0-4)");
   if (!(b.cost > 0)) throw_input_error(where, "cost", std::to_string(b.cost), "is not positive");
@@ -117,7 +119,8 @@ void BehaviorLibrary::migrate() {
 void BehaviorLibrary::ensure_terminals() {
   if (find(kStarting) && find(kEnding)) return;
   sql::Transaction transaction(*db_);
-  for (Behavior b : {terminal(kStarting, Condition::unnecessary), terminal(kEnding, Condition::terminal)})
+  for (Behavior b :
+       {terminal(kStarting, Condition::unnecessary), terminal(kEnding, Condition::terminal)})
     if (!find(b.name)) write_behavior(b);
   transaction.commit();
 }

@@ -105,7 +105,7 @@ SequenceResult find_sequence(const BehaviorGraph& graph, const std::string& goal
   struct Arrival {
     double cost = std::numeric_limits<double>::infinity();
     std::optional<Condition> from;  // previous state, none at the start
-    std::size_t through = 0;  // the behavior entered to get here
+    std::size_t through = 0;        // the behavior entered to get here
   };
   std::map<Condition, Arrival> best;
   using Item = std::pair<double, Condition>;
@@ -137,8 +137,8 @@ SequenceResult find_sequence(const BehaviorGraph& graph, const std::string& goal
   if (!last) {
     std::set<Condition> visited;
     const auto value = unprovided(graph, target.pre, done, visited).value_or(target.pre);
-    result.reason = "no behavior provides pre-condition " + std::to_string(to_int(value)) +
-                    " (" + describe(value) + ") on the way to '" + goal + "'";
+    result.reason = "no behavior provides pre-condition " + std::to_string(to_int(value)) + " (" +
+                    describe(value) + ") on the way to '" + goal + "'";
     return result;
   }
   std::vector<std::string> reversed = {kEnding, goal};

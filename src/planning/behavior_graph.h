@@ -35,7 +35,9 @@ class BehaviorGraph {
   std::vector<std::pair<std::size_t, std::size_t>> edges() const;
 
   // The cheapest behavior for each (pre, post) pair: the condensed graph Dijkstra runs on.
-  const std::map<std::pair<Condition, Condition>, std::size_t>& cheapest() const { return cheapest_; }
+  const std::map<std::pair<Condition, Condition>, std::size_t>& cheapest() const {
+    return cheapest_;
+  }
 
  private:
   std::vector<Behavior> nodes_;

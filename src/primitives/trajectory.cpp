@@ -69,6 +69,13 @@ double gripper_at(const Trajectory& trajectory, double t) {
   return (1 - a) * trajectory.gripper[i] + a * trajectory.gripper[i + 1];
 }
 
+Trajectory trajectory_of(const Demonstration& d) {
+  Trajectory t;
+  t.reserve(d.samples.size());
+  for (const Sample& s : d.samples) t.push_back(s.t - d.samples.front().t, s.hand, s.grip);
+  return t;
+}
+
 Trajectory resample_uniform(const Trajectory& trajectory, std::size_t count) {
   if (count < 2) throw_input_error("resample", "count", std::to_string(count), "is below 2");
   if (trajectory.empty()) throw_input_error("resample", "trajectory", "", "is empty");

@@ -33,6 +33,9 @@ Vec3 position_at(const Trajectory& trajectory, double t);
 double gripper_at(const Trajectory& trajectory, double t);
 
 // `count` (>= 2) points evenly spaced in time over the same interval.
+// The hand path and gripper of a demonstration, its time counted from the first sample.
+Trajectory trajectory_of(const Demonstration& demonstration);
+
 Trajectory resample_uniform(const Trajectory& trajectory, std::size_t count);
 // Evenly spaced by `dt` from the first time; the last point is the trajectory's end.
 Trajectory resample_dt(const Trajectory& trajectory, double dt);

@@ -55,6 +55,8 @@ RobotModel read_robot_model(const std::string& path) {
   return parse_robot_model(text.str(), path);
 }
 
-std::string default_robot_urdf() { return data_path("robot/isac.urdf"); }
+std::string default_robot_urdf() {
+  return data_path("robot/isac.urdf");
+}
 
 }  // namespace cogil

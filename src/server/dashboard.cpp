@@ -6,14 +6,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
 
-#include "server/dashboard_page.h"
-#include "executive/plan_report.h"
-#include "memory/behavior_report.h"
-#include "planning/graph_report.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "executive/plan_report.h"
 #include "language/command.h"
+#include "memory/behavior_report.h"
 #include "perception/render.h"
+#include "planning/graph_report.h"
+#include "server/dashboard_page.h"
 
 namespace cogil {
 

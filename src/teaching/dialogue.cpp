@@ -91,9 +91,9 @@ std::string Dialogue::finish() {
     const Behavior& b = lesson.behavior;
     return "I learned '" + name + "' from " + std::to_string(lesson.files) +
            " demonstrations: pre-condition " + std::to_string(to_int(b.pre)) + " (" +
-           describe(b.pre) + "), internal constraint " + std::to_string(to_int(b.internal)) +
-           " (" + describe(b.internal) + "), post-result " + std::to_string(to_int(b.post)) +
-           " (" + describe(b.post) + "). It is in my library.";
+           describe(b.pre) + "), internal constraint " + std::to_string(to_int(b.internal)) + " (" +
+           describe(b.internal) + "), post-result " + std::to_string(to_int(b.post)) + " (" +
+           describe(b.post) + "). It is in my library.";
   } catch (const InputError& e) {
     return "I could not learn '" + name + "': " + e.what();
   }

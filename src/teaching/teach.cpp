@@ -38,13 +38,6 @@ DemonstrationFile read_demonstration_file(const std::string& path) {
 
 namespace {
 
-Trajectory trajectory_of(const Demonstration& d) {
-  Trajectory t;
-  t.reserve(d.samples.size());
-  for (const Sample& s : d.samples) t.push_back(s.t - d.samples.front().t, s.hand, s.grip);
-  return t;
-}
-
 // The segmentation's moving average over +-kSmoothing s (cut short at the ends, where the hand
 // rests): the DMP is fitted to the motion, not to a depth camera's jitter, whose second
 // derivative would swamp the forcing term.
@@ -273,7 +266,8 @@ void fit_models(Lesson& lesson, const std::vector<DemonstrationFile>& files) {
   const Vec3 push = pushes(b) ? demonstrated_push(lesson.examples) : Vec3::Zero();
   if (b.source == "coaching") lesson.coaching = fit_coaching(push, lesson.examples);
   if (lesson.coaching)
-    original["coaching"] = coaching_json(*lesson.coaching, push, lesson.examples.front().target.size);
+    original["coaching"] =
+        coaching_json(*lesson.coaching, push, lesson.examples.front().target.size);
   b.original_model = original.dump();
   b.models = parse_learned_models(b.original_model, "behavior '" + b.name + "'");
 }

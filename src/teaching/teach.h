@@ -1,5 +1,5 @@
-// teaching: teaching a behavior from demonstrations (Chapter III's generalization, Experiments 1-2):
-// read and validate the files, segment whole sequences, score and generalize (eqs 35-51), fit
+// teaching: teaching a behavior from demonstrations (Chapter III's generalization, Experiments
+// 1-2): read and validate the files, segment whole sequences, score and generalize (eqs 35-51), fit
 // the models generation needs (Table 5, the 3B record) and store the behavior in one transaction.
 #pragma once
 

@@ -123,16 +123,16 @@ std::vector<DemoSet> bundled_demo_sets(std::uint64_t seed) {
   sets.push_back(pushing_set(g, -1, 8, ""));
   sets.push_back(pushing_set(coached, +1, 4, "_coaching"));
   sets.push_back(pushing_set(coached, -1, 4, "_coaching"));
-  sets.push_back(five("grasping", "grasping", "Experiment 2's grasping of the yo-yo", table1(1, 0, 3),
-                      [&](int i, const Vec3& at) {
+  sets.push_back(five("grasping", "grasping", "Experiment 2's grasping of the yo-yo",
+                      table1(1, 0, 3), [&](int i, const Vec3& at) {
                         return g.grasping(i % 2 ? kT2 : kT1, Arm::right,
                                           box("yo-yo", at.x(), at.y(), at.z(), kYoyoSize));
                       }));
-  sets.push_back(
-      five("releasing", "releasing", "Table 4's releasing", table1(3, 0, 4), [&](int i, const Vec3& at) {
-        return g.releasing(i % 2 ? kT2 : kT1, Arm::right,
-                           box("cube", at.x(), at.y(), at.z(), kCubeSize));
-      }));
+  sets.push_back(five("releasing", "releasing", "Table 4's releasing", table1(3, 0, 4),
+                      [&](int i, const Vec3& at) {
+                        return g.releasing(i % 2 ? kT2 : kT1, Arm::right,
+                                           box("cube", at.x(), at.y(), at.z(), kCubeSize));
+                      }));
   // Table 4 stores lifting as {0, 0, 1} by hand; generalized from demonstrations that hold the
   // object from start to end, Table 2's criteria give "object in hand" at both ends.
   sets.push_back(five("lifting", "lifting", "Table 4's lifting (the object stays in hand)",

@@ -1,4 +1,5 @@
-// tools/demos: a seeded generator of human-like demonstrations (teachers, styles, depth-camera noise).
+// tools/demos: a seeded generator of human-like demonstrations (teachers, styles, depth-camera
+// noise).
 #pragma once
 
 #include <cstdint>

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "core/test/cli_run.h"
 #include "core/files.h"
+#include "core/test/cli_run.h"
 #include "primitives/dmp.h"
 
 namespace cogil::test {

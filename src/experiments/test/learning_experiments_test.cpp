@@ -107,7 +107,7 @@ TEST(LearningExperiments, TeachingSixteenDemonstrationsIsRepeatable) {
   ASSERT_EQ(files.size(), 16u);
   const Lesson first = learn_behavior("reaching", files, {});
   const Lesson second = learn_behavior("reaching", files, {});
-  EXPECT_EQ(first.features, (Features{0, 0, 1}));
+  EXPECT_EQ(first.features, table1(0, 0, 1));
   EXPECT_EQ(second.features, first.features);
 }
 

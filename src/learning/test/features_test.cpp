@@ -178,7 +178,7 @@ TEST(Generalize, ArgmaxThresholdAndTies) {
   s.post = {1.0, 0, 1.0, 0};  // tie: the more specific feature 3 (object in hand)
   EXPECT_EQ(to_int(generalize(s).post), 3);
   EXPECT_EQ(to_int(generalize(s, 0.4).pre), 1);
-  EXPECT_EQ(generalize(s, 0.75).internal, 0);
+  EXPECT_EQ(generalize(s, 0.75).internal, InternalConstraint::unnecessary);
 }
 
 TEST(DistanceToBox, ZeroInsideEuclideanOutside) {

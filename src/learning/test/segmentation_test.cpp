@@ -94,8 +94,9 @@ TEST(Segmentation, RecognizesKnownBehaviorsAcrossDemonstrations) {
     // The yo-yo ends in hand, as far below the hand's centre as when it was grasped.
     sequences.push_back(h.done(yoyo, whole.samples.back().hand - (yoyo.centre() - yoyo.position)));
   }
-  const std::vector<KnownBehavior> known = {
-      {"reaching", table1(0, 0, 1)}, {"grasping", table1(1, 0, 3)}, {"pushing left", table1(1, 0, 1)}};
+  const std::vector<KnownBehavior> known = {{"reaching", table1(0, 0, 1)},
+                                            {"grasping", table1(1, 0, 3)},
+                                            {"pushing left", table1(1, 0, 1)}};
   const std::vector<SegmentGroup> groups = recognize(sequences, known).value();
   ASSERT_EQ(groups.size(), 3u);
   EXPECT_EQ(groups[0].features, table1(0, 0, 1));

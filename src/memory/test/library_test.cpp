@@ -65,8 +65,8 @@ TEST_F(LibraryTest, SurvivesReopenWithEveryField) {
   const auto back = reopened.find("grasping");
   ASSERT_TRUE(back);
   EXPECT_EQ(back->id, id);
-  EXPECT_EQ(back->pre, 1);
-  EXPECT_EQ(back->post, 3);
+  EXPECT_EQ(back->pre, Condition::minimize_distance);
+  EXPECT_EQ(back->post, Condition::object_in_hand);
   EXPECT_EQ(back->prerequisite, "reaching");
   EXPECT_EQ(back->original_model, grasp.original_model);
   EXPECT_EQ(back->latent_model, grasp.latent_model);
@@ -86,7 +86,7 @@ TEST_F(LibraryTest, StoringAgainReplacesAndKeepsId) {
   const int id = library.store(manual_behavior("reaching", 0, 0, 1)).id;
   const Behavior again = library.store(manual_behavior("reaching", 2, 1, 1));
   EXPECT_EQ(again.id, id);
-  EXPECT_EQ(library.find("reaching")->pre, 2);
+  EXPECT_EQ(library.find("reaching")->pre, Condition::keep_distance);
   EXPECT_EQ(library.behaviors().size(), 3u);
 }
 
@@ -160,7 +160,7 @@ TEST_F(LibraryTest, MigratesVersionOneFile) {
   EXPECT_EQ(library.schema_version(), 2);
   const auto reaching = library.find("reaching");
   ASSERT_TRUE(reaching);
-  EXPECT_EQ(reaching->post, 1);
+  EXPECT_EQ(reaching->post, Condition::minimize_distance);
   EXPECT_DOUBLE_EQ(reaching->cost, 1.0);
 }
 

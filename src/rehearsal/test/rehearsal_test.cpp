@@ -133,17 +133,18 @@ TEST(Rehearsal, AMissedViaPointIsJudgedByWhatTheClosestPoseDoes) {
   IkResult best;
   double start_y = 34;
   for (; start_y < 60; start_y += 0.5) {  // the first push start the arm cannot reach exactly
-    best = inverse_kinematics(robot(), Arm::right, ToolTarget{Vec3(40, start_y, -40), kToolDown, true},
-                              home, ws);
+    best = inverse_kinematics(robot(), Arm::right,
+                              ToolTarget{Vec3(40, start_y, -40), kToolDown, true}, home, ws);
     if (!best.success) break;
   }
   ASSERT_FALSE(best.success);
   const Vec3 start(40, start_y, -40);
   const Box near{"box", Vec3(40, start_y - 16, -46), Vec3(18, 18, 12), "yellow"};
-  const Rehearsal pushed = rehearse(
-      robot(), Arm::right, {straight(Vec3(45, -25, -16), start + Vec3(0, 0, 20), 10),
-                            straight(start + Vec3(0, 0, 20), start, 10), push_right(start, 10)},
-      empty_scene(), near);
+  const Rehearsal pushed =
+      rehearse(robot(), Arm::right,
+               {straight(Vec3(45, -25, -16), start + Vec3(0, 0, 20), 10),
+                straight(start + Vec3(0, 0, 20), start, 10), push_right(start, 10)},
+               empty_scene(), near);
   EXPECT_GT(pushed.largest_miss, 0.0);
   EXPECT_LT(pushed.largest_miss, 3.0);
   EXPECT_TRUE(pushed.ok()) << to_string(pushed.verdict) << " " << pushed.link;

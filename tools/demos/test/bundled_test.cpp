@@ -6,8 +6,8 @@
 #include <map>
 
 #include "learning/cycles.h"
-#include "tools/demos/bundled_sets.h"
 #include "learning/segmentation.h"
+#include "tools/demos/bundled_sets.h"
 
 namespace cogil {
 namespace {
@@ -61,7 +61,8 @@ TEST_F(Bundled, ReachingPerArmAsFigs53And54) {
 }
 
 TEST_F(Bundled, YoyoPlayingSegmentsIntoReachingGraspingAndANewBehavior) {
-  const std::vector<KnownBehavior> known = {{"reaching", table1(0, 0, 1)}, {"grasping", table1(1, 0, 3)}};
+  const std::vector<KnownBehavior> known = {{"reaching", table1(0, 0, 1)},
+                                            {"grasping", table1(1, 0, 3)}};
   const std::vector<SegmentGroup> groups =
       recognize(set("yoyo_playing").demonstrations, known).value();
   ASSERT_EQ(groups.size(), 3u);

@@ -1,5 +1,6 @@
-// apps/cli: one typed line of the dialogue: a demonstration file (a path ending in .json or .csv,
-// or any existing file), read and shown to the dialogue, else a sentence.
+// teaching: the dialogue as lines of text (cogil dialogue, the demo): a line naming a demonstration
+// file (a path ending in .json or .csv, or any existing file) is read and shown to the dialogue;
+// any other line is a sentence.
 #pragma once
 
 #include <filesystem>
@@ -7,7 +8,7 @@
 
 #include "teaching/dialogue.h"
 
-namespace cogil::cli {
+namespace cogil {
 
 inline std::string trimmed(const std::string& line) {
   const auto b = line.find_first_not_of(" \t\r");
@@ -33,4 +34,4 @@ inline std::string dialogue_turn(Dialogue& dialogue, const std::string& raw) {
   }
 }
 
-}  // namespace cogil::cli
+}  // namespace cogil
