@@ -2,12 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "robot/test/robot_test_util.h"
+
 namespace cogil {
 namespace {
 
 const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
+  return test::isac();
 }
 
 // Table 16's eight cases: errors of a few cm without the compensator, under 10% of it with.

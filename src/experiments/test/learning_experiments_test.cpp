@@ -7,14 +7,13 @@
 
 #include "core/test/cli_run.h"
 #include "experiments/printed.h"
-#include "robot/robot_model.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
 
 const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
+  return test::isac();
 }
 
 TEST(LearningExperiments, OneAStoresTable27AndPlansThePushes) {
