@@ -10,6 +10,7 @@ PACKAGES := cmake g++ make libeigen3-dev nlohmann-json3-dev libcli11-dev libsqli
             chromium ccache
 JOBS ?= $(shell nproc)
 BUILD_TYPE ?= RelWithDebInfo
+BENCH_ARGS ?=
 
 .PHONY: build deps test test-fast demo bench format clean
 
@@ -40,7 +41,7 @@ demo: build
 	./build/cogil demo
 
 bench: build
-	@set -e; while read -r program; do echo "== $$program"; "$$program"; done < build/benchmarks.txt
+	@set -e; while read -r program; do echo "== $$program"; "$$program" $(BENCH_ARGS); done < build/benchmarks.txt
 	./build/cogil bench
 
 format:
