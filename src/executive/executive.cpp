@@ -158,7 +158,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
       }
       all_ok = all_ok && part_ok;
     }
-    Attempt both{Strategy::both, {}, {}};
+    Attempt both{Strategy::both, {}, all_ok ? motion : std::vector<BehaviorMotion>{}};
     both.rehearsal.verdict = all_ok ? Verdict::ok : plan.attempts.back().rehearsal.verdict;
     plan.attempts.push_back(both);
     if (all_ok) {

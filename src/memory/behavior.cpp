@@ -30,6 +30,10 @@ LearnedModels parse_learned_models(const std::string& text, const std::string& w
   const JsonField field(json, where + " original_model");
   if (field.has("dmp")) m.dmp = parse_dmp(field.at("dmp"));
   if (field.has("reproduction")) m.reproduction = parse_reproduction(field.at("reproduction"));
+  if (field.has("rhythmic")) {
+    m.rhythmic = parse_rhythmic_dmp(field.at("rhythmic"));
+    m.cycles = field.has("cycles") ? field.at("cycles").integer() : 1;
+  }
   if (field.has("displacement")) m.displacement = field.at("displacement").vec3();
   if (field.has("coaching") && field.at("coaching").has("push_offset"))
     m.push_offset = field.at("coaching").at("push_offset").vec3();

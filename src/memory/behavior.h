@@ -8,6 +8,7 @@
 #include "core/types.h"
 #include "primitives/dmp.h"
 #include "primitives/reproduction.h"
+#include "primitives/rhythmic_dmp.h"
 
 namespace cogil {
 
@@ -16,6 +17,9 @@ namespace cogil {
 struct LearnedModels {
   std::optional<Dmp> dmp;                    // "dmp": eqs 71-72 in the original space
   std::optional<Reproduction> reproduction;  // "reproduction": eqs 68-70
+  // "rhythmic": eqs 19-22, taught from a periodic demonstration, and how many cycles it showed.
+  std::optional<RhythmicDmp> rhythmic;
+  int cycles = 0;
   // "displacement": where the demonstrations ended relative to where they started, when that and
   // not the object set the goal (a lift, with the object in hand, goes as high as the teacher
   // lifted it).

@@ -32,13 +32,12 @@ bool is_push(const Behavior& b, const Task& task) {
 
 // The point a behavior's post-result "minimize the distance between the hand and the
 // object-related position" refers to, given the behavior that follows.
-Vec3 related_position(const Behavior* next, const Task& task, const Vec3& hand) {
+Vec3 related_position(const Behavior* next, const Task& task) {
   if (next && is_push(*next, task)) {
     const Vec3 d = push_direction(*next, task);
     return push_contact(task, d) - d * task.clearance;
   }
-  if (next) return task.target.centre() + Vec3(0, 0, task.target.size.z() / 2);  // on top
-  return hand;
+  return task.target.centre() + Vec3(0, 0, task.target.size.z() / 2);  // on top
 }
 
 Trajectory attract(const Vec3& from, const Vec3& to, const Task& task, double grip,
@@ -95,6 +94,18 @@ Trajectory learned_dmp(const Dmp& dmp, const Vec3& from, const Vec3& to, const T
   return rollout(dmp, spec);
 }
 
+// Eqs 19-22 from the hand, on the demonstrated limit cycle, with the demonstrated period and
+// amplitude, for as many cycles as were demonstrated.
+Trajectory rhythmic(const RhythmicDmp& dmp, int cycles, const Vec3& from, const Task& task,
+                    double grip) {
+  RhythmicSpec spec = demonstrated_spec(dmp);
+  spec.anchor = from - dmp.start_offset;  // the rollout starts at anchor + r * start_offset
+  spec.dt = task.dt;
+  spec.duration = std::max(1, cycles) * dmp.period;
+  spec.gripper = grip;
+  return rollout(dmp, spec);
+}
+
 }  // namespace
 
 std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequence, const Task& task,
@@ -113,7 +124,7 @@ std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequenc
     m.behavior = b.name;
     m.features = b.features();
     const bool in_hand = b.pre == Condition::object_in_hand;
-    m.method = method_for(b.internal, b.post, avoid, in_hand);
+    m.method = method_for(b.internal, b.post, avoid, in_hand, b.models.rhythmic.has_value());
     m.holds_target = in_hand;
     m.touches_target = m.holds_target || b.post == Condition::object_in_hand ||
                        (next && next->post == Condition::object_in_hand);
@@ -126,7 +137,9 @@ std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequenc
       // Toward the object, or as far as the demonstrations moved the hand when that and not the
       // object set their goal; eq 30: Goal_new = Goal_original + error.
       const auto& moved = b.models.displacement;
-      goal = (moved ? Vec3(hand + *moved) : related_position(next, task, hand)) + task.compensation;
+      goal = (moved ? Vec3(hand + *moved) : related_position(next, task)) + task.compensation;
+    } else if (b.post == Condition::keep_distance) {
+      goal = related_position(nullptr, task) + Vec3(0, 0, task.keep_distance) + task.compensation;
     } else if (in_hand && b.models.displacement) {
       goal = hand + *b.models.displacement;  // the object moves with the hand
     }
@@ -145,7 +158,16 @@ std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequenc
                                          m.method == GenerationMethod::potential_field_dmp);
         break;
       case GenerationMethod::rhythmic_dmp:
+        if (b.models.rhythmic) {
+          m.trajectory = rhythmic(*b.models.rhythmic, b.models.cycles, hand, task, grip);
+          break;
+        }
+        [[fallthrough]];
       case GenerationMethod::reproduction:
+        if (b.models.reproduction && m.method == GenerationMethod::reproduction) {
+          m.trajectory = reproduce(*b.models.reproduction, task.dt, hand, grip);
+          break;
+        }
         if (b.models.dmp) {
           m.trajectory = learned_dmp(*b.models.dmp, hand, hand, task, grip, false);
           break;

@@ -22,6 +22,9 @@ struct Task {
   double push_distance = 3.0;    // cm the tool point travels past the pushed face (the target
                                  // then moves this plus the hand's radius, about 7 cm)
   double clearance = 6.0;        // cm between the hand and the face it will push, before the push
+  // cm above the target's top where post-result 2 ("keep the distance between the hand and the
+  // target position") holds the hand: eq 49's d0, the generalization's 15 cm standoff.
+  double keep_distance = 15.0;
   Vec3 push_offset = Vec3::Zero();   // coaching (Exp. 1B): push point relative to the face centre
   Vec3 compensation = Vec3::Zero();  // eq 30: the stored error added to every goal
   double speed = 25.0;               // cm/s: sets tau from the distance to travel

@@ -43,9 +43,10 @@ GenerationMethod method_for(int internal, int post, bool obstacles_present, bool
 }
 
 GenerationMethod method_for(InternalConstraint internal, Condition post, bool obstacles_present,
-                            bool holding) {
+                            bool holding, bool periodic) {
   using I = InternalConstraint;
   if (internal == I::same_trajectory) return GenerationMethod::reproduction;
+  if (internal == I::similar_dynamics && periodic) return GenerationMethod::rhythmic_dmp;
   if (post == Condition::object_in_hand && holding)
     return method_for(internal, Condition::minimize_distance, obstacles_present);
   if (post == Condition::object_in_hand) return GenerationMethod::close_gripper;

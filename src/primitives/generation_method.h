@@ -40,9 +40,13 @@ std::optional<GenerationMethod> generation_method_from_string(std::string_view t
 //   holding (the pre-condition is 3 too: the object is already in hand) with post 3: the gripper
 //   is closed already, so the motion is the post-1 row's (dmp for internal 1). Table 5 prints
 //   close_gripper for internal 1, post 3, but Experiment 2 generates the learned yo-yo motion
-//   {3, 1, 3} "by DMP"; the gripper stays closed.
+//   {3, 1, 3} "by DMP"; the gripper stays closed;
+//   periodic (the behavior was taught from a periodic demonstration, split into its cycles): it
+//   has no goal of its own, whatever its post-result says of the object, so internal 1 is the
+//   rhythmic row as with post 0.
 GenerationMethod method_for(InternalConstraint internal, Condition post,
-                            bool obstacles_present = false, bool holding = false);
+                            bool obstacles_present = false, bool holding = false,
+                            bool periodic = false);
 // The same with Table 1's numbers: InputError for internal outside 0..3 or post outside 0..4.
 GenerationMethod method_for(int internal, int post, bool obstacles_present = false,
                             bool holding = false);

@@ -1,2 +1,3 @@
 # Teaching: generalize, fit and store a behavior; Appendix E's learning dialogue.
 cogil_module(teaching SOURCES teach.cpp dialogue.cpp DEPS cogil::learning cogil::executive)
+cogil_test(teaching_test SOURCES test/teach_test.cpp DEPS cogil::teaching)

@@ -12,6 +12,7 @@
 #include "learning/dtw.h"
 #include "learning/segmentation.h"
 #include "primitives/dmp.h"
+#include "primitives/rhythmic_dmp.h"
 #include "primitives/generation_method.h"
 #include "primitives/reproduction.h"
 
@@ -226,6 +227,30 @@ std::optional<Vec3> demonstrated_displacement(const Behavior& b,
   return moved;
 }
 
+// The mean of the demonstrated cycles, each resampled uniformly in its own time and taken from its
+// own start, closed by removing the drift from start to end: the one cycle eqs 19-22 are fitted
+// to, with the cycles' mean period.
+RhythmicDmp fit_rhythmic(const std::vector<Trajectory>& cycles) {
+  constexpr std::size_t kSamples = 101;
+  Trajectory mean;
+  double period = 0;
+  Vec3 start = Vec3::Zero();
+  std::vector<Vec3> shape(kSamples, Vec3::Zero());
+  for (const Trajectory& c : cycles) {
+    const Trajectory u = resample_uniform(c, kSamples);
+    for (std::size_t k = 0; k < kSamples; ++k)
+      shape[k] += (u.points[k] - u.points.front()) / double(cycles.size());
+    start += u.points.front() / double(cycles.size());
+    period += c.duration() / double(cycles.size());
+  }
+  const Vec3 drift = shape.back() - shape.front();
+  for (std::size_t k = 0; k < kSamples; ++k) {
+    const double s = double(k) / double(kSamples - 1);
+    mean.push_back(s * period, start + shape[k] - s * drift, 0);
+  }
+  return learn_rhythmic_dmp(mean);
+}
+
 void fit_models(Lesson& lesson, const std::vector<DemonstrationFile>& files) {
   Behavior& b = lesson.behavior;
   std::vector<Trajectory> raw, trajectories;
@@ -254,6 +279,10 @@ void fit_models(Lesson& lesson, const std::vector<DemonstrationFile>& files) {
     original["rms_cm"] = lesson.dmp_rms;
     if (b.internal == InternalConstraint::same_trajectory)
       original["reproduction"] = to_json(learn_reproduction(trajectories));
+    if (b.internal == InternalConstraint::similar_dynamics && lesson.kind == LessonKind::cycles) {
+      original["rhythmic"] = to_json(fit_rhythmic(trajectories));
+      original["cycles"] = trajectories.size();
+    }
     if (b.internal == InternalConstraint::similar_dynamics ||
         b.internal == InternalConstraint::same_trajectory) {
       const auto [latent, projection] = latent_models(trajectories, options);
@@ -361,7 +390,7 @@ Json to_json(const Lesson& lesson, bool stored) {
   const Behavior& b = lesson.behavior;
   Json models = Json::array();
   const Json original = b.original_model.empty() ? Json::object() : Json::parse(b.original_model);
-  for (const char* key : {"dmp", "reproduction", "coaching"})
+  for (const char* key : {"dmp", "reproduction", "rhythmic", "coaching"})
     if (original.contains(key)) models.push_back(key);
   if (!b.latent_model.empty()) models.push_back("latent");
   if (!b.projection_matrix.empty()) models.push_back("projection");
@@ -374,7 +403,8 @@ Json to_json(const Lesson& lesson, bool stored) {
             {"examples", lesson.examples.size()},
             {"source", b.source},
             {"method",
-             to_string(method_for(b.internal, b.post, false, b.pre == Condition::object_in_hand))},
+             to_string(method_for(b.internal, b.post, false, b.pre == Condition::object_in_hand,
+                                  b.models.rhythmic.has_value()))},
             {"models", models},
             {"dmp_rms_cm", lesson.dmp_rms}};
   if (stored) j["id"] = b.id;
