@@ -77,6 +77,16 @@ void add_bench_command(CLI::App& app) {
           for (const Scene& s : scenes) plan_task(behaviors, {}, {}, robot, s, "bench", command);
         },
         5);
+    // Issue 12's budgets: a plan with avoidance (the potential field, both arms) within 2 ms, and
+    // with the global planner's way around a post within 100 ms.
+    const Command avoiding = parse_command("push the box to the right while avoiding obstacles");
+    const double field_us = median_us(
+        [&] { plan_task(behaviors, {}, {}, robot, scenes.front(), "bench", avoiding); }, n);
+    Scene post;
+    post.objects.push_back({"box", Vec3(55, -25, -46), Vec3(18, 18, 12), "yellow"});
+    post.obstacles.push_back({"post", Vec3(40, -20, -46), Vec3(4, 4, 40), "blue"});
+    const double ompl_us =
+        median_us([&] { plan_task(behaviors, {}, {}, robot, post, "bench", avoiding); }, 11);
     // Issue 4's budget: generalizing the 16 bundled reaching demonstrations (scores, features,
     // DMP, models) in under 5 ms.
     const std::vector<DemonstrationFile> reaching =
@@ -95,6 +105,8 @@ void add_bench_command(CLI::App& app) {
                          {"irs_left_us", irs[1]},
                          {"plan_us", plan},
                          {"experiment_3b_all_cases_ms", all_3b / 1000},
+                         {"plan_avoiding_field_us", field_us},
+                         {"plan_avoiding_ompl_ms", ompl_us / 1000},
                          {"dissertation_total_ms", dissertation_ms},
                          {"teach_16_reaching_ms", teach / 1000},
                          {"render_640x480_ms", render_us / 1000},

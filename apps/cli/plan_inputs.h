@@ -18,6 +18,7 @@ struct PlannedTask {
 
 struct PlanInputs {
   std::string library, scene, view, command, robot;
+  double planning_budget = GlobalPlanOptions{}.time_budget;
 
   void add_options(CLI::App* cmd) {
     cmd->add_option("--library", library, "The library file (SQLite)")->required();
@@ -28,6 +29,9 @@ struct PlanInputs {
         ->excludes(file);
     cmd->add_option("--command", command, "The command")->required();
     cmd->add_option("--robot", robot, "The robot description (URDF)");
+    cmd->add_option("--planning-budget", planning_budget,
+                    "Seconds the global planner (OMPL) may search for a way around obstacles")
+        ->capture_default_str();
   }
   // The scene file, or the scene the vision module finds in the camera's frame (eqs 11-18).
   Scene read_inputs_scene() const {
@@ -40,7 +44,11 @@ struct PlanInputs {
     return seen;
   }
   // Parse, sequence, generate, rehearse and decide.
-  PlannedTask plan(const PlanOptions& options = {}) const {
+  PlannedTask plan(PlanOptions options = {}) const {
+    if (!(planning_budget > 0))
+      throw_input_error("command line", "--planning-budget", std::to_string(planning_budget),
+                        "s is not positive");
+    options.global.time_budget = planning_budget;
     const Command parsed = parse_command(command);
     PlannedTask t{
         read_inputs_scene(), read_robot_model(robot.empty() ? default_robot_urdf() : robot), {}};

@@ -62,6 +62,30 @@ std::string what(const Rehearsal& r) {
   return s;
 }
 
+// The motion with the reach that hit an obstacle replaced by the global planner's way from its
+// start to its end (the same goal, so what follows is unchanged); nothing when the failing
+// behavior is no plain reach (it pushes or closes on the target) or no way is found.
+std::optional<std::vector<BehaviorMotion>> around_obstacles(const RobotModel& robot, Arm arm,
+                                                            std::vector<BehaviorMotion> motion,
+                                                            const Rehearsal& failed,
+                                                            const Scene& scene, const Box& target,
+                                                            const PlanOptions& options) {
+  for (BehaviorMotion& m : motion) {
+    if (m.behavior != failed.behavior) continue;
+    if (m.pushes_target || m.touches_target || m.holds_target || m.trajectory.size() < 2) break;
+    GlobalPlanOptions o = options.global;
+    o.dt = options.task_defaults.dt;
+    o.speed = options.task_defaults.speed;
+    const auto way = plan_tool_path(robot, arm, m.trajectory.points.front(),
+                                    m.trajectory.points.back(), scene, target, o);
+    if (!way) break;
+    m.trajectory = timed_path(*way, o, m.trajectory.gripper.front());
+    m.method = GenerationMethod::ompl;
+    return motion;
+  }
+  return std::nullopt;
+}
+
 std::string task_words(const Command& c) {
   std::string s = c.verb.empty() ? c.goal : c.verb + " the " + c.object;
   const std::string d = to_string(c.direction);
@@ -115,11 +139,23 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
     return generate_motion(part, t, ws.tool_position);
   };
 
-  int chosen = -1;  // index into plan.attempts
-  for (Arm arm : kArms) {
-    auto motion = generate_for(arm, sequence);
+  auto rehearse_for = [&](Arm arm, std::vector<BehaviorMotion> motion) {
     Attempt attempt{strategy_of(arm),
                     rehearse(robot, arm, motion, scene, target, options.rehearsal), motion};
+    if (attempt.rehearsal.verdict != Verdict::collision_obstacle || !task.avoid_obstacles ||
+        !options.global_planning)
+      return attempt;
+    if (auto way =
+            around_obstacles(robot, arm, motion, attempt.rehearsal, scene, target, options)) {
+      Rehearsal again = rehearse(robot, arm, *way, scene, target, options.rehearsal);
+      if (again.ok()) attempt = {strategy_of(arm), std::move(again), std::move(*way)};
+    }
+    return attempt;
+  };
+
+  int chosen = -1;  // index into plan.attempts
+  for (Arm arm : kArms) {
+    Attempt attempt = rehearse_for(arm, generate_for(arm, sequence));
     plan.attempts.push_back(std::move(attempt));
     if (chosen < 0 && plan.attempts.back().rehearsal.ok()) {
       chosen = static_cast<int>(plan.attempts.size()) - 1;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "global_planning/tool_path.h"
 #include "language/command.h"
 #include "memory/library.h"
 #include "planning/behavior_graph.h"
@@ -45,6 +46,10 @@ struct PlanOptions {
   Task task_defaults;  // push distance, clearance, speed, dt
   RehearsalOptions rehearsal;
   bool use_compensator = true;
+  // When the command asks to avoid obstacles and an arm's reach still hits one, plan the reach's
+  // way with the global planner (OMPL) and rehearse again.
+  bool global_planning = true;
+  GlobalPlanOptions global;
   // Rehearse the left arm even when the right one succeeds (to execute a forced arm, or to compare
   // the rehearsal with physics); the decision is the same.
   bool rehearse_every_arm = false;

@@ -91,11 +91,12 @@ Scene table_scene(const Json& data) {
 }
 
 PushTrial push_trial(const RobotModel& robot, const Scene& scene, const Json& data,
-                     const std::string& case_id, TrialTally& tally) {
+                     const std::string& case_id, TrialTally& tally, bool avoiding) {
   static const std::vector<Behavior> behaviors = experiment_behaviors();
   PlanOptions options;
   options.rehearse_every_arm = true;
-  const std::string command = data.value("command", "push the box to the right");
+  const std::string command = data.value("command", "push the box to the right") +
+                              (avoiding ? " while avoiding obstacles" : "");
   PushTrial t;
   t.plan =
       plan_task(behaviors, {}, {}, robot, scene, "experiment", parse_command(command), options);

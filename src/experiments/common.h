@@ -33,7 +33,7 @@ struct PushTrial {
   std::vector<ArmTrial> trials;
 };
 PushTrial push_trial(const RobotModel& robot, const Scene& scene, const Json& data,
-                     const std::string& case_id, TrialTally& tally);
+                     const std::string& case_id, TrialTally& tally, bool avoiding = false);
 std::string reported_decision(const Json& reported);
 
 }  // namespace cogil::experiment

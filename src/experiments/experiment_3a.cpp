@@ -9,7 +9,7 @@ namespace cogil {
 
 using namespace experiment;
 
-ExperimentReport experiment_3a(const RobotModel& robot) {
+ExperimentReport experiment_3a(const RobotModel& robot, bool avoiding) {
   const std::string file = data_path("experiments/3a.json");
   const Json data = read_json_file(file);
   ExperimentReport r{"3a", "Experiment 3A: push the box to the right, no obstacle (Table 6)"};
@@ -23,7 +23,8 @@ ExperimentReport experiment_3a(const RobotModel& robot) {
                   "yellow"};
     scene.objects.push_back(box);
     const int id = loc.at("location").get<int>();
-    const PushTrial trial = push_trial(robot, scene, data, "location " + std::to_string(id), tally);
+    const PushTrial trial =
+        push_trial(robot, scene, data, "location " + std::to_string(id), tally, avoiding);
     const Plan& plan = trial.plan;
     const std::string reported = reported_decision(loc.at("reported"));
     const bool agrees = reported == decision_of(plan);

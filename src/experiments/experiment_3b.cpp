@@ -7,7 +7,7 @@ namespace cogil {
 
 using namespace experiment;
 
-ExperimentReport experiment_3b(const RobotModel& robot) {
+ExperimentReport experiment_3b(const RobotModel& robot, bool avoiding) {
   const std::string file = data_path("experiments/3b.json");
   const Json data = read_json_file(file);
   ExperimentReport r{"3b",
@@ -26,7 +26,7 @@ ExperimentReport experiment_3b(const RobotModel& robot) {
     const JsonField obstacle = field.at("obstacle");
     scene.obstacles.push_back(
         {"obstacle", obstacle.at("position").vec3(), obstacle.at("size").vec3(), "blue"});
-    const PushTrial trial = push_trial(robot, scene, data, id, tally);
+    const PushTrial trial = push_trial(robot, scene, data, id, tally, avoiding);
     const Plan& plan = trial.plan;
     const std::string reported = reported_decision(c.at("reported"));
     const std::string evaluation = c.at("appendix_c").value("evaluation", "");

@@ -16,10 +16,13 @@ namespace cogil {
 std::vector<Behavior> experiment_behaviors();
 
 // 3A and 3B re-run from the settings in data/experiments/ (3a.json, 3b.json).
-ExperimentReport experiment_3a(const RobotModel& robot);
-ExperimentReport experiment_3b(const RobotModel& robot);
+ExperimentReport experiment_3a(const RobotModel& robot, bool avoiding = false);
+ExperimentReport experiment_3b(const RobotModel& robot, bool avoiding = false);
 
 // "1a", "1b", "1c", "2", "3a" or "3b"; any other id is an InputError.
-ExperimentReport run_experiment(const std::string& id, const RobotModel& robot);
+// `avoiding`: 3A and 3B are commanded "... while avoiding obstacles" (the potential field, then
+// the global planner where an arm's reach still hits an obstacle).
+ExperimentReport run_experiment(const std::string& id, const RobotModel& robot,
+                                bool avoiding = false);
 
 }  // namespace cogil

@@ -16,6 +16,7 @@ constexpr std::pair<GenerationMethod, const char*> kNames[] = {
     {GenerationMethod::potential_field_dmp, "potential_field_dmp"},
     {GenerationMethod::reproduction, "reproduction"},
     {GenerationMethod::rhythmic_dmp, "rhythmic_dmp"},
+    {GenerationMethod::ompl, "ompl"},
 };
 }  // namespace
 

@@ -47,6 +47,35 @@ TEST(PlanCli, SwitchesArmsAndExplains) {
   EXPECT_FALSE(j["message"].get<std::string>().empty());
 }
 
+// "while avoiding obstacles" changes what the robot does: the right arm's reach, which hits a tall
+// post, is planned around it (OMPL) and the attempt names the method.
+TEST(PlanCli, WhileAvoidingObstaclesNamesTheGlobalPlannersWay) {
+  TempDir dir("plan_avoid");
+  const std::string db = table4_library(dir);
+  const std::string scene = scene_file(
+      dir, "post.json",
+      R"({"table_z": -46, "objects": [{"name": "box", "position": [55, -25, -46], "size": [18, 18, 12], "color": "yellow"}],
+          "obstacles": [{"name": "post", "position": [40, -20, -46], "size": [4, 4, 40], "color": "blue"}]})");
+  const std::string plan = "plan --library " + db + " --scene " + scene + " --json --command ";
+  const CliRun plain = run_cogil(plan + "\"push the box to the right\"");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const json p = json::parse(plain.out);
+  EXPECT_EQ(p["attempts"][0]["verdict"], "collision_obstacle");
+  EXPECT_EQ(p["attempts"][0]["method"], "attractor");
+  const CliRun avoiding =
+      run_cogil(plan + "\"push the box to the right while avoiding obstacles\"");
+  ASSERT_EQ(avoiding.status, 0) << avoiding.err;
+  const json a = json::parse(avoiding.out);
+  EXPECT_EQ(a["decision"], "right");
+  EXPECT_EQ(a["attempts"][0]["method"], "ompl");
+  EXPECT_EQ(a["trajectory"][0]["method"], "ompl");
+  const CliRun zero = run_cogil(plan + "\"push the box to the right while avoiding obstacles\"" +
+                                " --planning-budget 0");
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_NE(zero.err.find("--planning-budget"), std::string::npos) << zero.err;
+  EXPECT_TRUE(zero.out.empty());
+}
+
 TEST(PlanCli, LearnWhenTheBehaviorIsMissing) {
   TempDir dir("plan_learn");
   const std::string db = dir / "empty.db";
