@@ -23,6 +23,7 @@ void add_plan_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_execute_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 void add_teach_command(CLI::App& app);
 void add_dialogue_command(CLI::App& app);
 void add_listen_command(CLI::App& app);

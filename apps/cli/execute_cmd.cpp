@@ -2,14 +2,14 @@
 
 #include "apps/cli/plan_inputs.h"
 #include "core/error.h"
-#include "execution/executor.h"
+#include "execution/calibration.h"
 #include "executive/plan_report.h"
 
 namespace cogil::cli {
 
 void add_execute_command(CLI::App& app) {
   struct Options : PlanInputs {
-    std::string arm, save;
+    std::string arm, save, body_error = "none";
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -18,12 +18,16 @@ void add_execute_command(CLI::App& app) {
   options->add_options(cmd);
   cmd->add_option("--arm", options->arm, "Force this arm, even against the rehearsal")
       ->check(CLI::IsMember({"right", "left"}));
+  cmd->add_option("--body-error", options->body_error,
+                  "The simulated body's miscalibration: none, or isac (Experiment 1C's offsets)")
+      ->check(CLI::IsMember({"none", "isac"}));
   cmd->add_option("--save", options->save, "Write the simulated trajectory (JSON) here");
   cmd->add_flag("--json", options->json, "Print one JSON document");
   cmd->callback([options] {
     PlanOptions plan_options;
     plan_options.rehearse_every_arm = !options->arm.empty();
     const PlannedTask task = options->plan(plan_options);
+    const ExecutionOptions body = body_error_options(options->body_error);
     const auto& [scene, robot, plan] = task;
     const Command& command = plan.command;
     Json report = plan_json(plan);
@@ -37,7 +41,7 @@ void add_execute_command(CLI::App& app) {
         std::cout << plan.message << "\n";
         return;
       }
-      result = execute_plan(robot, scene, *target, plan);
+      result = execute_plan(robot, scene, *target, plan, body);
     } else {
       if (plan.decision == Decision::learn)
         throw_input_error(options->scene, "--arm", options->arm,
@@ -45,8 +49,11 @@ void add_execute_command(CLI::App& app) {
       const Attempt* forced = nullptr;
       for (const Attempt& a : plan.attempts)
         if (to_string(a.arm) == options->arm) forced = &a;
+      if (!forced->skipped.empty())
+        throw_input_error(options->library, "--arm", options->arm,
+                          "cannot be forced: it " + forced->skipped);
       result = execute(robot, scene, *target, *arm_from_string(options->arm), forced->motion,
-                       forced->rehearsal.joint_path);
+                       forced->rehearsal.joint_path, body);
     }
     report["execution"] = to_json(result, false);
     if (!options->save.empty()) std::ofstream(options->save) << to_json(result, true).dump(1);

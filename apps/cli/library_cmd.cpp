@@ -1,3 +1,5 @@
+#include <cstdio>
+
 #include "apps/cli/common.h"
 #include "core/error.h"
 #include "memory/behavior_report.h"
@@ -43,10 +45,22 @@ void add_library_command(CLI::App& app) {
     const auto behaviors = library.behaviors();
     report["library"] = options->library;
     report["behaviors"] = behaviors_json(behaviors);
+    report["compensator"] = Json::array();
+    for (Arm arm : kArms) {
+      const Compensation c = library.compensation(arm);
+      report["compensator"].push_back({{"arm", to_string(arm)},
+                                       {"error", {c.error.x(), c.error.y(), c.error.z()}},
+                                       {"threshold", c.threshold}});
+    }
     if (options->json) return print_json(report);
     if (report.contains("added")) std::cout << "stored '" << options->add << "'\n";
     if (report.contains("removed")) std::cout << "removed '" << options->remove << "'\n";
     std::cout << behavior_table(behaviors);
+    for (Arm arm : kArms) {
+      const Compensation c = library.compensation(arm);
+      std::printf("compensator, %s arm: error (%.2f, %.2f, %.2f) cm, threshold %.1f cm\n",
+                  to_string(arm), c.error.x(), c.error.y(), c.error.z(), c.threshold);
+    }
   });
 }
 

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   cogil::cli::add_sequence_command(app);
   cogil::cli::add_plan_command(app);
   cogil::cli::add_execute_command(app);
+  cogil::cli::add_calibrate_command(app);
   cogil::cli::add_experiment_command(app);
   cogil::cli::add_bench_command(app);
   cogil::cli::add_demo_command(app);

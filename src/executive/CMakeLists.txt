@@ -1,2 +1,2 @@
 cogil_module(executive SOURCES executive.cpp plan_report.cpp DEPS cogil::rehearsal cogil::language)
-cogil_test(executive_test SOURCES test/executive_test.cpp DEPS cogil::executive)
+cogil_test(executive_test SOURCES test/executive_test.cpp test/compensator_threshold_test.cpp DEPS cogil::executive)

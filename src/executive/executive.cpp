@@ -1,5 +1,7 @@
 #include "executive/executive.h"
 
+#include <cstdio>
+
 #include "core/error.h"
 
 namespace cogil {
@@ -62,6 +64,10 @@ std::string what(const Rehearsal& r) {
   return s;
 }
 
+std::string what(const Attempt& a) {
+  return a.skipped.empty() ? what(a.rehearsal) : a.skipped;
+}
+
 std::string task_words(const Command& c) {
   std::string s = c.verb.empty() ? c.goal : c.verb + " the " + c.object;
   const std::string d = to_string(c.direction);
@@ -114,9 +120,28 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
     forward_kinematics(robot, arm, robot.arm(arm).home, ws);
     return generate_motion(part, t, ws.tool_position);
   };
+  // The compensator's threshold: an arm whose stored error (eq 29) exceeds it is too far off for
+  // eq 30 to correct and is left out until it is calibrated again.
+  auto over_threshold = [&](Arm arm) {
+    const Compensation& c = arm == Arm::right ? right : left;
+    if (!options.use_compensator || c.error.norm() <= c.threshold) return std::string();
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "has a stored error of %.1f cm, over its %.1f cm threshold (it needs "
+                  "calibrating: cogil calibrate)",
+                  c.error.norm(), c.threshold);
+    return std::string(why);
+  };
 
   int chosen = -1;  // index into plan.attempts
   for (Arm arm : kArms) {
+    if (std::string why = over_threshold(arm); !why.empty()) {
+      Attempt skipped{strategy_of(arm), {}, {}};
+      skipped.rehearsal.verdict = Verdict::unreachable;
+      skipped.skipped = std::move(why);
+      plan.attempts.push_back(std::move(skipped));
+      continue;
+    }
     auto motion = generate_for(arm, sequence);
     Attempt attempt{strategy_of(arm),
                     rehearse(robot, arm, motion, scene, target, options.rehearsal), motion};
@@ -126,7 +151,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
       plan.decision = arm == Arm::right ? Decision::right : Decision::left;
       plan.message = "I will " + task_words(command) + " with my " + to_string(arm) + " arm.";
       if (arm == Arm::left)
-        plan.message = "My right arm " + what(plan.attempts.front().rehearsal) + ", so I will " +
+        plan.message = "My right arm " + what(plan.attempts.front()) + ", so I will " +
                        task_words(command) + " with my left arm.";
       if (!options.rehearse_every_arm) break;
     }
@@ -146,6 +171,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
     for (const auto& part : parts) {
       bool part_ok = false;
       for (Arm arm : kArms) {
+        if (!over_threshold(arm).empty()) continue;
         auto m = generate_for(arm, part);
         if (rehearse(robot, arm, m, scene, target, options.rehearsal).ok()) {
           for (auto& x : m) {
@@ -170,9 +196,8 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
     }
   }
   plan.decision = Decision::refuse;
-  plan.message = "I cannot " + task_words(command) +
-                 ". Right arm: " + what(plan.attempts[0].rehearsal) +
-                 ". Left arm: " + what(plan.attempts[1].rehearsal) + ".";
+  plan.message = "I cannot " + task_words(command) + ". Right arm: " + what(plan.attempts[0]) +
+                 ". Left arm: " + what(plan.attempts[1]) + ".";
   return plan;
 }
 

@@ -27,6 +27,7 @@ struct Attempt {
   Strategy arm = Strategy::right;
   Rehearsal rehearsal;
   std::vector<BehaviorMotion> motion;  // what was rehearsed (single-arm attempts)
+  std::string skipped = {};  // why the arm was not rehearsed (its error over the threshold)
 };
 
 struct Plan {

@@ -19,6 +19,7 @@ Json attempt_json(const Attempt& a) {
     if (!a.rehearsal.behavior.empty()) j["behavior"] = a.rehearsal.behavior;
     if (!a.rehearsal.link.empty()) j["link"] = a.rehearsal.link;
     if (!a.rehearsal.obstacle.empty()) j["with"] = a.rehearsal.obstacle;
+    if (!a.skipped.empty()) j["reason"] = a.skipped;
   }
   return j;
 }

@@ -1,12 +1,9 @@
 #include "experiments/experiment_1c.h"
 
 #include <cstdio>
-#include <stdexcept>
 #include <tuple>
 
 #include "experiments/printed.h"
-#include "memory/library.h"
-#include "motion/task.h"
 
 namespace cogil {
 
@@ -28,34 +25,13 @@ std::vector<CompensatorCase> experiment_1c_cases() {
   return cases;
 }
 
-namespace {
-
-const Behavior& behavior(const std::vector<Behavior>& all, const std::string& name) {
-  for (const Behavior& b : all)
-    if (b.name == name) return b;
-  throw std::logic_error("Table 4 lacks '" + name + "'");
-}
-
-}  // namespace
-
 CompensatorExperiment experiment_1c(const RobotModel& robot, const ExecutionOptions& options) {
-  const std::vector<Behavior> table4 = table4_behaviors();
   CompensatorExperiment out;
   for (CompensatorCase c : experiment_1c_cases()) {
     const Box box{"box", c.box, Vec3(18, 18, 12), "yellow"};
-    Scene scene;
-    scene.objects.push_back(box);
-    Task task;
-    task.target = box;
-    task.direction = *direction_from_string(c.direction);
-    KinematicsWorkspace ws;
-    forward_kinematics(robot, c.arm, robot.arm(c.arm).home, ws);
-    const std::vector<Behavior> sequence{behavior(table4, "reaching"),
-                                         behavior(table4, "pushing " + c.direction)};
     auto reach = [&](const Vec3& compensation) {
-      task.compensation = compensation;
-      const BehaviorMotion m = generate_motion(sequence, task, ws.tool_position).front();
-      return execute(robot, scene, box, c.arm, {m}, {}, options);
+      return execute_reach(robot, c.arm, box, *direction_from_string(c.direction), compensation,
+                           options);
     };
     const ExecutionResult without = reach(Vec3::Zero());
     c.desired = without.reach_commanded;

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/json_field.h"
-#include "execution/compensator.h"
+#include "execution/calibration.h"
 #include "experiments/table.h"
 
 namespace cogil {
