@@ -113,12 +113,23 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   task.obstacles = scene.obstacles;
   task.avoid_obstacles = command.wants("avoid", "obstacles");
 
-  auto generate_for = [&](Arm arm, const std::vector<Behavior>& part) {
+  auto generate_for = [&](Arm arm, const std::vector<Behavior>& part, bool compensate = true) {
     Task t = task;
-    if (options.use_compensator) t.compensation = (arm == Arm::right ? right : left).error;
+    if (options.use_compensator && compensate)
+      t.compensation = (arm == Arm::right ? right : left).error;
     KinematicsWorkspace ws;
     forward_kinematics(robot, arm, robot.arm(arm).home, ws);
     return generate_motion(part, t, ws.tool_position);
+  };
+  // Eq 30 corrects the body, not the internal model: the rehearsal judges the motion the corrected
+  // body is expected to make, the uncompensated one. Its joint path is that motion's, so the
+  // executor solves the compensated via points itself.
+  auto rehearse_for = [&](Arm arm, const std::vector<Behavior>& part) {
+    Rehearsal r =
+        rehearse(robot, arm, generate_for(arm, part, false), scene, target, options.rehearsal);
+    if (options.use_compensator && !(arm == Arm::right ? right : left).error.isZero())
+      r.joint_path.clear();
+    return r;
   };
   // The compensator's threshold: an arm whose stored error (eq 29) exceeds it is too far off for
   // eq 30 to correct and is left out until it is calibrated again.
@@ -143,8 +154,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
       continue;
     }
     auto motion = generate_for(arm, sequence);
-    Attempt attempt{strategy_of(arm),
-                    rehearse(robot, arm, motion, scene, target, options.rehearsal), motion};
+    Attempt attempt{strategy_of(arm), rehearse_for(arm, sequence), motion};
     plan.attempts.push_back(std::move(attempt));
     if (chosen < 0 && plan.attempts.back().rehearsal.ok()) {
       chosen = static_cast<int>(plan.attempts.size()) - 1;
@@ -173,7 +183,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
       for (Arm arm : kArms) {
         if (!over_threshold(arm).empty()) continue;
         auto m = generate_for(arm, part);
-        if (rehearse(robot, arm, m, scene, target, options.rehearsal).ok()) {
+        if (rehearse_for(arm, part).ok()) {
           for (auto& x : m) {
             motion.push_back(std::move(x));
             arms.push_back(arm);

@@ -61,6 +61,33 @@ TEST(CalibrateCli, StoresTheMeasuredErrorAndPlanAppliesIt) {
     EXPECT_NEAR(after[k].get<double>() - before[k].get<double>(), error[k].get<double>(), 1e-6);
 }
 
+// Experiment 3A's location 1 on the miscalibrated body: the push touches the box early without
+// the compensator and succeeds once the arm is calibrated.
+TEST(CalibrateCli, TheCalibratedMiscalibratedBodyPushesTheBox) {
+  TempDir dir("calibrate_push");
+  const std::string db = table4_library(dir);
+  const std::string scene = dir / "s.json";
+  write_file(
+      scene,
+      R"({"table_z": -46, "objects": [{"name": "box", "position": [40, -40, -46], "size": [18, 18, 12]}]})");
+  const std::string execute = "execute --library " + db + " --scene " + scene +
+                              " --command \"push the box to the right\" --body-error isac --json";
+  CliRun r = run_cogil(execute);
+  ASSERT_EQ(r.status, 0) << r.err;
+  json j = json::parse(r.out);
+  EXPECT_EQ(j["decision"], "right");
+  EXPECT_FALSE(j["execution"]["success"]);
+  EXPECT_TRUE(j["execution"]["early_target_contact"]);
+
+  ASSERT_EQ(run_cogil("calibrate --library " + db + " --arm right --body-error isac").status, 0);
+  r = run_cogil(execute);
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = json::parse(r.out);
+  EXPECT_EQ(j["decision"], "right");
+  EXPECT_TRUE(j["execution"]["success"]) << j["execution"].dump();
+  EXPECT_FALSE(j["execution"]["early_target_contact"]);
+}
+
 TEST(CalibrateCli, ACalibratedBodyMeasuresAlmostNothing) {
   TempDir dir("calibrate_none");
   const CliRun r = run_cogil("calibrate --library " + (dir / "lib.db") + " --arm left --json");
