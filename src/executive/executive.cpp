@@ -1,5 +1,7 @@
 #include "executive/executive.h"
 
+#include <cstdio>
+
 #include "core/error.h"
 
 namespace cogil {
@@ -86,6 +88,10 @@ std::optional<std::vector<BehaviorMotion>> around_obstacles(const RobotModel& ro
   return std::nullopt;
 }
 
+std::string what(const Attempt& a) {
+  return a.skipped.empty() ? what(a.rehearsal) : a.skipped;
+}
+
 std::string task_words(const Command& c) {
   std::string s = c.verb.empty() ? c.goal : c.verb + " the " + c.object;
   const std::string d = to_string(c.direction);
@@ -131,17 +137,42 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   task.obstacles = scene.obstacles;
   task.avoid_obstacles = command.wants("avoid", "obstacles");
 
-  auto generate_for = [&](Arm arm, const std::vector<Behavior>& part) {
+  auto generate_for = [&](Arm arm, const std::vector<Behavior>& part, bool compensate = true) {
     Task t = task;
-    if (options.use_compensator) t.compensation = (arm == Arm::right ? right : left).error;
+    if (options.use_compensator && compensate)
+      t.compensation = (arm == Arm::right ? right : left).error;
     KinematicsWorkspace ws;
     forward_kinematics(robot, arm, robot.arm(arm).home, ws);
     return generate_motion(part, t, ws.tool_position);
   };
+  // Eq 30 corrects the body, not the internal model: the rehearsal judges the motion the corrected
+  // body is expected to make, the uncompensated one. Its joint path is that motion's, so the
+  // executor solves the compensated via points itself.
+  auto rehearse_for = [&](Arm arm, const std::vector<Behavior>& part) {
+    Rehearsal r =
+        rehearse(robot, arm, generate_for(arm, part, false), scene, target, options.rehearsal);
+    if (options.use_compensator && !(arm == Arm::right ? right : left).error.isZero())
+      r.joint_path.clear();
+    return r;
+  };
+  // The compensator's threshold: an arm whose stored error (eq 29) exceeds it is too far off for
+  // eq 30 to correct and is left out until it is calibrated again.
+  auto over_threshold = [&](Arm arm) {
+    const Compensation& c = arm == Arm::right ? right : left;
+    if (!options.use_compensator || c.error.norm() <= c.threshold) return std::string();
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "has a stored error of %.1f cm, over its %.1f cm threshold (it needs "
+                  "calibrating: cogil calibrate)",
+                  c.error.norm(), c.threshold);
+    return std::string(why);
+  };
 
-  auto rehearse_for = [&](Arm arm, std::vector<BehaviorMotion> motion) {
-    Attempt attempt{strategy_of(arm),
-                    rehearse(robot, arm, motion, scene, target, options.rehearsal), motion};
+  // An arm's attempt; where the command asks to avoid obstacles and a reach still hits one, the
+  // global planner's way around it, rehearsed again.
+  auto attempt_for = [&](Arm arm, const std::vector<Behavior>& part) {
+    std::vector<BehaviorMotion> motion = generate_for(arm, part);
+    Attempt attempt{strategy_of(arm), rehearse_for(arm, part), motion};
     if (attempt.rehearsal.verdict != Verdict::collision_obstacle || !task.avoid_obstacles ||
         !options.global_planning)
       return attempt;
@@ -155,14 +186,21 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
 
   int chosen = -1;  // index into plan.attempts
   for (Arm arm : kArms) {
-    Attempt attempt = rehearse_for(arm, generate_for(arm, sequence));
+    if (std::string why = over_threshold(arm); !why.empty()) {
+      Attempt skipped{strategy_of(arm), {}, {}};
+      skipped.rehearsal.verdict = Verdict::unreachable;
+      skipped.skipped = std::move(why);
+      plan.attempts.push_back(std::move(skipped));
+      continue;
+    }
+    Attempt attempt = attempt_for(arm, sequence);
     plan.attempts.push_back(std::move(attempt));
     if (chosen < 0 && plan.attempts.back().rehearsal.ok()) {
       chosen = static_cast<int>(plan.attempts.size()) - 1;
       plan.decision = arm == Arm::right ? Decision::right : Decision::left;
       plan.message = "I will " + task_words(command) + " with my " + to_string(arm) + " arm.";
       if (arm == Arm::left)
-        plan.message = "My right arm " + what(plan.attempts.front().rehearsal) + ", so I will " +
+        plan.message = "My right arm " + what(plan.attempts.front()) + ", so I will " +
                        task_words(command) + " with my left arm.";
       if (!options.rehearse_every_arm) break;
     }
@@ -182,8 +220,9 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
     for (const auto& part : parts) {
       bool part_ok = false;
       for (Arm arm : kArms) {
+        if (!over_threshold(arm).empty()) continue;
         auto m = generate_for(arm, part);
-        if (rehearse(robot, arm, m, scene, target, options.rehearsal).ok()) {
+        if (rehearse_for(arm, part).ok()) {
           for (auto& x : m) {
             motion.push_back(std::move(x));
             arms.push_back(arm);
@@ -206,9 +245,8 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
     }
   }
   plan.decision = Decision::refuse;
-  plan.message = "I cannot " + task_words(command) +
-                 ". Right arm: " + what(plan.attempts[0].rehearsal) +
-                 ". Left arm: " + what(plan.attempts[1].rehearsal) + ".";
+  plan.message = "I cannot " + task_words(command) + ". Right arm: " + what(plan.attempts[0]) +
+                 ". Left arm: " + what(plan.attempts[1]) + ".";
   return plan;
 }
 
