@@ -20,13 +20,13 @@ const RobotModel& robot() {
 
 // A box somewhere on the table in front of ISAC, in half the scenes an obstacle near it (beside,
 // ahead or behind, of Exp. 3B's sizes), never interpenetrating.
-Scene random_scene(std::mt19937& rng) {
+Scene random_scene(std::mt19937& rng, double with_obstacle = 0.5) {
   std::uniform_real_distribution<double> x(30, 75), y(-60, 60), near(-30, 30), coin(0, 1);
   const double sizes[] = {1, 5, 10, 20};
   for (;;) {
     Scene scene;
     scene.objects.push_back({"box", Vec3(x(rng), y(rng), -46), Vec3(18, 18, 12), "yellow"});
-    if (coin(rng) < 0.5) {
+    if (coin(rng) < with_obstacle) {
       const double s = sizes[std::uniform_int_distribution<int>(0, 3)(rng)];
       const Vec3 at = scene.objects[0].position + Vec3(near(rng), near(rng), 0);
       scene.obstacles.push_back({"obstacle", at, Vec3(s, s, 20), "blue"});
@@ -37,6 +37,39 @@ Scene random_scene(std::mt19937& rng) {
     } catch (const InputError&) {
     }
   }
+}
+
+// Every scene has an obstacle and every command says "while avoiding obstacles": the potential
+// field and, where a reach still hits the obstacle, the global planner's way, each rehearsed and
+// then executed on the body.
+TEST(BodyExperiments, AvoidingMotionsAreNeverUnsafeOnRandomScenesWithObstacles) {
+  std::mt19937 rng(2026);
+  const std::vector<Behavior> behaviors = experiment_behaviors();
+  PlanOptions options;
+  options.rehearse_every_arm = true;
+  const char* commands[] = {"push the box to the right", "push the box to the left",
+                            "push the box forward"};
+  TrialTally tally;
+  int ompl = 0;
+  for (int i = 0; i < 40; ++i) {
+    const Scene scene = random_scene(rng, 1.0);
+    const std::string command = commands[std::uniform_int_distribution<int>(0, 2)(rng)] +
+                                std::string(" while avoiding obstacles");
+    const Plan plan = plan_task(behaviors, {}, {}, robot(), scene, "random scene",
+                                parse_command(command), options);
+    for (const Attempt& a : plan.attempts)
+      ompl += a.rehearsal.ok() && !a.motion.empty() &&
+              a.motion.front().method == GenerationMethod::ompl;
+    const std::vector<ArmTrial> trials = arm_trials(robot(), scene, scene.objects[0], plan);
+    const std::string id = "scene " + std::to_string(i) + " (" + command + ")";
+    tally.add(id, trials);
+    for (const ArmTrial& t : trials)
+      EXPECT_FALSE(t.unsafe()) << id << ", box at " << scene.objects[0].position.transpose() << ", "
+                               << t.arm << ": " << describe(trials);
+  }
+  std::cerr << tally.markdown() << "\napproved ways of the global planner: " << ompl << "\n";
+  EXPECT_EQ(tally.unsafe, 0);
+  EXPECT_GE(tally.agreement(), 0.95);
 }
 
 TEST(BodyExperiments, TheRehearsalNeverApprovesAnUnsafeMotionOnRandomScenes) {
