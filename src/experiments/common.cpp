@@ -12,12 +12,7 @@
 namespace cogil {
 
 std::vector<Behavior> experiment_behaviors() {
-  std::vector<Behavior> all(2);
-  all[0].name = kStarting;
-  all[1].name = kEnding;
-  all[1].pre = Condition::terminal;
-  for (const Behavior& b : table4_behaviors()) all.push_back(b);
-  return all;
+  return table4_library();
 }
 
 const DemoSet& bundled_set(const std::vector<DemoSet>& sets, const std::string& name) {

@@ -260,4 +260,11 @@ std::vector<Behavior> table4_behaviors() {
   return behaviors;
 }
 
+std::vector<Behavior> table4_library() {
+  std::vector<Behavior> all{terminal(kStarting, Condition::unnecessary),
+                            terminal(kEnding, Condition::terminal)};
+  for (Behavior& b : table4_behaviors()) all.push_back(std::move(b));
+  return all;
+}
+
 }  // namespace cogil

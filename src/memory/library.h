@@ -75,5 +75,8 @@ class BehaviorLibrary {
 // Table 4 of the dissertation, with yo-yo motion's internal constraint read as 1 (keep similar
 // dynamics), as the text and Experiment 2 say (DESIGN.md), instead of the table's 2.
 std::vector<Behavior> table4_behaviors();
+// The library of Experiment 3: "starting", "ending" and Table 4's behaviors, as a fresh library
+// holds them after Table 4 was entered.
+std::vector<Behavior> table4_library();
 
 }  // namespace cogil

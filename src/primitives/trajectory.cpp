@@ -76,6 +76,18 @@ Trajectory trajectory_of(const Demonstration& d) {
   return t;
 }
 
+double oscillation_period(const Trajectory& t, int axis) {
+  double mean = 0;
+  for (const Vec3& p : t.points) mean += p[axis] / double(t.size());
+  std::vector<double> ups;
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    const double a = t.points[k - 1][axis] - mean, b = t.points[k][axis] - mean;
+    if (a < 0 && b >= 0)
+      ups.push_back(t.times[k - 1] + (t.times[k] - t.times[k - 1]) * -a / (b - a));
+  }
+  return ups.size() < 2 ? 0 : (ups.back() - ups.front()) / double(ups.size() - 1);
+}
+
 Trajectory resample_uniform(const Trajectory& trajectory, std::size_t count) {
   if (count < 2) throw_input_error("resample", "count", std::to_string(count), "is below 2");
   if (trajectory.empty()) throw_input_error("resample", "trajectory", "", "is empty");

@@ -36,6 +36,10 @@ double gripper_at(const Trajectory& trajectory, double t);
 // The hand path and gripper of a demonstration, its time counted from the first sample.
 Trajectory trajectory_of(const Demonstration& demonstration);
 
+// The period of an oscillating motion along `axis` (0 x, 1 y, 2 z): the mean time between upward
+// crossings of its mean, interpolated between samples; 0 with fewer than two crossings.
+double oscillation_period(const Trajectory& trajectory, int axis = 2);
+
 Trajectory resample_uniform(const Trajectory& trajectory, std::size_t count);
 // Evenly spaced by `dt` from the first time; the last point is the trajectory's end.
 Trajectory resample_dt(const Trajectory& trajectory, double dt);

@@ -10,13 +10,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string table4_library(const TempDir& dir) {
-  const std::string db = dir / "lib.db";
-  run_cogil("library --library " + db + " --add reaching --pre 0 --internal 0 --post 1");
-  run_cogil("library --library " + db + " --add \"pushing right\" --pre 1 --internal 0 --post 1");
-  return db;
-}
-
 json reach_end(const std::string& db, const std::string& scene) {
   const CliRun r = run_cogil("plan --library " + db + " --scene " + scene +
                              " --command \"push the box to the right\" --json");

@@ -9,13 +9,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string table4_library(const TempDir& dir) {
-  const std::string db = dir / "lib.db";
-  run_cogil("library --library " + db + " --add reaching --pre 0 --internal 0 --post 1");
-  run_cogil("library --library " + db + " --add \"pushing right\" --pre 1 --internal 0 --post 1");
-  return db;
-}
-
 std::string scene_file(const TempDir& dir, const std::string& name, const std::string& body) {
   const std::string path = dir / name;
   write_file(path, body);

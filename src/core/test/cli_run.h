@@ -70,6 +70,14 @@ inline CliRun run_with_input(const std::string& args, const std::string& input_f
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
 
+// DIR/lib.db holding reaching and pushing right (Table 4), entered through `cogil library --add`.
+inline std::string table4_library(const TempDir& dir) {
+  const std::string db = dir / "lib.db";
+  run_cogil("library --library " + db + " --add reaching --pre 0 --internal 0 --post 1");
+  run_cogil("library --library " + db + " --add \"pushing right\" --pre 1 --internal 0 --post 1");
+  return db;
+}
+
 inline void write_file(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }

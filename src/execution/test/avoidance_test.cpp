@@ -9,15 +9,6 @@
 namespace cogil {
 namespace {
 
-std::vector<Behavior> table4_library() {
-  std::vector<Behavior> all(2);
-  all[0].name = kStarting;
-  all[1].name = kEnding;
-  all[1].pre = Condition::terminal;
-  for (const Behavior& b : table4_behaviors()) all.push_back(b);
-  return all;
-}
-
 // A tall thin post beside the right hand's way to the push.
 Scene post_scene() {
   Scene s;

@@ -9,11 +9,7 @@ namespace {
 // executive leaves that arm out and says why.
 TEST(ExecutiveCompensator, AnArmOverItsThresholdIsNotUsed) {
   const RobotModel robot = read_robot_model(default_robot_urdf());
-  std::vector<Behavior> behaviors(2);
-  behaviors[0].name = kStarting;
-  behaviors[1].name = kEnding;
-  behaviors[1].pre = Condition::terminal;
-  for (const Behavior& b : table4_behaviors()) behaviors.push_back(b);
+  const std::vector<Behavior> behaviors = table4_library();
   Scene scene;
   scene.objects.push_back({"box", Vec3(40, 0, -46), Vec3(18, 18, 12), "yellow"});
   const Command command = parse_command("push the box to the right");

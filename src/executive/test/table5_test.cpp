@@ -80,20 +80,6 @@ Trajectory bouncing(double period, int cycles, const Vec3& at) {
   return t;
 }
 
-// The mean time between upward crossings of z's mean, interpolated between via points.
-double period_of(const Trajectory& t) {
-  double mean = 0;
-  for (const Vec3& p : t.points) mean += p.z() / double(t.size());
-  std::vector<double> ups;
-  for (std::size_t k = 1; k < t.size(); ++k) {
-    const double a = t.points[k - 1].z() - mean, b = t.points[k].z() - mean;
-    if (a < 0 && b >= 0)
-      ups.push_back(t.times[k - 1] + (t.times[k] - t.times[k - 1]) * -a / (b - a));
-  }
-  if (ups.size() < 2) return 0;
-  return (ups.back() - ups.front()) / double(ups.size() - 1);
-}
-
 const BehaviorMotion& motion_of(const std::vector<BehaviorMotion>& motion,
                                 const std::string& name) {
   for (const BehaviorMotion& m : motion)
@@ -170,7 +156,7 @@ TEST(Table5, APeriodicBehaviorIsTheRhythmicDmpWithTheDemonstratedPeriod) {
   const BehaviorMotion& b = motion_of(m, "bouncing");
   ASSERT_EQ(b.method, M::rhythmic_dmp);
   EXPECT_NEAR(b.trajectory.duration(), 4 * period, 0.11);
-  EXPECT_NEAR(period_of(b.trajectory), period, 0.05 * period);
+  EXPECT_NEAR(oscillation_period(b.trajectory), period, 0.05 * period);
   double lo = 1e9, hi = -1e9;
   for (const Vec3& p : b.trajectory.points) lo = std::min(lo, p.z()), hi = std::max(hi, p.z());
   EXPECT_NEAR(hi - lo, 10.0, 1.5);  // the demonstrated amplitude, 5 cm either side

@@ -39,67 +39,60 @@ Scene random_scene(std::mt19937& rng, double with_obstacle = 0.5) {
   }
 }
 
-// Every scene has an obstacle and every command says "while avoiding obstacles": the potential
-// field and, where a reach still hits the obstacle, the global planner's way, each rehearsed and
-// then executed on the body.
-TEST(BodyExperiments, AvoidingMotionsAreNeverUnsafeOnRandomScenesWithObstacles) {
-  std::mt19937 rng(2026);
+struct RandomTrials {
+  TrialTally tally;
+  int approved = 0;  // arm trials the rehearsal approved
+  int ompl = 0;      // of them, with the global planner's way
+};
+
+// `scenes` seeded random scenes (an obstacle in each with probability `with_obstacle`), a push
+// each in a random direction, the command followed by `suffix`; every rehearsed arm executed.
+RandomTrials random_trials(unsigned seed, int scenes, double with_obstacle,
+                           const std::string& suffix) {
+  std::mt19937 rng(seed);
   const std::vector<Behavior> behaviors = experiment_behaviors();
   PlanOptions options;
   options.rehearse_every_arm = true;
   const char* commands[] = {"push the box to the right", "push the box to the left",
                             "push the box forward"};
-  TrialTally tally;
-  int ompl = 0;
-  for (int i = 0; i < 40; ++i) {
-    const Scene scene = random_scene(rng, 1.0);
-    const std::string command = commands[std::uniform_int_distribution<int>(0, 2)(rng)] +
-                                std::string(" while avoiding obstacles");
+  RandomTrials out;
+  for (int i = 0; i < scenes; ++i) {
+    const Scene scene = random_scene(rng, with_obstacle);
+    const std::string command = commands[std::uniform_int_distribution<int>(0, 2)(rng)] + suffix;
     const Plan plan = plan_task(behaviors, {}, {}, robot(), scene, "random scene",
                                 parse_command(command), options);
     for (const Attempt& a : plan.attempts)
-      ompl += a.rehearsal.ok() && !a.motion.empty() &&
-              a.motion.front().method == GenerationMethod::ompl;
+      out.ompl += a.rehearsal.ok() && !a.motion.empty() &&
+                  a.motion.front().method == GenerationMethod::ompl;
     const std::vector<ArmTrial> trials = arm_trials(robot(), scene, scene.objects[0], plan);
     const std::string id = "scene " + std::to_string(i) + " (" + command + ")";
-    tally.add(id, trials);
-    for (const ArmTrial& t : trials)
-      EXPECT_FALSE(t.unsafe()) << id << ", box at " << scene.objects[0].position.transpose() << ", "
-                               << t.arm << ": " << describe(trials);
-  }
-  std::cerr << tally.markdown() << "\napproved ways of the global planner: " << ompl << "\n";
-  EXPECT_EQ(tally.unsafe, 0);
-  EXPECT_GE(tally.agreement(), 0.95);
-}
-
-TEST(BodyExperiments, TheRehearsalNeverApprovesAnUnsafeMotionOnRandomScenes) {
-  std::mt19937 rng(2013);
-  const std::vector<Behavior> behaviors = experiment_behaviors();
-  PlanOptions options;
-  options.rehearse_every_arm = true;
-  const char* commands[] = {"push the box to the right", "push the box to the left",
-                            "push the box forward"};
-  TrialTally tally;
-  int approved = 0;
-  constexpr int kScenes = 60;
-  for (int i = 0; i < kScenes; ++i) {
-    const Scene scene = random_scene(rng);
-    const std::string command = commands[std::uniform_int_distribution<int>(0, 2)(rng)];
-    const Plan plan = plan_task(behaviors, {}, {}, robot(), scene, "random scene",
-                                parse_command(command), options);
-    const std::vector<ArmTrial> trials = arm_trials(robot(), scene, scene.objects[0], plan);
-    const std::string id = "scene " + std::to_string(i) + " (" + command + ")";
-    tally.add(id, trials);
+    out.tally.add(id, trials);
     for (const ArmTrial& t : trials) {
-      approved += t.approved();
+      out.approved += t.approved();
       EXPECT_FALSE(t.unsafe()) << id << ", box at " << scene.objects[0].position.transpose() << ", "
                                << t.arm << ": " << describe(trials);
     }
   }
-  std::cerr << tally.markdown();
-  EXPECT_EQ(tally.unsafe, 0);
-  EXPECT_GE(tally.agreement(), 0.95);
-  EXPECT_GE(approved, kScenes / 2);  // the scenes exercise the approvals, not only rejections
+  std::cerr << out.tally.markdown() << "\napproved ways of the global planner: " << out.ompl
+            << "\n";
+  return out;
+}
+
+TEST(BodyExperiments, TheRehearsalNeverApprovesAnUnsafeMotionOnRandomScenes) {
+  constexpr int kScenes = 60;
+  const RandomTrials r = random_trials(2013, kScenes, 0.5, "");
+  EXPECT_EQ(r.tally.unsafe, 0);
+  EXPECT_GE(r.tally.agreement(), 0.95);
+  EXPECT_GE(r.approved, kScenes / 2);  // the scenes exercise the approvals, not only rejections
+}
+
+// Every scene has an obstacle and every command says "while avoiding obstacles": the potential
+// field and, where a reach still hits the obstacle, the global planner's way, each rehearsed and
+// then executed on the body.
+TEST(BodyExperiments, AvoidingMotionsAreNeverUnsafeOnRandomScenesWithObstacles) {
+  const RandomTrials r = random_trials(2026, 40, 1.0, " while avoiding obstacles");
+  EXPECT_EQ(r.tally.unsafe, 0);
+  EXPECT_GE(r.tally.agreement(), 0.95);
 }
 
 // A rejected arm is forced and its physics reported: Exp. 3A's location 3, where the right arm

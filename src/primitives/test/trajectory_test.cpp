@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.h"
 #include "test_demos.h"
 
@@ -55,4 +57,19 @@ TEST(Trajectory, DifferentiatesExactlyForQuadratics) {
 }
 
 }  // namespace
+TEST(Trajectory, OscillationPeriodOfASineIsItsPeriod) {
+  for (double period : {0.4, 0.9, 2.5}) {
+    Trajectory t;
+    for (int k = 0; k <= 400; ++k) {
+      const double time = 4 * period * k / 400.0;
+      t.push_back(time, Vec3(0, 0, 3 + 2 * std::sin(2 * M_PI * time / period + 0.3)), 0);
+    }
+    EXPECT_NEAR(oscillation_period(t), period, 1e-3 * period);
+  }
+  Trajectory still;
+  still.push_back(0, Vec3::Zero(), 0);
+  still.push_back(1, Vec3::Zero(), 0);
+  EXPECT_EQ(oscillation_period(still), 0.0);
+}
+
 }  // namespace cogil

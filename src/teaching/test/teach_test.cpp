@@ -25,19 +25,6 @@ std::vector<DemonstrationFile> bundled(const std::string& set, const std::string
   throw std::logic_error("no bundled set " + set);
 }
 
-// The mean time between upward crossings of z's mean, interpolated between via points.
-double period_of(const Trajectory& t) {
-  double mean = 0;
-  for (const Vec3& p : t.points) mean += p.z() / double(t.size());
-  std::vector<double> ups;
-  for (std::size_t k = 1; k < t.size(); ++k) {
-    const double a = t.points[k - 1].z() - mean, b = t.points[k].z() - mean;
-    if (a < 0 && b >= 0)
-      ups.push_back(t.times[k - 1] + (t.times[k] - t.times[k - 1]) * -a / (b - a));
-  }
-  return ups.size() < 2 ? 0 : (ups.back() - ups.front()) / double(ups.size() - 1);
-}
-
 TEST(Teaching, APeriodicDemonstrationMovesWithItsPeriodUnderAnyName) {
   const auto files = bundled("yoyo_cyclic", "bouncing");
   const Lesson lesson = learn_behavior("bouncing", files, {});
@@ -54,7 +41,7 @@ TEST(Teaching, APeriodicDemonstrationMovesWithItsPeriodUnderAnyName) {
   const auto motion = generate_motion({lesson.behavior}, task, Vec3(45, -30, -20));
   ASSERT_EQ(motion.size(), 1u);
   EXPECT_EQ(motion[0].method, GenerationMethod::rhythmic_dmp);
-  EXPECT_NEAR(period_of(motion[0].trajectory), demonstrated, 0.05 * demonstrated);
+  EXPECT_NEAR(oscillation_period(motion[0].trajectory), demonstrated, 0.05 * demonstrated);
   EXPECT_NEAR(motion[0].trajectory.duration(), double(cycles.size()) * demonstrated,
               0.1 * demonstrated + task.dt);
 }
