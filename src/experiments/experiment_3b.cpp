@@ -2,6 +2,7 @@
 #include "core/files.h"
 #include "experiments/common.h"
 #include "experiments/experiments.h"
+#include "experiments/tables_21_22.h"
 
 namespace cogil {
 
@@ -17,6 +18,7 @@ ExperimentReport experiment_3b(const RobotModel& robot, bool avoiding) {
           {"case", "decision", "attempts", "Tables 7-14", "Appendix C", "checked feasible",
            "agrees", "physics"});
   int agree = 0, n = 0;
+  std::vector<CaseOutcome> outcomes;
   TrialTally tally;
   for (const Json& c : data.at("cases")) {
     Scene scene = table_scene(data);
@@ -35,6 +37,7 @@ ExperimentReport experiment_3b(const RobotModel& robot, bool avoiding) {
                           plan.decision == Decision::both;
     const bool agrees = feasible == expected_feasible;
     agree += agrees;
+    outcomes.push_back({id, feasible, agrees});
     ++n;
     r.rows.push_back({{"id", id},
                       {"decision", decision_of(plan)},
@@ -53,6 +56,7 @@ ExperimentReport experiment_3b(const RobotModel& robot, bool avoiding) {
                  std::to_string(agree) + " of " + std::to_string(n) + " cases.",
              tally.markdown()};
   r.tables.push_back(std::move(t));
+  for (Table& rates : tables_21_22(outcomes)) r.tables.push_back(std::move(rates));
   return r;
 }
 

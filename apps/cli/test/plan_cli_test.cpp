@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <nlohmann/json.hpp>
 
 #include "core/test/cli_run.h"
@@ -157,6 +159,22 @@ TEST(ExperimentCli, ThreeAAndThreeBAgreeWithTheDissertationAndWithPhysics) {
   expect_safe_rehearsal(j, trials, agree);
   EXPECT_EQ(trials, 2 * (10 + 128));
   EXPECT_GE(agree, 262);
+  // Tables 21 and 22: 8 locations of 16 cases, 4 obstacle sizes of 32, each beside the printed
+  // rates; their feasible cases add up to the experiment's.
+  int feasible = 0;
+  for (const json& row : j["rows"]) feasible += row["decision"] != "refuse";
+  for (const auto& [table, groups, cases] :
+       {std::tuple{"3b_table21", 8, 16}, std::tuple{"3b_table22", 4, 32}}) {
+    const json t = json::parse(slurp(dir / ("out/" + std::string(table) + ".json")));
+    ASSERT_EQ(t["rows"].size(), static_cast<std::size_t>(groups)) << table;
+    double feasible_cases = 0;
+    for (const json& row : t["rows"]) {
+      EXPECT_EQ(row["cases"], cases) << table;
+      EXPECT_FALSE(row["dissertation feasibility"].get<std::string>().empty()) << table;
+      feasible_cases += row["feasibility %"].get<double>() * cases / 100;
+    }
+    EXPECT_NEAR(feasible_cases, feasible, 1e-6) << table;
+  }
   EXPECT_EQ(run_cogil("experiment 9z --out " + (dir / "out")).status, 2);
 }
 
