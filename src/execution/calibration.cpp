@@ -5,27 +5,16 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "motion/task.h"
 
 namespace cogil {
 
-namespace {
-
-const Behavior& table4(const std::vector<Behavior>& all, const std::string& name) {
-  for (const Behavior& b : all)
-    if (b.name == name) return b;
-  throw std::logic_error("Table 4 lacks '" + name + "'");
-}
-
-Json vec(const Vec3& p) {
-  return Json::array({p.x(), p.y(), p.z()});
-}
-
-}  // namespace
-
 ExecutionResult execute_reach(const RobotModel& robot, Arm arm, const Box& box, Direction direction,
                               const Vec3& compensation, const ExecutionOptions& options) {
-  static const std::vector<Behavior> behaviors = table4_behaviors();
+  // Table 4's reaching {0, 0, 1} and pushing {1, 0, 1}, by their features.
+  static const Behavior reaching = manual_behavior("reach", table1(0, 0, 1));
+  static const Behavior pushing = manual_behavior("push", table1(1, 0, 1));
   Scene scene;
   scene.objects.push_back(box);
   Task task;
@@ -34,11 +23,7 @@ ExecutionResult execute_reach(const RobotModel& robot, Arm arm, const Box& box, 
   task.compensation = compensation;
   KinematicsWorkspace ws;
   forward_kinematics(robot, arm, robot.arm(arm).home, ws);
-  const std::string push = std::string("pushing ") + to_string(direction);
-  const BehaviorMotion reach =
-      generate_motion({table4(behaviors, "reaching"), table4(behaviors, push)}, task,
-                      ws.tool_position)
-          .front();
+  const BehaviorMotion reach = generate_motion({reaching, pushing}, task, ws.tool_position).front();
   return execute(robot, scene, box, arm, {reach}, {}, options);
 }
 
@@ -94,14 +79,14 @@ StoredCalibration store_calibration(BehaviorLibrary& library, const Calibration&
 Json to_json(const Calibration& c, const StoredCalibration& s) {
   Json probes = Json::array();
   for (const Probe& p : c.probes)
-    probes.push_back({{"block", vec(p.block.position)},
-                      {"desired", vec(p.desired)},
-                      {"actual", vec(p.actual)},
-                      {"error", vec(p.error)},
+    probes.push_back({{"block", to_json(p.block.position)},
+                      {"desired", to_json(p.desired)},
+                      {"actual", to_json(p.actual)},
+                      {"error", to_json(p.error)},
                       {"magnitude", p.error.norm()},
-                      {"encoder_error", vec(p.encoder_error)}});
-  Json j = {{"arm", to_string(c.arm)}, {"error", vec(c.error)}, {"magnitude", c.magnitude()},
-            {"spread", c.spread},      {"probes", probes},      {"stored", s.stored},
+                      {"encoder_error", to_json(p.encoder_error)}});
+  Json j = {{"arm", to_string(c.arm)}, {"error", to_json(c.error)}, {"magnitude", c.magnitude()},
+            {"spread", c.spread},      {"probes", probes},          {"stored", s.stored},
             {"threshold", s.threshold}};
   if (!s.stored) j["reason"] = s.reason;
   return j;

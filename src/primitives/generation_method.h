@@ -18,7 +18,7 @@ enum class GenerationMethod {
   potential_field_dmp,  // eq 73, Appendix B
   reproduction,         // eqs 68-70, "generate the same trajectories"
   rhythmic_dmp,         // eqs 19-22
-  ompl,                 // beyond the seed: a global planner's way around obstacles (global_planning)
+  ompl,  // beyond the seed: a global planner's way around obstacles (global_planning)
 };
 
 const char* to_string(GenerationMethod method);

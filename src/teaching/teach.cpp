@@ -12,9 +12,9 @@
 #include "learning/dtw.h"
 #include "learning/segmentation.h"
 #include "primitives/dmp.h"
-#include "primitives/rhythmic_dmp.h"
 #include "primitives/generation_method.h"
 #include "primitives/reproduction.h"
+#include "primitives/rhythmic_dmp.h"
 
 namespace cogil {
 
@@ -394,19 +394,19 @@ Json to_json(const Lesson& lesson, bool stored) {
     if (original.contains(key)) models.push_back(key);
   if (!b.latent_model.empty()) models.push_back("latent");
   if (!b.projection_matrix.empty()) models.push_back("projection");
-  Json j = {{"behavior", b.name},
-            {"demonstrations", lesson.files},
-            {"scores", scores_json(lesson.scores)},
-            {"features", features_json(b.features())},
-            {"stored", stored},
-            {"kind", to_string(lesson.kind)},
-            {"examples", lesson.examples.size()},
-            {"source", b.source},
-            {"method",
-             to_string(method_for(b.internal, b.post, false, b.pre == Condition::object_in_hand,
-                                  b.models.rhythmic.has_value()))},
-            {"models", models},
-            {"dmp_rms_cm", lesson.dmp_rms}};
+  Json j = {
+      {"behavior", b.name},
+      {"demonstrations", lesson.files},
+      {"scores", scores_json(lesson.scores)},
+      {"features", features_json(b.features())},
+      {"stored", stored},
+      {"kind", to_string(lesson.kind)},
+      {"examples", lesson.examples.size()},
+      {"source", b.source},
+      {"method", to_string(method_for(b.internal, b.post, false, b.pre == Condition::object_in_hand,
+                                      b.models.rhythmic.has_value()))},
+      {"models", models},
+      {"dmp_rms_cm", lesson.dmp_rms}};
   if (stored) j["id"] = b.id;
   if (lesson.kind == LessonKind::segments) {
     j["segments"] = Json::array();

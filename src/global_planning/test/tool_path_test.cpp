@@ -19,7 +19,8 @@ Vec3 home_tool(Arm arm) {
   return ws.tool_position;
 }
 
-// A box to push to the right and a block under the straight way from the right hand to the push's approach.
+// A box to push to the right and a block under the straight way from the right hand to the push's
+// approach.
 struct Case {
   Box target{"box", Vec3(55, -25, -46), Vec3(18, 18, 12), "yellow"};
   Scene scene;
