@@ -137,8 +137,10 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   task.obstacles = scene.obstacles;
   task.avoid_obstacles = command.wants("avoid", "obstacles");
 
-  auto generate_for = [&](Arm arm, const std::vector<Behavior>& part, bool compensate = true) {
+  auto generate_for = [&](Arm arm, const std::vector<Behavior>& part, bool compensate = true,
+                          bool avoid = false) {
     Task t = task;
+    t.avoid_obstacles = t.avoid_obstacles || avoid;
     if (options.use_compensator && compensate)
       t.compensation = (arm == Arm::right ? right : left).error;
     KinematicsWorkspace ws;
@@ -148,9 +150,9 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   // Eq 30 corrects the body, not the internal model: the rehearsal judges the motion the corrected
   // body is expected to make, the uncompensated one. Its joint path is that motion's, so the
   // executor solves the compensated via points itself.
-  auto rehearse_for = [&](Arm arm, const std::vector<Behavior>& part) {
-    Rehearsal r =
-        rehearse(robot, arm, generate_for(arm, part, false), scene, target, options.rehearsal);
+  auto rehearse_for = [&](Arm arm, const std::vector<Behavior>& part, bool avoid = false) {
+    Rehearsal r = rehearse(robot, arm, generate_for(arm, part, false, avoid), scene, target,
+                           options.rehearsal);
     if (options.use_compensator && !(arm == Arm::right ? right : left).error.isZero())
       r.joint_path.clear();
     return r;
@@ -168,20 +170,28 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
     return std::string(why);
   };
 
-  // An arm's attempt; where the command asks to avoid obstacles and a reach still hits one, the
-  // global planner's way around it, rehearsed again.
+  // An arm's attempt. Whenever its motion hits an obstacle, ISAC avoids it before giving the arm
+  // up (the dissertation's text: trajectories that avoid a detected obstacle): the potential field
+  // (what "while avoiding obstacles" asks for from the start), then the global planner's way for
+  // the reach, each rehearsed again. A failed attempt keeps the first motion's verdict.
   auto attempt_for = [&](Arm arm, const std::vector<Behavior>& part) {
-    std::vector<BehaviorMotion> motion = generate_for(arm, part);
-    Attempt attempt{strategy_of(arm), rehearse_for(arm, part), motion};
-    if (attempt.rehearsal.verdict != Verdict::collision_obstacle || !task.avoid_obstacles ||
-        !options.global_planning)
-      return attempt;
-    if (auto way =
-            around_obstacles(robot, arm, motion, attempt.rehearsal, scene, target, options)) {
-      Rehearsal again = rehearse(robot, arm, *way, scene, target, options.rehearsal);
-      if (again.ok()) attempt = {strategy_of(arm), std::move(again), std::move(*way)};
+    Attempt first{strategy_of(arm), rehearse_for(arm, part), generate_for(arm, part)};
+    if (first.rehearsal.verdict != Verdict::collision_obstacle) return first;
+    if (!task.avoid_obstacles && !options.avoid_when_blocked) return first;
+    Attempt avoiding = first;
+    if (!task.avoid_obstacles) {
+      avoiding = {strategy_of(arm), rehearse_for(arm, part, true),
+                  generate_for(arm, part, true, true)};
+      if (avoiding.rehearsal.ok()) return avoiding;
     }
-    return attempt;
+    if (!options.global_planning || avoiding.rehearsal.verdict != Verdict::collision_obstacle)
+      return first;
+    if (auto way = around_obstacles(robot, arm, avoiding.motion, avoiding.rehearsal, scene, target,
+                                    options)) {
+      Rehearsal again = rehearse(robot, arm, *way, scene, target, options.rehearsal);
+      if (again.ok()) return Attempt{strategy_of(arm), std::move(again), std::move(*way)};
+    }
+    return first;
   };
 
   int chosen = -1;  // index into plan.attempts

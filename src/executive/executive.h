@@ -47,8 +47,11 @@ struct PlanOptions {
   Task task_defaults;  // push distance, clearance, speed, dt
   RehearsalOptions rehearsal;
   bool use_compensator = true;
-  // When the command asks to avoid obstacles and an arm's reach still hits one, plan the reach's
-  // way with the global planner (OMPL) and rehearse again.
+  // An arm whose motion hits an obstacle is tried again with the potential field before it is given
+  // up, as if the command had said "while avoiding obstacles" (false: only when it says so).
+  bool avoid_when_blocked = true;
+  // Where the avoiding reach still hits an obstacle, plan its way with the global planner (OMPL)
+  // and rehearse again.
   bool global_planning = true;
   GlobalPlanOptions global;
   // Rehearse the left arm even when the right one succeeds (to execute a forced arm, or to compare

@@ -42,30 +42,40 @@ TEST(PlanCli, SwitchesArmsAndExplains) {
   EXPECT_FALSE(j["message"].get<std::string>().empty());
 }
 
-// "while avoiding obstacles" changes what the robot does: the right arm's reach, which hits a tall
-// post, is planned around it (OMPL) and the attempt names the method.
-TEST(PlanCli, WhileAvoidingObstaclesNamesTheGlobalPlannersWay) {
+// Before an arm is given up for an obstacle in its way, the potential field and then the global
+// planner (OMPL) are tried; "while avoiding obstacles" asks for the field from the start.
+TEST(PlanCli, AvoidsObstaclesBeforeGivingUpAnArmAndNamesTheMethod) {
   TempDir dir("plan_avoid");
   const std::string db = table4_library(dir);
-  const std::string scene = scene_file(
+  const std::string box =
+      R"({"name": "box", "position": [55, -25, -46], "size": [18, 18, 12], "color": "yellow"})";
+  const std::string post = scene_file(
       dir, "post.json",
-      R"({"table_z": -46, "objects": [{"name": "box", "position": [55, -25, -46], "size": [18, 18, 12], "color": "yellow"}],
-          "obstacles": [{"name": "post", "position": [40, -20, -46], "size": [4, 4, 40], "color": "blue"}]})");
-  const std::string plan = "plan --library " + db + " --scene " + scene + " --json --command ";
-  const CliRun plain = run_cogil(plan + "\"push the box to the right\"");
-  ASSERT_EQ(plain.status, 0) << plain.err;
-  const json p = json::parse(plain.out);
-  EXPECT_EQ(p["attempts"][0]["verdict"], "collision_obstacle");
-  EXPECT_EQ(p["attempts"][0]["method"], "attractor");
-  const CliRun avoiding =
-      run_cogil(plan + "\"push the box to the right while avoiding obstacles\"");
-  ASSERT_EQ(avoiding.status, 0) << avoiding.err;
-  const json a = json::parse(avoiding.out);
-  EXPECT_EQ(a["decision"], "right");
-  EXPECT_EQ(a["attempts"][0]["method"], "ompl");
-  EXPECT_EQ(a["trajectory"][0]["method"], "ompl");
-  const CliRun zero = run_cogil(plan + "\"push the box to the right while avoiding obstacles\"" +
-                                " --planning-budget 0");
+      R"({"table_z": -46, "objects": [)" + box +
+          R"(], "obstacles": [{"name": "post", "position": [40, -20, -46], "size": [4, 4, 40], "color": "blue"}]})");
+  const std::string block = scene_file(
+      dir, "block.json",
+      R"({"table_z": -46, "objects": [)" + box +
+          R"(], "obstacles": [{"name": "block", "position": [38, -18, -46], "size": [12, 12, 18], "color": "blue"}]})");
+  auto plan = [&](const std::string& scene, const std::string& command) {
+    const CliRun r = run_cogil("plan --library " + db + " --scene " + scene +
+                               " --json --command \"" + command + "\"");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return json::parse(r.out);
+  };
+  const std::string right = "push the box to the right";
+  for (const std::string& command : {right, right + " while avoiding obstacles"}) {
+    const json j = plan(post, command);  // the reach hits the post: the planner's way around it
+    EXPECT_EQ(j["decision"], "right") << command;
+    EXPECT_EQ(j["attempts"][0]["method"], "ompl") << command;
+    EXPECT_EQ(j["trajectory"][0]["method"], "ompl") << command;
+  }
+  // Where the reach is clear, the sub-goal still changes the motion: the potential field.
+  EXPECT_EQ(plan(block, right)["attempts"][0]["method"], "attractor");
+  EXPECT_EQ(plan(block, right + " while avoiding obstacles")["attempts"][0]["method"],
+            "potential_field");
+  const CliRun zero = run_cogil("plan --library " + db + " --scene " + post +
+                                " --json --command \"" + right + "\" --planning-budget 0");
   EXPECT_EQ(zero.status, 2);
   EXPECT_NE(zero.err.find("--planning-budget"), std::string::npos) << zero.err;
   EXPECT_TRUE(zero.out.empty());

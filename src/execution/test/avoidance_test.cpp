@@ -17,25 +17,32 @@ Scene post_scene() {
   return s;
 }
 
-Plan planned(const std::string& command) {
+Plan planned(const std::string& command, const PlanOptions& options = {}) {
   const Scene s = post_scene();
-  return plan_task(table4_library(), {}, {}, test::robot(), s, "post.json", parse_command(command));
+  return plan_task(table4_library(), {}, {}, test::robot(), s, "post.json", parse_command(command),
+                   options);
 }
 
-TEST(Avoidance, WhileAvoidingObstaclesTheRightArmGoesAroundThePost) {
-  const Plan plain = planned("push the box to the right");
+TEST(Avoidance, TheRightArmGoesAroundThePostBeforeItIsGivenUp) {
+  PlanOptions never;  // the reach as generated, no avoidance unless the command asks
+  never.avoid_when_blocked = false;
+  const Plan plain = planned("push the box to the right", never);
   ASSERT_FALSE(plain.attempts.empty());
   EXPECT_EQ(plain.attempts[0].rehearsal.verdict, Verdict::collision_obstacle);
   EXPECT_NE(plain.decision, Decision::right);
 
-  const Plan avoiding = planned("push the box to the right while avoiding obstacles");
-  ASSERT_EQ(avoiding.decision, Decision::right) << avoiding.message;
-  EXPECT_EQ(avoiding.motion.front().method, GenerationMethod::ompl);
-  const Scene s = post_scene();
-  const ExecutionResult r = execute_plan(test::robot(), s, s.objects.front(), avoiding);
-  EXPECT_FALSE(r.obstacle_contact) << r.contact_link << " touched " << r.contact_with;
-  EXPECT_FALSE(r.early_target_contact);
-  EXPECT_TRUE(r.success) << "the box moved " << r.displacement_along << " cm";
+  for (const char* command :
+       {"push the box to the right", "push the box to the right while avoiding obstacles"}) {
+    const Plan avoiding = planned(command);
+    ASSERT_EQ(avoiding.decision, Decision::right) << command << ": " << avoiding.message;
+    EXPECT_EQ(avoiding.motion.front().method, GenerationMethod::ompl) << command;
+    const Scene s = post_scene();
+    const ExecutionResult r = execute_plan(test::robot(), s, s.objects.front(), avoiding);
+    EXPECT_FALSE(r.obstacle_contact)
+        << command << ": " << r.contact_link << " touched " << r.contact_with;
+    EXPECT_FALSE(r.early_target_contact) << command;
+    EXPECT_TRUE(r.success) << command << ": the box moved " << r.displacement_along << " cm";
+  }
 }
 
 TEST(Avoidance, AZeroPlanningBudgetIsBadInput) {
