@@ -158,10 +158,6 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
   double next_record = 0;
   std::size_t active = 0;
   JointVector q_ref, qd_ref;
-  std::array<int, 2> hands{-1, -1};  // the end-effectors' geoms (labelled so by mjcf.cpp)
-  for (Arm arm : kArms)
-    for (int g = 0; g < m->ngeom; ++g)
-      if (world.label(g) == std::string(to_string(arm)) + " end-effector") hands[index(arm)] = g;
   while (d->time < t_end) {
     const double t = d->time;
     while (active + 1 < motion.size() && s.start[active + 1] <= t) ++active;
@@ -179,7 +175,6 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
                            world.target_position()});
     }
     const BehaviorMotion& now = motion[active];
-    const int a_active = index(arms[active]);
     const double grip =
         gripper_at(now.trajectory, now.trajectory.times.front() + t - s.start[active]);
     if (world.holding_target() && grip < 0.5) world.release_target();
@@ -208,8 +203,8 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
       if (g1 == GeomRole::obstacle && g2 == GeomRole::target) r.target_obstacle_contact = true;
       if (g1 != GeomRole::robot) continue;
       if (g2 == GeomRole::table) r.table_contact = true;
-      const bool grasping =
-          world.holding_target() || (now.touches_target && robot_geom == hands[a_active]);
+      const bool grasping = world.holding_target() ||
+                            (now.touches_target && robot_geom == world.end_effector(arms[active]));
       if (g2 == GeomRole::target && d->time < push_start && !grasping)
         r.early_target_contact = true;
       if (g2 == GeomRole::obstacle && !r.obstacle_contact) {

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -28,6 +29,7 @@ struct World::Impl {
   mjtNum held_quat[4] = {1, 0, 0, 0};  // target orientation in the tool frame
   std::vector<GeomRole> roles;
   std::vector<std::string> labels;
+  std::array<int, 2> end_effectors{-1, -1};  // geom ids, by arm
 
   ~Impl() {
     if (d) mj_deleteData(d);
@@ -100,6 +102,9 @@ World::World(const RobotModel& robot, const Scene& scene, const Box& target,
     const int i = w.id(mjOBJ_GEOM, g.name);
     w.roles[i] = g.role;
     w.labels[i] = g.label;
+    for (Arm arm : kArms)
+      if (g.label == std::string(to_string(arm)) + " end-effector")
+        w.end_effectors[arm == Arm::right ? 0 : 1] = i;
   }
   for (Arm arm : kArms) set_arm(arm, robot.arm(arm).home);
   check_start_clear();
@@ -252,6 +257,10 @@ Vec3 World::target_position() const {
 GeomRole World::role(int geom) const {
   return impl_->roles.at(geom);
 }
+int World::end_effector(Arm arm) const {
+  return impl_->end_effectors[arm == Arm::right ? 0 : 1];
+}
+
 const std::string& World::label(int geom) const {
   return impl_->labels.at(geom);
 }

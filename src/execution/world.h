@@ -86,6 +86,7 @@ class World {
   Vec3 target_position() const;    // footprint centre of the target, cm
   GeomRole role(int geom) const;
   const std::string& label(int geom) const;  // "right link 2", an obstacle's name, "table"
+  int end_effector(Arm arm) const;           // the geom of the arm's end-effector
 
  private:
   struct Impl;

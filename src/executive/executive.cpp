@@ -137,8 +137,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   task.obstacles = scene.obstacles;
   task.avoid_obstacles = command.wants("avoid", "obstacles");
 
-  auto generate_for = [&](Arm arm, const std::vector<Behavior>& part, bool compensate = true,
-                          bool avoid = false) {
+  auto generate_for = [&](Arm arm, const std::vector<Behavior>& part, bool compensate, bool avoid) {
     Task t = task;
     t.avoid_obstacles = t.avoid_obstacles || avoid;
     if (options.use_compensator && compensate)
@@ -147,15 +146,20 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
     forward_kinematics(robot, arm, robot.arm(arm).home, ws);
     return generate_motion(part, t, ws.tool_position);
   };
-  // Eq 30 corrects the body, not the internal model: the rehearsal judges the motion the corrected
-  // body is expected to make, the uncompensated one. Its joint path is that motion's, so the
-  // executor solves the compensated via points itself.
-  auto rehearse_for = [&](Arm arm, const std::vector<Behavior>& part, bool avoid = false) {
+  // An arm's motion and its rehearsal. Eq 30 corrects the body, not the internal model: with an
+  // error stored the rehearsal judges the motion the corrected body is expected to make, the
+  // uncompensated one, and its joint path is that motion's, so the executor solves the compensated
+  // via points itself.
+  auto try_arm = [&](Arm arm, const std::vector<Behavior>& part, bool avoid) {
+    std::vector<BehaviorMotion> motion = generate_for(arm, part, true, avoid);
+    if (!options.use_compensator || (arm == Arm::right ? right : left).error.isZero()) {
+      Rehearsal r = rehearse(robot, arm, motion, scene, target, options.rehearsal);
+      return Attempt{strategy_of(arm), std::move(r), std::move(motion)};
+    }
     Rehearsal r = rehearse(robot, arm, generate_for(arm, part, false, avoid), scene, target,
                            options.rehearsal);
-    if (options.use_compensator && !(arm == Arm::right ? right : left).error.isZero())
-      r.joint_path.clear();
-    return r;
+    r.joint_path.clear();
+    return Attempt{strategy_of(arm), std::move(r), std::move(motion)};
   };
   // The compensator's threshold: an arm whose stored error (eq 29) exceeds it is too far off for
   // eq 30 to correct and is left out until it is calibrated again.
@@ -175,13 +179,12 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   // (what "while avoiding obstacles" asks for from the start), then the global planner's way for
   // the reach, each rehearsed again. A failed attempt keeps the first motion's verdict.
   auto attempt_for = [&](Arm arm, const std::vector<Behavior>& part) {
-    Attempt first{strategy_of(arm), rehearse_for(arm, part), generate_for(arm, part)};
+    Attempt first = try_arm(arm, part, false);
     if (first.rehearsal.verdict != Verdict::collision_obstacle) return first;
     if (!task.avoid_obstacles && !options.avoid_when_blocked) return first;
     Attempt avoiding = first;
     if (!task.avoid_obstacles) {
-      avoiding = {strategy_of(arm), rehearse_for(arm, part, true),
-                  generate_for(arm, part, true, true)};
+      avoiding = try_arm(arm, part, true);
       if (avoiding.rehearsal.ok()) return avoiding;
     }
     if (!options.global_planning || avoiding.rehearsal.verdict != Verdict::collision_obstacle)
@@ -231,9 +234,9 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
       bool part_ok = false;
       for (Arm arm : kArms) {
         if (!over_threshold(arm).empty()) continue;
-        auto m = generate_for(arm, part);
-        if (rehearse_for(arm, part).ok()) {
-          for (auto& x : m) {
+        Attempt a = try_arm(arm, part, false);
+        if (a.rehearsal.ok()) {
+          for (auto& x : a.motion) {
             motion.push_back(std::move(x));
             arms.push_back(arm);
           }
