@@ -3,7 +3,7 @@
 #include "apps/cli/plan_inputs.h"
 #include "core/error.h"
 #include "execution/calibration.h"
-#include "executive/plan_report.h"
+#include "execution/execution_report.h"
 
 namespace cogil::cli {
 
@@ -29,37 +29,15 @@ void add_execute_command(CLI::App& app) {
     const PlannedTask task = options->plan(plan_options);
     const ExecutionOptions body = body_error_options(options->body_error);
     const auto& [scene, robot, plan] = task;
-    const Command& command = plan.command;
-    Json report = plan_json(plan);
-    const Box* target = scene.find_object(command.object);
-    if (!target) target = &scene.objects.front();
-    ExecutionResult result;
-    if (options->arm.empty()) {
-      if (plan.decision == Decision::learn || plan.decision == Decision::refuse) {
-        report["execution"] = nullptr;
-        if (options->json) return print_json(report);
-        std::cout << plan.message << "\n";
-        return;
-      }
-      result = execute_plan(robot, scene, *target, plan, body);
-    } else {
-      if (plan.decision == Decision::learn)
-        throw_input_error(options->scene, "--arm", options->arm,
-                          "cannot be forced: " + plan.message);
-      if (!command.also.empty())
-        throw_input_error("command \"" + command.text + "\"", "--arm", options->arm,
-                          "cannot be forced on a command with two goals (each has its own arm)");
-      const Attempt* forced = nullptr;
-      for (const Attempt& a : plan.attempts)
-        if (to_string(a.arm) == options->arm) forced = &a;
-      if (!forced) throw_input_error(options->library, "--arm", options->arm, "was not rehearsed");
-      if (!forced->skipped.empty())
-        throw_input_error(options->library, "--arm", options->arm,
-                          "cannot be forced: it " + forced->skipped);
-      result = execute(robot, scene, *target, *arm_from_string(options->arm), forced->motion,
-                       forced->rehearsal.joint_path, body);
+    const ExecutionReport run =
+        execute_report(robot, scene, plan, options->arm, body, {options->library, options->scene});
+    const Json& report = run.document;
+    const ExecutionResult& result = run.result;
+    if (!run.executed) {
+      if (options->json) return print_json(report);
+      std::cout << plan.message << "\n";
+      return;
     }
-    report["execution"] = to_json(result, false);
     if (!options->save.empty()) std::ofstream(options->save) << to_json(result, true).dump(1);
     if (options->json) return print_json(report);
     std::cout << plan.message << "\n";

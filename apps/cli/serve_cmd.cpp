@@ -24,6 +24,8 @@ void add_serve_command(CLI::App& app) {
   cmd->add_option("--scene", options->dashboard.scene, "The scene file (JSON)")->required();
   cmd->add_option("--robot", options->dashboard.robot,
                   "The robot: a URDF or a robot description (.json)");
+  cmd->add_option("--figures", options->dashboard.figures,
+                  "A folder of figures (PNG, SVG) to show, as `make figures` writes out/figures");
   cmd->add_option("--host", options->host, "Address to listen on (default 127.0.0.1)");
   cmd->add_option("--port", options->port, "Port (default 8080; 0: any free one)")
       ->check(CLI::Range(0, 65535));

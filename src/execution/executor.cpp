@@ -197,10 +197,14 @@ void run(const RobotModel& robot, const Scene& scene, const Box& target, std::ve
     return nullptr;
   };
   const double dt = m->opt.timestep;
-  double next_record = 0;
+  double next_record = 0, next_progress = 0;
   JointVector q_ref, qd_ref;
   while (d->time < t_end) {
     const double t = d->time;
+    if (options.on_progress && t >= next_progress) {
+      options.on_progress(t, t_end);
+      next_progress += options.progress_dt;
+    }
     const bool record = options.record_dt > 0 && t >= next_record;
     if (record) next_record += options.record_dt;
     for (Track& k : tracks) {

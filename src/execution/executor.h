@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,10 @@ struct ExecutionOptions {
   // cm from the tool point to the target within which a closing gripper takes hold of it
   double grip_reach = 1.5;
   double record_dt = 0.02;  // s between recorded samples; 0 records none
+  // Told the simulated time and the run's end about every `progress_dt` of simulated time (the
+  // dashboard's live status). Empty: not told.
+  std::function<void(double t, double end)> on_progress;
+  double progress_dt = 0.25;
   // Via points beyond the given joint path (a forced arm past its rehearsal's failure, or a path
   // never rehearsed): solved warm-started from the previous one as the rehearsal does (eq 76), so
   // the arm follows the path continuously instead of jumping to another IK branch mid-motion, and

@@ -60,13 +60,19 @@ std::vector<BehaviorMotion> ArmPlanner::generate_for(Arm arm, const std::vector<
 // motion's, so the executor solves the compensated via points itself.
 Attempt ArmPlanner::try_arm(Arm arm, const std::vector<Behavior>& part, const Task& task,
                             const Scene& scene, bool avoid) const {
+  const auto tell = [&](const char* stage, const std::string& detail) {
+    if (options_.on_stage) options_.on_stage(stage, detail);
+  };
+  tell("generation", to_string(arm));
   std::vector<BehaviorMotion> motion = generate_for(arm, part, task, true, avoid);
   if (!options_.use_compensator || compensation(arm).error.isZero()) {
     Rehearsal r = rehearse(robot_, arm, motion, scene, task.target, options_.rehearsal);
+    tell("rehearsal", std::string(to_string(arm)) + ": " + to_string(r.verdict));
     return Attempt{strategy_of(arm), std::move(r), std::move(motion)};
   }
   Rehearsal r = rehearse(robot_, arm, generate_for(arm, part, task, false, avoid), scene,
                          task.target, options_.rehearsal);
+  tell("rehearsal", std::string(to_string(arm)) + ": " + to_string(r.verdict));
   r.joint_path.clear();
   return Attempt{strategy_of(arm), std::move(r), std::move(motion)};
 }

@@ -53,6 +53,11 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
   plan.command = command;
   const Box& target = find_target(scene, scene_file, command);
   plan.sequence = find_sequence(BehaviorGraph(behaviors), command.goal);
+  if (options.on_stage) {
+    std::string names;
+    for (const std::string& b : plan.sequence.sequence) names += (names.empty() ? "" : " -> ") + b;
+    options.on_stage("sequencing", names.empty() ? "no sequence" : names);
+  }
   if (command.learning || plan.sequence.sequence.empty()) {
     ask_to_be_taught(plan, command, plan.sequence);
     return plan;

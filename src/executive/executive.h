@@ -3,6 +3,7 @@
 // -> on failure the left arm -> on failure both arms (end of Chapter III) -> on failure refuse.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,9 @@ struct PlanOptions {
   // s each arm holds the end of a behavior before the next (ExecutionOptions::settle_time): the
   // two arms of a two-goal command are rehearsed against each other on the executor's clock.
   double settle_time = 0.5;
+  // Told of each stage as it happens (the dashboard's live status): "sequencing" (detail: the
+  // sequence), "generation" (the arm), "rehearsal" (the arm and its verdict). Empty: not told.
+  std::function<void(const std::string& stage, const std::string& detail)> on_stage;
 };
 
 // The dual-arm assignment rule at the end of Chapter III: a behavior whose pre-condition is not 0

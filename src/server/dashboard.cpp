@@ -1,19 +1,21 @@
 #include "server/dashboard.h"
 
-#include <httplib.h>
-
 #include <chrono>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
-#include <thread>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/files.h"
 #include "executive/plan_report.h"
-#include "language/command.h"
 #include "memory/behavior_report.h"
 #include "perception/render.h"
 #include "planning/graph_report.h"
+#include "server/actions.h"
 #include "server/dashboard_page.h"
+#include "server/figures.h"
+#include "server/robot_view.h"
+#include "server/web_modules.h"
 
 namespace cogil {
 
@@ -27,12 +29,10 @@ RobotModel robot_of(const DashboardOptions& o) {
   return read_robot_model(o.robot.empty() ? default_robot_urdf() : o.robot);
 }
 
-Reply plan_reply(const DashboardOptions& o, const std::string& command) {
-  const Scene scene = read_scene(o.scene);
-  const Plan plan =
-      plan_task(BehaviorLibrary(o.library), robot_of(o), scene, o.scene, parse_command(command));
+Reply plan_reply(const DashboardOptions& o, const std::string& command, StatusEvents* events) {
+  const Plan plan = plan_command(o, command, events);
   Json j = plan_json(plan);
-  j["scene"] = to_json(scene);
+  j["scene"] = to_json(read_scene(o.scene));
   j["hand_paths"] = Json::object();  // the IRS view: each rehearsed arm's generated hand path
   for (const Attempt& a : plan.attempts) {
     Json path = Json::array();
@@ -40,15 +40,45 @@ Reply plan_reply(const DashboardOptions& o, const std::string& command) {
       for (const Vec3& p : m.trajectory.points) path.push_back({p.x(), p.y(), p.z()});
     j["hand_paths"][to_string(a.arm)] = std::move(path);
   }
+  j["rehearsal"] = rehearsal_views(plan);
   return json_reply(j);
+}
+
+// ?max_edges=N: a graph with more edges keeps its nodes and says how many edges it has
+// ("edge_count", "truncated"), for a page that cannot draw them all.
+Reply graph_reply(const DashboardOptions& o, const std::map<std::string, std::string>& query) {
+  const BehaviorGraph graph(BehaviorLibrary(o.library).behaviors());
+  const auto edges = graph.edges();
+  const auto max = query.find("max_edges");
+  if (max != query.end()) {
+    const long limit = std::strtol(max->second.c_str(), nullptr, 10);
+    if (limit >= 0 && edges.size() > static_cast<std::size_t>(limit)) {
+      Json j = {{"nodes", Json::array()}, {"edges", Json::array()}};
+      for (const Behavior& b : graph.nodes()) j["nodes"].push_back(b.name);
+      j["edge_count"] = edges.size();
+      j["truncated"] = true;
+      return json_reply(j);
+    }
+  }
+  return json_reply(graph_json(graph));
+}
+
+Reply urdf_reply(const DashboardOptions& o) {
+  std::ifstream in(robot_of(o).urdf(), std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return {200, "application/xml", text.str()};
 }
 
 }  // namespace
 
 Reply dashboard_get(const DashboardOptions& o, const std::string& path,
-                    const std::map<std::string, std::string>& query) {
+                    const std::map<std::string, std::string>& query, StatusEvents* events) {
   try {
     if (path == "/") return {200, "text/html; charset=utf-8", dashboard_page()};
+    if (path == "/view3d.js") return {200, "text/javascript; charset=utf-8", dashboard_view3d()};
+    if (path.rfind("/modules/", 0) == 0)
+      return web_module(o.modules.empty() ? default_web_modules() : o.modules, path.substr(9));
     if (path == "/api/status") {
       return json_reply({{"library", o.library},
                          {"scene", o.scene},
@@ -57,14 +87,17 @@ Reply dashboard_get(const DashboardOptions& o, const std::string& path,
     }
     if (path == "/api/library")
       return json_reply({{"behaviors", behaviors_json(BehaviorLibrary(o.library).behaviors())}});
-    if (path == "/api/graph")
-      return json_reply(graph_json(BehaviorGraph(BehaviorLibrary(o.library).behaviors())));
+    if (path == "/api/graph") return graph_reply(o, query);
     if (path == "/api/scene") return json_reply(to_json(read_scene(o.scene)));
+    if (path == "/api/figures") return figure_list(o.figures);
+    if (path.rfind("/figures/", 0) == 0) return figure_file(o.figures, path.substr(9));
+    if (path == "/api/robot") return json_reply(robot_json(robot_of(o)));
+    if (path == "/api/robot.urdf") return urdf_reply(o);
     if (path == "/api/plan") {
       const auto command = query.find("command");
       if (command == query.end() || command->second.empty())
         throw_input_error("/api/plan", "command", "", "is missing");
-      return plan_reply(o, command->second);
+      return plan_reply(o, command->second, events);
     }
     if (path == "/api/view.png") {
       std::vector<uchar> png;
@@ -77,35 +110,21 @@ Reply dashboard_get(const DashboardOptions& o, const std::string& path,
   }
 }
 
-bool serve_dashboard(const DashboardOptions& options, const std::string& host, int port,
-                     std::atomic<bool>* stop, std::atomic<int>* bound_port) {
-  httplib::Server server;
-  server.Get(R"(/.*)", [&options](const httplib::Request& request, httplib::Response& response) {
-    std::map<std::string, std::string> query(request.params.begin(), request.params.end());
-    const Reply r = dashboard_get(options, request.path, query);
-    response.status = r.status;
-    response.set_content(r.body, r.type.c_str());
-  });
-  int bound = port;
-  if (port == 0)
-    bound = server.bind_to_any_port(host);
-  else if (!server.bind_to_port(host, port))
-    bound = -1;
-  if (bound < 0) return false;
-  if (bound_port) *bound_port = bound;
-  std::thread watcher;
-  if (stop) {
-    watcher = std::thread([&] {
-      while (!*stop) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      server.stop();
-    });
+Reply dashboard_post(const DashboardOptions& o, const std::string& path,
+                     const std::map<std::string, std::string>& params,
+                     const std::vector<Upload>& uploads, StatusEvents* events) {
+  try {
+    if (path == "/api/execute") return execute_action(o, params, events);
+    if (path == "/api/teach") {
+      const auto behavior = params.find("behavior");
+      return teach_action(o, behavior == params.end() ? "" : behavior->second, uploads, events);
+    }
+    if (path == "/api/library/add") return add_behavior_action(o, params);
+    if (path == "/api/library/remove") return remove_behavior_action(o, params);
+    return json_reply({{"error", "no such action: " + path}}, 404);
+  } catch (const InputError& e) {
+    return json_reply({{"error", e.what()}}, 400);
   }
-  const bool ok = server.listen_after_bind();
-  if (watcher.joinable()) {
-    *stop = true;
-    watcher.join();
-  }
-  return ok;
 }
 
 }  // namespace cogil

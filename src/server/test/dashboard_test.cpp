@@ -7,6 +7,7 @@
 #include <httplib.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 
@@ -128,6 +129,55 @@ TEST(Dashboard, ChromiumRendersTheLibraryThePlanAndTheRehearsalView) {
   EXPECT_NE(page.find("(decision: left)"), std::string::npos);
   EXPECT_NE(page.find("right arm: collision_object"), std::string::npos);
   EXPECT_NE(page.find("<polyline"), std::string::npos);  // the arms' hand paths in the top view
+}
+
+// The robot the 3-D view draws is the kinematics' own; the npm modules and the figures are served
+// as files, nothing outside their folders.
+TEST(Dashboard, ServesTheRobotTheModulesAndTheFigures) {
+  const Files f;
+  const Json robot = f.get("/api/robot");
+  const RobotModel model = read_robot_model(default_robot_urdf());
+  for (Arm arm : kArms) {
+    const Json& a = robot["arms"][to_string(arm)];
+    ASSERT_EQ(a["joints"].size(), model.arm(arm).joints.size());
+    for (std::size_t i = 0; i < a["joints"].size(); ++i) {
+      EXPECT_EQ(a["joints"][i], model.arm(arm).joints[i].name);
+      EXPECT_DOUBLE_EQ(a["home"][i].get<double>(), model.arm(arm).home[i]);
+    }
+  }
+  const Reply urdf = dashboard_get(f.options, "/api/robot.urdf", {});
+  EXPECT_EQ(urdf.body, test::slurp(default_robot_urdf()));
+  const Reply three = dashboard_get(f.options, "/modules/three/build/three.core.js", {});
+  EXPECT_EQ(three.status, 200);
+  EXPECT_NE(three.body.find("REVISION = '187'"), std::string::npos);
+  EXPECT_EQ(dashboard_get(f.options, "/modules/three/package.json", {}).status, 404);
+  EXPECT_EQ(dashboard_get(f.options, "/modules/../../../etc/passwd.js", {}).status, 404);
+  // Figures: what the folder holds, byte for byte; nothing else.
+  EXPECT_TRUE(f.get("/api/figures")["figures"].empty());
+  Files g;
+  g.options.figures = g.dir / "figures";
+  std::filesystem::create_directories(g.options.figures);
+  const Reply view = dashboard_get(g.options, "/api/view.png", {});
+  std::ofstream(g.options.figures + "/fig98.png", std::ios::binary) << view.body;
+  std::ofstream(g.options.figures + "/notes.txt") << "not a figure";
+  EXPECT_EQ(g.get("/api/figures")["figures"], Json::array({"fig98.png"}));
+  const Reply figure = dashboard_get(g.options, "/figures/fig98.png", {});
+  EXPECT_EQ(figure.type, "image/png");
+  EXPECT_EQ(figure.body, view.body);
+  EXPECT_EQ(dashboard_get(g.options, "/figures/notes.txt", {}).status, 404);
+  EXPECT_EQ(dashboard_get(g.options, "/figures/../lib.db", {}).status, 404);
+}
+
+// The graph of a library too large to draw keeps its nodes and counts its edges.
+TEST(Dashboard, ALargeGraphIsCountedNotListed) {
+  const Files f;
+  const Json all = f.get("/api/graph");
+  const Json few = f.get("/api/graph", {{"max_edges", "1"}});
+  ASSERT_GT(all["edges"].size(), 1u);
+  EXPECT_TRUE(few["truncated"].get<bool>());
+  EXPECT_EQ(few["edge_count"], all["edges"].size());
+  EXPECT_EQ(few["nodes"], all["nodes"]);
+  EXPECT_FALSE(f.get("/api/graph", {{"max_edges", "100000"}}).contains("truncated"));
 }
 
 TEST(DashboardCli, ABadSceneIsExitStatusTwo) {

@@ -1,0 +1,41 @@
+#include "server/robot_view.h"
+
+namespace cogil {
+
+Json robot_json(const RobotModel& robot) {
+  Json arms = Json::object();
+  for (Arm a : kArms) {
+    const ArmModel& arm = robot.arm(a);
+    Json joints = Json::array();
+    for (const JointModel& j : arm.joints) joints.push_back(j.name);
+    arms[to_string(a)] = {
+        {"joints", std::move(joints)},
+        {"home", std::vector<double>(arm.home.data(), arm.home.data() + arm.home.size())},
+        {"tool", arm.tool_link}};
+  }
+  return {{"name", robot.name()}, {"urdf", "/api/robot.urdf"}, {"arms", std::move(arms)}};
+}
+
+Json rehearsal_views(const Plan& plan) {
+  Json views = Json::object();
+  for (const Attempt& a : plan.attempts) {
+    if (a.arm == Strategy::both || a.motion.empty()) continue;
+    Json hand = Json::array(), times = Json::array(), joints = Json::array();
+    double start = 0;  // each behavior's via points follow the one before
+    for (const BehaviorMotion& m : a.motion) {
+      const Trajectory& tr = m.trajectory;
+      for (std::size_t k = 0; k < tr.size(); ++k) {
+        hand.push_back({tr.points[k].x(), tr.points[k].y(), tr.points[k].z()});
+        times.push_back(start + tr.times[k] - tr.times.front());
+      }
+      start += tr.duration();
+    }
+    for (const JointVector& q : a.rehearsal.joint_path)
+      joints.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+    views[to_string(a.arm)] = {
+        {"hand_path", std::move(hand)}, {"times", std::move(times)}, {"joint_path", joints}};
+  }
+  return views;
+}
+
+}  // namespace cogil

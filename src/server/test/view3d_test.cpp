@@ -1,0 +1,166 @@
+// The dashboard in a real browser (Debian's chromium, headless, WebGL on SwiftShader), driven over
+// the DevTools protocol (browser.mjs): the three.js scene graph holds the URDF's links, the
+// scene's boxes where the scene says, each arm's rehearsal drawn joint by joint so that the
+// URDF's tool link ends where the rehearsal's hand path ends, the failing via point and link
+// marked, and a replayed MuJoCo execution ends with the box where physics left it. Screenshots
+// go to the build folder (dashboard_*.png) to be looked at.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <regex>
+#include <set>
+
+#include "server/test/served.h"
+
+namespace cogil {
+namespace {
+
+const std::string kReady = "document.body.dataset.ready === '1' && window.cogilView";
+
+// Runs browser.mjs on `url`; its {"result", "waited_ms"}.
+Json browse(const std::string& url, const std::string& evaluate, const std::string& screenshot) {
+  const std::string base = std::string(COGIL_BINARY_DIR) + "/" + screenshot;
+  std::ofstream(base + ".wait.js") << kReady;
+  std::ofstream(base + ".eval.js") << evaluate;
+  const std::string out = base + ".json";
+  const std::string command = "node " + std::string(COGIL_SOURCE_DIR) +
+                              "/src/server/test/browser.mjs '" + url + "' @" + base + ".wait.js @" +
+                              base + ".eval.js " + base + ".png 90000 >" + out;
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(status, 0) << command;
+  const std::string text = test::slurp(out);
+  return text.empty() ? Json() : Json::parse(text);
+}
+
+std::set<std::string> urdf_links(const std::string& urdf) {
+  const std::string text = test::slurp(urdf);
+  std::set<std::string> links;
+  const std::regex link(R"(<link\s+name="([^"]+)") ");
+      for (auto it = std::sregex_iterator(text.begin(), text.end(), link);
+           it != std::sregex_iterator(); ++it) links.insert((*it)[1]);
+  return links;
+}
+
+double distance(const Json& a, const Json& b) {
+  double sum = 0;
+  for (int i = 0; i < 3; ++i) sum += std::pow(a[i].get<double>() - b[i].get<double>(), 2);
+  return std::sqrt(sum);
+}
+
+// Each rehearsal clip at its end: the tool link's place, the hand path's last solved via point.
+const std::string kClipEnds =
+    "Object.fromEntries(Object.keys(cogilView.clips).filter(n => n.endsWith('rehearsal')).map(n => "
+    "{ cogilView.select(n); const c = cogilView.clip; cogilView.seek(c.duration); "
+    "const s = cogilView.state(); return [n, {arm: c.arm, verdict: c.attempt.verdict, "
+    "via_point: c.attempt.via_point, link: c.attempt.link, solved: c.view.joint_path.length, "
+    "hand_path: c.view.hand_path, tool: s.tools[c.arm], markers: s.markers, "
+    "failed_links: s.failed_links}]; }))";
+
+void expect_rehearsals_drawn(const Json& ends, const std::set<std::string>& links) {
+  ASSERT_FALSE(ends.empty());
+  for (const auto& [name, e] : ends.items()) {
+    const int last = e["solved"].get<int>() - 1;
+    ASSERT_GE(last, 0) << name;
+    // three.js's forward kinematics of the URDF at the rehearsed angles puts the tool link on
+    // the rehearsal's own via point (cogil's kinematics; the closest pose where IK missed).
+    EXPECT_LT(distance(e["tool"], e["hand_path"][last]), 1.5) << name << ": " << e["tool"];
+    if (e["verdict"] == "ok") continue;
+    bool marked = false;
+    for (const Json& m : e["markers"])
+      if (m["name"] == "failing via point")
+        marked = distance(m["position"], e["hand_path"][e["via_point"].get<int>()]) < 0.01;
+    EXPECT_TRUE(marked) << name << ": " << e["markers"];
+    if (e.contains("link")) {
+      ASSERT_FALSE(e["failed_links"].empty()) << name << " " << e["link"];
+      for (const Json& l : e["failed_links"]) EXPECT_TRUE(links.count(l)) << l;
+    }
+  }
+}
+
+TEST(Dashboard3D, TheRobotTheSceneAndEachArmsRehearsal) {
+  const test::Served s;
+  const Json r =
+      browse(s.url("/"), "({state: cogilView.state(), ends: " + kClipEnds + "})", "dashboard_isac");
+  ASSERT_TRUE(r.contains("result")) << r;
+  const Json& state = r["result"]["state"];
+  const auto links = urdf_links(std::string(COGIL_SOURCE_DIR) + "/data/robot/isac.urdf");
+  std::set<std::string> drawn(state["links"].begin(), state["links"].end());
+  EXPECT_EQ(drawn, links);
+  const Json scene = Json::parse(test::slurp(s.files.options.scene));
+  int boxes = 0;
+  for (const char* kind : {"objects", "obstacles"})
+    for (const Json& b : scene[kind]) {
+      const Json& shown = state["boxes"][b["name"].get<std::string>()];
+      EXPECT_LT(distance(shown["position"], b["position"]), 0.01) << b;
+      EXPECT_EQ(shown["size"], b["size"]);
+      ++boxes;
+    }
+  EXPECT_EQ(state["boxes"].size(), static_cast<std::size_t>(boxes));
+  const Json& ends = r["result"]["ends"];
+  EXPECT_EQ(ends["right rehearsal"]["verdict"], "collision_object");  // location 3
+  EXPECT_EQ(ends["left rehearsal"]["verdict"], "ok");
+  expect_rehearsals_drawn(ends, links);
+}
+
+// Another robot's URDF, drawn the same way (links without a <visual> are drawn as bones).
+TEST(Dashboard3D, AnyUrdfIsDrawn) {
+  const std::string robot = std::string(COGIL_SOURCE_DIR) + "/data/robot/dual_ur5e.json";
+  const test::Served s(test::Served::Library::reaching_and_pushing, robot);
+  const Json r =
+      browse(s.url("/"), "({state: cogilView.state(), ends: " + kClipEnds + "})", "dashboard_ur5e");
+  ASSERT_TRUE(r.contains("result")) << r;
+  const auto links = urdf_links(std::string(COGIL_SOURCE_DIR) + "/data/robot/dual_ur5e.urdf");
+  const Json& drawn = r["result"]["state"]["links"];
+  EXPECT_EQ(std::set<std::string>(drawn.begin(), drawn.end()), links);
+  expect_rehearsals_drawn(r["result"]["ends"], links);
+}
+
+TEST(Dashboard3D, AReplayedExecutionEndsWithTheBoxWherePhysicsLeftIt) {
+  const test::Served s;
+  const std::string evaluate =
+      "(() => { const name = 'execution (MuJoCo)'; cogilView.select(name); cogilView.seek(0); "
+      "const start = cogilView.state().boxes.box.position; const c = cogilView.clip; "
+      "cogilView.seek(c.duration / 2); const middle = cogilView.state().boxes.box.position; "
+      "cogilView.seek(c.duration); return {start, middle, end: "
+      "cogilView.state().boxes.box.position, "
+      "execution: c.doc.execution, graph: [...document.querySelectorAll('#graph "
+      ".node.on')].length, "
+      "arrows: document.querySelectorAll('#graph line[marker-end]').length}; })()";
+  const Json r = browse(s.url("/?execute=1"), evaluate, "dashboard_execution");
+  ASSERT_TRUE(r.contains("result")) << r;
+  const Json& e = r["result"];
+  const Json scene = Json::parse(test::slurp(s.files.options.scene));
+  const Json& start = scene["objects"][0]["position"];
+  EXPECT_LT(distance(e["start"], start), 0.01);
+  Json moved = Json::array();
+  for (int i = 0; i < 3; ++i)
+    moved.push_back(start[i].get<double>() +
+                    e["execution"]["target_displacement"][i].get<double>());
+  EXPECT_LT(distance(e["end"], moved), 0.3) << e["end"] << " vs " << moved;
+  EXPECT_GT(e["execution"]["displacement_along"].get<double>(), 5.0);
+  EXPECT_GT(e["arrows"].get<int>(), 0);
+  EXPECT_EQ(e["graph"], 2);  // reaching -> pushing right, highlighted
+}
+
+// A 1000-behavior library: the page answers and draws the chosen sequence (timings reported,
+// not asserted).
+TEST(Dashboard3D, AThousandBehaviorLibrary) {
+  const test::Served s(test::Served::Library::large);
+  const std::string evaluate =
+      "({timing: JSON.parse(document.getElementById('timing').textContent), rows: "
+      "document.querySelectorAll('#library tr').length, on: "
+      "document.querySelectorAll('#graph .node.on').length, note: "
+      "document.getElementById('graph-note').textContent})";
+  const Json r = browse(s.url("/"), evaluate, "dashboard_1000");
+  ASSERT_TRUE(r.contains("result")) << r;
+  const Json& e = r["result"];
+  EXPECT_EQ(e["rows"], 1001);  // the header and 1000 behaviors
+  EXPECT_EQ(e["on"], 2);
+  EXPECT_NE(e["note"].get<std::string>().find("1000 behaviors"), std::string::npos) << e["note"];
+  std::printf(
+      "[ measure ] 1000 behaviors: interactive %.0f ms, plan drawn %.1f ms after its answer\n",
+      e["timing"]["interactive_ms"].get<double>(), e["timing"]["plan_drawn_ms"].get<double>());
+}
+
+}  // namespace
+}  // namespace cogil
