@@ -123,13 +123,14 @@ Reply execute_action(const DashboardOptions& o, const Params& params, StatusEven
     tell(events, "command", "execution", text);
   };
   const Scene scene = read_scene(o.scene);
-  ExecutionReport run = execute_report(robot_of(o), scene, plan, arm, body, {o.library, o.scene});
+  const RobotModel robot = robot_of(o);
+  ExecutionReport run = execute_report(robot, scene, plan, arm, body, {o.library, o.scene});
   tell(events, "command", "executed",
        run.executed ? (run.result.success ? "success" : "failure") : "nothing executed");
   if (trajectory) {
     if (run.executed) run.document["execution"]["trajectory"] = to_json(run.result)["trajectory"];
     run.document["scene"] = to_json(scene);
-    run.document["rehearsal"] = rehearsal_views(plan);
+    run.document["rehearsal"] = rehearsal_views(plan, robot);
   }
   return json_reply(run.document);
 }

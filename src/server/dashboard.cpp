@@ -40,7 +40,7 @@ Reply plan_reply(const DashboardOptions& o, const std::string& command, StatusEv
       for (const Vec3& p : m.trajectory.points) path.push_back({p.x(), p.y(), p.z()});
     j["hand_paths"][to_string(a.arm)] = std::move(path);
   }
-  j["rehearsal"] = rehearsal_views(plan);
+  j["rehearsal"] = rehearsal_views(plan, robot_of(o));
   return json_reply(j);
 }
 

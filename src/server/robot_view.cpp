@@ -1,5 +1,7 @@
 #include "server/robot_view.h"
 
+#include "robot/kinematics.h"
+
 namespace cogil {
 
 Json robot_json(const RobotModel& robot) {
@@ -16,11 +18,12 @@ Json robot_json(const RobotModel& robot) {
   return {{"name", robot.name()}, {"urdf", "/api/robot.urdf"}, {"arms", std::move(arms)}};
 }
 
-Json rehearsal_views(const Plan& plan) {
+Json rehearsal_views(const Plan& plan, const RobotModel& robot) {
+  KinematicsWorkspace ws;
   Json views = Json::object();
   for (const Attempt& a : plan.attempts) {
     if (a.arm == Strategy::both || a.motion.empty()) continue;
-    Json hand = Json::array(), times = Json::array(), joints = Json::array();
+    Json hand = Json::array(), times = Json::array(), joints = Json::array(), tool = Json::array();
     double start = 0;  // each behavior's via points follow the one before
     for (const BehaviorMotion& m : a.motion) {
       const Trajectory& tr = m.trajectory;
@@ -30,10 +33,16 @@ Json rehearsal_views(const Plan& plan) {
       }
       start += tr.duration();
     }
-    for (const JointVector& q : a.rehearsal.joint_path)
+    const Arm arm = a.arm == Strategy::left ? Arm::left : Arm::right;
+    for (const JointVector& q : a.rehearsal.joint_path) {
       joints.push_back(std::vector<double>(q.data(), q.data() + q.size()));
-    views[to_string(a.arm)] = {
-        {"hand_path", std::move(hand)}, {"times", std::move(times)}, {"joint_path", joints}};
+      forward_kinematics(robot, arm, q, ws);
+      tool.push_back({ws.tool_position.x(), ws.tool_position.y(), ws.tool_position.z()});
+    }
+    views[to_string(a.arm)] = {{"hand_path", std::move(hand)},
+                               {"times", std::move(times)},
+                               {"joint_path", std::move(joints)},
+                               {"tool_path", std::move(tool)}};
   }
   return views;
 }

@@ -14,7 +14,9 @@ Json robot_json(const RobotModel& robot);
 
 // Each rehearsed attempt's view, by arm: {"hand_path": [[x, y, z] cm per via point],
 // "times": [s per via point, behavior after behavior], "joint_path": [[rad] per via point the
-// rehearsal solved, up to the failure]}. Attempts "both" and arms not rehearsed are left out.
-Json rehearsal_views(const Plan& plan);
+// rehearsal solved, up to the failure], "tool_path": [[x, y, z] cm, the tool point of each of
+// those poses by the robot's forward kinematics (eq 77)]}. Attempts "both" and arms not
+// rehearsed are left out.
+Json rehearsal_views(const Plan& plan, const RobotModel& robot);
 
 }  // namespace cogil

@@ -72,6 +72,8 @@ export class View3D {
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);  // orbit, pan, zoom
     this.controls.target.set(0.45, 0, -0.3);
     this.controls.update();
+    this.dirty = true;  // drawn only when something changed: SwiftShader's frames are costly
+    this.controls.addEventListener('change', () => { this.dirty = true; });
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 2.2));
     const sun = new THREE.DirectionalLight(0xffffff, 1.4);
     sun.position.set(1, -1, 2);
@@ -94,6 +96,8 @@ export class View3D {
         if (t >= this.clip.duration) this.playing = false;
       }
       last = now;
+      if (!this.dirty) return;
+      this.dirty = false;
       this.renderer.render(this.scene, this.camera);
     });
   }
@@ -102,7 +106,6 @@ export class View3D {
     this.info = await fetch('/api/robot').then(r => r.json());
     const urdf = await fetch(this.info.urdf).then(r => r.text());
     const robot = new URDFLoader().parse(urdf);
-    robot.name = 'robot';
     robot.traverse(o => {
       if (o.isMesh && !o.userData.bone) o.material = new THREE.MeshStandardMaterial({ color: 0xb8c0c8 });
     });
@@ -118,6 +121,7 @@ export class View3D {
   arm(name) { return this.info.arms[name]; }
 
   setArm(arm, q) {
+    this.dirty = true;
     this.arm(arm).joints.forEach((j, i) => this.robot.setJointValue(j, q[i]));
   }
 
@@ -126,6 +130,7 @@ export class View3D {
   }
 
   setScene(s) {
+    this.dirty = true;
     this.sceneJson = s;
     this.world.clear();
     const table = new THREE.Mesh(new THREE.BoxGeometry(1.2, 2.0, 0.04),
@@ -246,6 +251,7 @@ export class View3D {
         if (s && this.boxes[name]) placeBox(this.boxes[name], s.p);
       }
     }
+    this.dirty = true;
     this.onTime(t);
   }
 
@@ -267,9 +273,9 @@ export class View3D {
                       position: [p.x / M, p.y / M, p.z / M - mesh.userData.size[2] / 2] };
     }
     const links = [];
-    this.robot.traverse(o => { if (o.isURDFLink) links.push(o.name); });
+    this.robot.traverse(o => { if (o.isURDFLink) links.push(o.urdfName || o.name); });
     const markers = this.markers.children.map(m => ({ name: m.name, position: [m.position.x / M, m.position.y / M, m.position.z / M] }));
-    const tools = {};
+    const tools = {};  // each arm's tool link in the base frame (cm)
     for (const [arm, a] of Object.entries(this.info.arms)) {
       const p = new THREE.Vector3();
       const tool = this.robot.links[a.tool];

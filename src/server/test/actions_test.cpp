@@ -3,7 +3,6 @@
 // demonstration files stores the behavior (a broken file is 400 and leaves the library
 // byte-identical), and behaviors are added and removed as `cogil library` does.
 #include <gtest/gtest.h>
-#include <httplib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,6 +13,8 @@
 #include "memory/library.h"
 #include "server/dashboard.h"
 #include "server/test/served.h"
+// Last: its <resolv.h> defines `_res`, a name Eigen's headers use.
+#include <httplib.h>
 
 namespace cogil {
 namespace {

@@ -40,8 +40,13 @@ function send(method, params = {}, sessionId) {
 }
 function finish(code, line) {
   if (line) process.stderr.write(line + '\n');
+  const done = () => {
+    try { rmSync(profile, { recursive: true, force: true }); } catch { /* Chromium's late writes */ }
+    process.exit(code);
+  };
+  chromium.on('exit', done);
   send('Browser.close').catch(() => {});
-  setTimeout(() => { chromium.kill(); rmSync(profile, { recursive: true, force: true }); process.exit(code); }, 300);
+  setTimeout(() => { chromium.kill(); setTimeout(done, 500); }, 3000);
 }
 const deadline = setTimeout(() => finish(1, `browser.mjs: timed out after ${timeout} ms`), timeout);
 

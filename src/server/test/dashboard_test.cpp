@@ -4,7 +4,6 @@
 #include "server/dashboard.h"
 
 #include <gtest/gtest.h>
-#include <httplib.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +12,10 @@
 
 #include "core/test/cli_run.h"
 #include "memory/library.h"
+#include "robot/robot_model.h"
+#include "server/test/served.h"
+// Last: its <resolv.h> defines `_res`, a name Eigen's headers use.
+#include <httplib.h>
 
 namespace cogil {
 namespace {
@@ -108,27 +111,15 @@ TEST(Dashboard, ServesThePageOverHttpOnLoopback) {
 // The page's script in a real browser (Debian's chromium, headless): the DOM it builds from the API
 // holds the library, the decision and the rehearsal view's paths.
 TEST(Dashboard, ChromiumRendersTheLibraryThePlanAndTheRehearsalView) {
-  const Files f;
-  std::atomic<bool> stop{false};
-  std::atomic<int> port{0};
-  std::thread server([&] { serve_dashboard(f.options, "127.0.0.1", 0, &stop, &port); });
-  for (int i = 0; i < 200 && port == 0; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_NE(port, 0);
-  const std::string dom = f.dir / "dom.html";
-  const std::string command =
-      "chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=8000 --dump-dom "
-      "http://127.0.0.1:" +
-      std::to_string(port) + "/ >" + dom + " 2>/dev/null";
-  const int status = std::system(command.c_str());
-  stop = true;
-  server.join();
-  ASSERT_EQ(status, 0) << command;
-  const std::string page = test::slurp(dom);
+  const test::Served s;
+  const Json r = test::browse(s.url("/"), "document.documentElement.outerHTML", "dashboard_dom");
+  ASSERT_TRUE(r.contains("result")) << r;
+  const std::string page = r["result"];
   EXPECT_NE(page.find("<td>pushing right</td>"), std::string::npos) << page.substr(0, 2000);
   EXPECT_NE(page.find("(decision: left)"), std::string::npos);
   EXPECT_NE(page.find("right arm: collision_object"), std::string::npos);
   EXPECT_NE(page.find("<polyline"), std::string::npos);  // the arms' hand paths in the top view
+  EXPECT_NE(page.find("<canvas"), std::string::npos);    // the 3-D view's WebGL canvas
 }
 
 // The robot the 3-D view draws is the kinematics' own; the npm modules and the figures are served

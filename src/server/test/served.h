@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <thread>
@@ -70,5 +71,22 @@ struct Served {
     return "http://127.0.0.1:" + std::to_string(port) + path;
   }
 };
+
+// Opens `url` in headless Chromium (browser.mjs) once the page is ready (its first plan, the 3-D
+// view and, with ?execute=1, the execution answered), evaluates `evaluate` there and takes a
+// screenshot to the build folder as `name`.png. Returns browser.mjs's {"result", "waited_ms"}.
+inline Json browse(const std::string& url, const std::string& evaluate, const std::string& name) {
+  const std::string base = std::string(COGIL_BINARY_DIR) + "/" + name;
+  std::ofstream(base + ".wait.js") << "document.body.dataset.ready === '1'";
+  std::ofstream(base + ".eval.js") << evaluate;
+  const std::string out = base + ".json";
+  const std::string command = "node " + std::string(COGIL_SOURCE_DIR) +
+                              "/src/server/test/browser.mjs '" + url + "' @" + base + ".wait.js @" +
+                              base + ".eval.js " + base + ".png 90000 >" + out;
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(status, 0) << command;
+  const std::string text = slurp(out);
+  return text.empty() ? Json() : Json::parse(text);
+}
 
 }  // namespace cogil::test

@@ -6,6 +6,7 @@
 // go to the build folder (dashboard_*.png) to be looked at.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <regex>
 #include <set>
@@ -15,29 +16,13 @@
 namespace cogil {
 namespace {
 
-const std::string kReady = "document.body.dataset.ready === '1' && window.cogilView";
-
-// Runs browser.mjs on `url`; its {"result", "waited_ms"}.
-Json browse(const std::string& url, const std::string& evaluate, const std::string& screenshot) {
-  const std::string base = std::string(COGIL_BINARY_DIR) + "/" + screenshot;
-  std::ofstream(base + ".wait.js") << kReady;
-  std::ofstream(base + ".eval.js") << evaluate;
-  const std::string out = base + ".json";
-  const std::string command = "node " + std::string(COGIL_SOURCE_DIR) +
-                              "/src/server/test/browser.mjs '" + url + "' @" + base + ".wait.js @" +
-                              base + ".eval.js " + base + ".png 90000 >" + out;
-  const int status = std::system(command.c_str());
-  EXPECT_EQ(status, 0) << command;
-  const std::string text = test::slurp(out);
-  return text.empty() ? Json() : Json::parse(text);
-}
-
 std::set<std::string> urdf_links(const std::string& urdf) {
   const std::string text = test::slurp(urdf);
   std::set<std::string> links;
-  const std::regex link(R"(<link\s+name="([^"]+)") ");
-      for (auto it = std::sregex_iterator(text.begin(), text.end(), link);
-           it != std::sregex_iterator(); ++it) links.insert((*it)[1]);
+  const std::regex link(R"re(<link\s+name="([^"]+)")re");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), link); it != std::sregex_iterator();
+       ++it)
+    links.insert((*it)[1]);
   return links;
 }
 
@@ -53,7 +38,8 @@ const std::string kClipEnds =
     "{ cogilView.select(n); const c = cogilView.clip; cogilView.seek(c.duration); "
     "const s = cogilView.state(); return [n, {arm: c.arm, verdict: c.attempt.verdict, "
     "via_point: c.attempt.via_point, link: c.attempt.link, solved: c.view.joint_path.length, "
-    "hand_path: c.view.hand_path, tool: s.tools[c.arm], markers: s.markers, "
+    "hand_path: c.view.hand_path, tool_path: c.view.tool_path, tool: s.tools[c.arm], markers: "
+    "s.markers, "
     "failed_links: s.failed_links}]; }))";
 
 void expect_rehearsals_drawn(const Json& ends, const std::set<std::string>& links) {
@@ -61,9 +47,10 @@ void expect_rehearsals_drawn(const Json& ends, const std::set<std::string>& link
   for (const auto& [name, e] : ends.items()) {
     const int last = e["solved"].get<int>() - 1;
     ASSERT_GE(last, 0) << name;
-    // three.js's forward kinematics of the URDF at the rehearsed angles puts the tool link on
-    // the rehearsal's own via point (cogil's kinematics; the closest pose where IK missed).
-    EXPECT_LT(distance(e["tool"], e["hand_path"][last]), 1.5) << name << ": " << e["tool"];
+    // three.js's forward kinematics of the URDF at the rehearsed angles puts the tool link where
+    // cogil's own (eq 77) puts the tool point of that pose; near the via point where IK met it.
+    EXPECT_LT(distance(e["tool"], e["tool_path"][last]), 0.1) << name << ": " << e["tool"];
+    EXPECT_LT(distance(e["tool"], e["hand_path"][last]), 10.0) << name << ": " << e["tool"];
     if (e["verdict"] == "ok") continue;
     bool marked = false;
     for (const Json& m : e["markers"])
@@ -79,8 +66,8 @@ void expect_rehearsals_drawn(const Json& ends, const std::set<std::string>& link
 
 TEST(Dashboard3D, TheRobotTheSceneAndEachArmsRehearsal) {
   const test::Served s;
-  const Json r =
-      browse(s.url("/"), "({state: cogilView.state(), ends: " + kClipEnds + "})", "dashboard_isac");
+  const Json r = test::browse(s.url("/"), "({state: cogilView.state(), ends: " + kClipEnds + "})",
+                              "dashboard_isac");
   ASSERT_TRUE(r.contains("result")) << r;
   const Json& state = r["result"]["state"];
   const auto links = urdf_links(std::string(COGIL_SOURCE_DIR) + "/data/robot/isac.urdf");
@@ -106,8 +93,8 @@ TEST(Dashboard3D, TheRobotTheSceneAndEachArmsRehearsal) {
 TEST(Dashboard3D, AnyUrdfIsDrawn) {
   const std::string robot = std::string(COGIL_SOURCE_DIR) + "/data/robot/dual_ur5e.json";
   const test::Served s(test::Served::Library::reaching_and_pushing, robot);
-  const Json r =
-      browse(s.url("/"), "({state: cogilView.state(), ends: " + kClipEnds + "})", "dashboard_ur5e");
+  const Json r = test::browse(s.url("/"), "({state: cogilView.state(), ends: " + kClipEnds + "})",
+                              "dashboard_ur5e");
   ASSERT_TRUE(r.contains("result")) << r;
   const auto links = urdf_links(std::string(COGIL_SOURCE_DIR) + "/data/robot/dual_ur5e.urdf");
   const Json& drawn = r["result"]["state"]["links"];
@@ -126,7 +113,7 @@ TEST(Dashboard3D, AReplayedExecutionEndsWithTheBoxWherePhysicsLeftIt) {
       "execution: c.doc.execution, graph: [...document.querySelectorAll('#graph "
       ".node.on')].length, "
       "arrows: document.querySelectorAll('#graph line[marker-end]').length}; })()";
-  const Json r = browse(s.url("/?execute=1"), evaluate, "dashboard_execution");
+  const Json r = test::browse(s.url("/?execute=1"), evaluate, "dashboard_execution");
   ASSERT_TRUE(r.contains("result")) << r;
   const Json& e = r["result"];
   const Json scene = Json::parse(test::slurp(s.files.options.scene));
@@ -139,7 +126,7 @@ TEST(Dashboard3D, AReplayedExecutionEndsWithTheBoxWherePhysicsLeftIt) {
   EXPECT_LT(distance(e["end"], moved), 0.3) << e["end"] << " vs " << moved;
   EXPECT_GT(e["execution"]["displacement_along"].get<double>(), 5.0);
   EXPECT_GT(e["arrows"].get<int>(), 0);
-  EXPECT_EQ(e["graph"], 2);  // reaching -> pushing right, highlighted
+  EXPECT_EQ(e["graph"], 4);  // starting -> reaching -> pushing right -> ending, highlighted
 }
 
 // A 1000-behavior library: the page answers and draws the chosen sequence (timings reported,
@@ -151,12 +138,12 @@ TEST(Dashboard3D, AThousandBehaviorLibrary) {
       "document.querySelectorAll('#library tr').length, on: "
       "document.querySelectorAll('#graph .node.on').length, note: "
       "document.getElementById('graph-note').textContent})";
-  const Json r = browse(s.url("/"), evaluate, "dashboard_1000");
+  const Json r = test::browse(s.url("/"), evaluate, "dashboard_1000");
   ASSERT_TRUE(r.contains("result")) << r;
   const Json& e = r["result"];
-  EXPECT_EQ(e["rows"], 1001);  // the header and 1000 behaviors
-  EXPECT_EQ(e["on"], 2);
-  EXPECT_NE(e["note"].get<std::string>().find("1000 behaviors"), std::string::npos) << e["note"];
+  EXPECT_EQ(e["rows"], 1003);  // the header, starting, ending and 1000 behaviors
+  EXPECT_EQ(e["on"], 4);       // starting -> reaching -> pushing right -> ending
+  EXPECT_NE(e["note"].get<std::string>().find("1002 behaviors"), std::string::npos) << e["note"];
   std::printf(
       "[ measure ] 1000 behaviors: interactive %.0f ms, plan drawn %.1f ms after its answer\n",
       e["timing"]["interactive_ms"].get<double>(), e["timing"]["plan_drawn_ms"].get<double>());
