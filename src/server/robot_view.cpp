@@ -6,8 +6,10 @@ namespace cogil {
 
 Json robot_json(const RobotModel& robot) {
   Json arms = Json::object();
+  KinematicsWorkspace ws;
   for (Arm a : kArms) {
     const ArmModel& arm = robot.arm(a);
+    forward_kinematics(robot, a, arm.home, ws);
     Json joints = Json::array();
     for (const JointModel& j : arm.joints) joints.push_back(j.name);
     arms[to_string(a)] = {

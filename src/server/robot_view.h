@@ -9,7 +9,8 @@
 namespace cogil {
 
 // {"name", "urdf": "/api/robot.urdf", "arms": {"right": {"joints": [names], "home": [rad],
-//  "tool": link}, "left": ...}}. Joints are each arm's revolute chain in the order of eqs 77-80.
+//  "tool": link, "home_tool": [x, y, z] cm by forward kinematics}, "left": ...}}. Joints are each
+// arm's revolute chain in the order of eqs 77-80.
 Json robot_json(const RobotModel& robot);
 
 // Each rehearsed attempt's view, by arm: {"hand_path": [[x, y, z] cm per via point],

@@ -40,7 +40,8 @@ const std::string kClipEnds =
     "via_point: c.attempt.via_point, link: c.attempt.link, solved: c.view.joint_path.length, "
     "hand_path: c.view.hand_path, tool_path: c.view.tool_path, tool: s.tools[c.arm], markers: "
     "s.markers, "
-    "failed_links: s.failed_links}]; }))";
+    "failed_links: s.failed_links, tools: s.tools, home_tools: Object.fromEntries("
+    "Object.entries(cogilView.info.arms).map(([a, i]) => [a, i.home_tool]))}]; }))";
 
 void expect_rehearsals_drawn(const Json& ends, const std::set<std::string>& links) {
   ASSERT_FALSE(ends.empty());
@@ -51,6 +52,10 @@ void expect_rehearsals_drawn(const Json& ends, const std::set<std::string>& link
     // cogil's own (eq 77) puts the tool point of that pose; near the via point where IK met it.
     EXPECT_LT(distance(e["tool"], e["tool_path"][last]), 0.1) << name << ": " << e["tool"];
     EXPECT_LT(distance(e["tool"], e["hand_path"][last]), 10.0) << name << ": " << e["tool"];
+    for (const auto& [arm, home] : e["home_tools"].items())  // the idle arm waits at home
+      if (arm != e["arm"]) {
+        EXPECT_LT(distance(e["tools"][arm], home), 0.1) << name << " " << arm;
+      }
     if (e["verdict"] == "ok") continue;
     bool marked = false;
     for (const Json& m : e["markers"])
