@@ -9,7 +9,7 @@ PACKAGES := cmake g++ make libeigen3-dev nlohmann-json3-dev libcli11-dev libsqli
             libgtest-dev libbenchmark-dev libtinyxml2-dev libmujoco-dev libqhull-dev \
             pkg-config pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev espeak-ng sox \
             libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libcpp-httplib-dev \
-            chromium ccache \
+            chromium ccache nodejs \
             libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev \
             python3-matplotlib \
             libroscpp-dev libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libtrajectory-msgs-dev \

@@ -131,6 +131,7 @@ Reply execute_action(const DashboardOptions& o, const Params& params, StatusEven
     if (run.executed) run.document["execution"]["trajectory"] = to_json(run.result)["trajectory"];
     run.document["scene"] = to_json(scene);
     run.document["rehearsal"] = rehearsal_views(plan, robot);
+    run.document["hand_paths"] = hand_paths(plan);
   }
   return json_reply(run.document);
 }

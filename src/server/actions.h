@@ -23,7 +23,8 @@ Plan plan_command(const DashboardOptions& options, const std::string& command, S
                   bool rehearse_every_arm = false);
 
 // POST /api/execute {command, arm?, body_error?, trajectory?}: the `cogil execute --json`
-// document (plus, with trajectory=1, "execution.trajectory", "scene" and "rehearsal").
+// document (plus, with trajectory=1, "execution.trajectory", "scene", "rehearsal" and
+// "hand_paths", as /api/plan gives them).
 Reply execute_action(const DashboardOptions& options, const Params& params, StatusEvents* events);
 
 // POST /api/teach (multipart: behavior, demonstrations...): `cogil teach --json`'s document.

@@ -33,13 +33,7 @@ Reply plan_reply(const DashboardOptions& o, const std::string& command, StatusEv
   const Plan plan = plan_command(o, command, events);
   Json j = plan_json(plan);
   j["scene"] = to_json(read_scene(o.scene));
-  j["hand_paths"] = Json::object();  // the IRS view: each rehearsed arm's generated hand path
-  for (const Attempt& a : plan.attempts) {
-    Json path = Json::array();
-    for (const BehaviorMotion& m : a.motion)
-      for (const Vec3& p : m.trajectory.points) path.push_back({p.x(), p.y(), p.z()});
-    j["hand_paths"][to_string(a.arm)] = std::move(path);
-  }
+  j["hand_paths"] = hand_paths(plan);  // the IRS view
   j["rehearsal"] = rehearsal_views(plan, robot_of(o));
   return json_reply(j);
 }

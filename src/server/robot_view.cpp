@@ -49,4 +49,15 @@ Json rehearsal_views(const Plan& plan, const RobotModel& robot) {
   return views;
 }
 
+Json hand_paths(const Plan& plan) {
+  Json paths = Json::object();
+  for (const Attempt& a : plan.attempts) {
+    Json path = Json::array();
+    for (const BehaviorMotion& m : a.motion)
+      for (const Vec3& p : m.trajectory.points) path.push_back({p.x(), p.y(), p.z()});
+    paths[to_string(a.arm)] = std::move(path);
+  }
+  return paths;
+}
+
 }  // namespace cogil

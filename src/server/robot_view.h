@@ -20,4 +20,7 @@ Json robot_json(const RobotModel& robot);
 // rehearsed are left out.
 Json rehearsal_views(const Plan& plan, const RobotModel& robot);
 
+// The IRS top view's paths: each attempt's generated hand path ([[x, y, z] cm]) by arm.
+Json hand_paths(const Plan& plan);
+
 }  // namespace cogil
