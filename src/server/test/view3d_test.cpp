@@ -139,10 +139,12 @@ TEST(Dashboard3D, AReplayedExecutionEndsWithTheBoxWherePhysicsLeftIt) {
 TEST(Dashboard3D, AThousandBehaviorLibrary) {
   const test::Served s(test::Served::Library::large);
   const std::string evaluate =
-      "({timing: JSON.parse(document.getElementById('timing').textContent), rows: "
+      "(async () => { const first = JSON.parse(document.getElementById('timing').textContent); "
+      "await plan(); return {first, timing: "
+      "JSON.parse(document.getElementById('timing').textContent), rows: "
       "document.querySelectorAll('#library tr').length, on: "
       "document.querySelectorAll('#graph .node.on').length, note: "
-      "document.getElementById('graph-note').textContent})";
+      "document.getElementById('graph-note').textContent}; })()";
   const Json r = test::browse(s.url("/"), evaluate, "dashboard_1000");
   ASSERT_TRUE(r.contains("result")) << r;
   const Json& e = r["result"];
@@ -150,8 +152,10 @@ TEST(Dashboard3D, AThousandBehaviorLibrary) {
   EXPECT_EQ(e["on"], 4);       // starting -> reaching -> pushing right -> ending
   EXPECT_NE(e["note"].get<std::string>().find("1002 behaviors"), std::string::npos) << e["note"];
   std::printf(
-      "[ measure ] 1000 behaviors: interactive %.0f ms, plan drawn %.1f ms after its answer\n",
-      e["timing"]["interactive_ms"].get<double>(), e["timing"]["plan_drawn_ms"].get<double>());
+      "[ measure ] 1000 behaviors: interactive %.0f ms; the first plan drawn %.1f ms after its "
+      "answer (while the modules load), a plan from the ready page %.1f ms\n",
+      e["first"]["interactive_ms"].get<double>(), e["first"]["plan_drawn_ms"].get<double>(),
+      e["timing"]["plan_drawn_ms"].get<double>());
 }
 
 }  // namespace
