@@ -3,11 +3,11 @@
 namespace cogil {
 
 JointVector isac_encoder_offset_deg(Arm arm) {
-  JointVector q;
+  JointVector q = JointVector::Zero();
   if (arm == Arm::right)
-    q << 2.2, -1.5, 2.6, 1.0, -1.8, 0.8;
+    q.head<6>() << 2.2, -1.5, 2.6, 1.0, -1.8, 0.8;
   else
-    q << -1.6, 2.0, 2.4, -1.2, 2.2, -0.7;
+    q.head<6>() << -1.6, 2.0, 2.4, -1.2, 2.2, -0.7;
   return q;
 }
 

@@ -27,7 +27,7 @@ JointVector JointPid::update(const JointVector& q_ref, const JointVector& qd_ref
                              double dt) {
   const JointVector e = q_ref - q_measured;
   JointVector tau;
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < kMaxArmDof; ++i) {  // an arm of six: the seventh's gains and limit are 0
     const double pd = gains_.kp[i] * e[i] + gains_.kd[i] * (qd_ref[i] - qd_measured[i]);
     const double next = std::clamp(integral_[i] + gains_.ki[i] * e[i] * dt, -limit_[i], limit_[i]);
     const double raw = pd + next;

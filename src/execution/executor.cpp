@@ -215,7 +215,8 @@ void run(const RobotModel& robot, const Scene& scene, const Box& target, std::ve
       const double local = tr.times.front() + t - k.s.start[k.active];
       if (record)
         all.samples.push_back({t, arm, world.joint_angles(arm) / kDeg, world.tool_point(arm),
-                               position_at(tr, local), world.box_position(k.box)});
+                               position_at(tr, local), world.box_position(k.box),
+                               robot.arm(arm).dof});
       const double grip = gripper_at(tr, local);
       for (Arm holder : kArms)
         if (world.held_by(holder) == k.box && grip < 0.5) world.release(holder);
@@ -453,7 +454,7 @@ Json to_json(const ExecutionResult& r, bool with_trajectory) {
     for (const ExecutionSample& s : r.samples)
       samples.push_back({{"t", s.t},
                          {"arm", to_string(s.arm)},
-                         {"q", std::vector<double>(s.q.data(), s.q.data() + kArmDof)},
+                         {"q", std::vector<double>(s.q.data(), s.q.data() + s.joints)},
                          {"hand", vec3(s.hand)},
                          {"commanded", vec3(s.commanded)},
                          {"target", vec3(s.target)}});

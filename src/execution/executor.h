@@ -61,6 +61,7 @@ struct ExecutionSample {
   Vec3 hand = Vec3::Zero();             // actual tool point, cm
   Vec3 commanded = Vec3::Zero();        // the via points' hand path at t, cm
   Vec3 target = Vec3::Zero();           // target footprint centre, cm
+  int joints = 6;                       // the arm's dof: how many of q are its joints
 };
 
 // Where one behavior left the hand: its last via point against the tool point at the end of its

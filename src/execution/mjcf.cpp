@@ -38,10 +38,10 @@ struct Inertial {
 // The URDF's <inertial> of the link each revolute joint moves (the link frame is the joint frame).
 // RobotModel keeps only kinematics and collision widths, so the masses are read from its source
 // file; a link without one (or a model not read from a file) gets the seed-sized fallback.
-std::array<Inertial, kArmDof> read_inertials(const RobotModel& robot, const ArmModel& arm) {
-  static constexpr double kFallbackMass[kArmDof] = {1.0, 3.0, 2.0, 0.3, 0.3, 1.0};
-  std::array<Inertial, kArmDof> out;
-  for (int i = 0; i < kArmDof; ++i) {
+std::array<Inertial, kMaxArmDof> read_inertials(const RobotModel& robot, const ArmModel& arm) {
+  static constexpr double kFallbackMass[kMaxArmDof] = {1.0, 3.0, 2.0, 0.3, 0.3, 1.0, 0.3};
+  std::array<Inertial, kMaxArmDof> out;
+  for (int i = 0; i < arm.dof; ++i) {
     out[i].mass = kFallbackMass[i];
     out[i].inertia = Eigen::Matrix3d::Identity() * 4e-4 * kFallbackMass[i] / 0.3;
   }
@@ -60,7 +60,7 @@ std::array<Inertial, kArmDof> read_inertials(const RobotModel& robot, const ArmM
       std::istringstream(s) >> v.x() >> v.y() >> v.z();
     return v;
   };
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < arm.dof; ++i) {
     const auto* joint = find("joint", arm.joints[i].name);
     const auto* child = joint ? joint->FirstChildElement("child") : nullptr;
     const char* link_name = child ? child->Attribute("link") : nullptr;
@@ -148,7 +148,7 @@ Mjcf build_mjcf(const RobotModel& robot, const Scene& scene, const Box& target,
     const ArmModel& a = robot.arm(arm);
     const auto inertials = read_inertials(robot, a);
     const std::string side = to_string(arm);
-    for (int i = 0; i < kArmDof; ++i) {
+    for (int i = 0; i < a.dof; ++i) {
       const JointModel& j = a.joints[i];
       const int d = 4 + 2 * i;
       const std::string pad(d, ' ');
@@ -161,14 +161,16 @@ Mjcf build_mjcf(const RobotModel& robot, const Scene& scene, const Box& target,
       x << pad << "  <inertial pos=\"" << vec(in.com) << "\" mass=\"" << num(in.mass)
         << "\" fullinertia=\"" << num(I(0, 0)) << " " << num(I(1, 1)) << " " << num(I(2, 2)) << " "
         << num(I(0, 1)) << " " << num(I(0, 2)) << " " << num(I(1, 2)) << "\"/>\n";
-      const Vec3 next = i + 1 < kArmDof ? Vec3(a.joints[i + 1].origin.translation()) : Vec3::Zero();
-      if (i == 1)
-        robot_geom(part_name(arm, "link", 2), side + " link 2", Vec3::Zero(), next,
-                   a.upper_arm_radius, d + 2);
-      if (i == 2)
-        robot_geom(part_name(arm, "link", 3), side + " link 3", Vec3::Zero(), next,
-                   a.forearm_radius, d + 2);
-      if (i == kArmDof - 1) {
+      // The links rigid in this joint's body: to the next joint, or the end-effector to the tool.
+      // A link over more joints (six joints: the wrist) is the rehearsal's alone.
+      for (const ArmLink& l : a.links) {
+        if (l.from != i || l.to != i + 1) continue;
+        if (l.to < a.dof) {
+          robot_geom(part_name(arm, "link", i + 1), side + " " + l.name, Vec3::Zero(),
+                     a.joints[i + 1].origin.translation(), l.radius, d + 2);
+        }
+      }
+      if (i == a.dof - 1) {
         const Vec3 tip = a.tool.translation();
         robot_geom(part_name(arm, "hand"), side + " end-effector", Vec3::Zero(),
                    hand_capsule_end(Vec3::Zero(), tip, a.hand_radius), a.hand_radius, d + 2);
@@ -176,7 +178,7 @@ Mjcf build_mjcf(const RobotModel& robot, const Scene& scene, const Box& target,
           << "\" quat=\"" << quat(a.tool.rotation()) << "\"/>\n";
       }
     }
-    for (int i = kArmDof - 1; i >= 0; --i) x << std::string(4 + 2 * i, ' ') << "</body>\n";
+    for (int i = a.dof - 1; i >= 0; --i) x << std::string(4 + 2 * i, ' ') << "</body>\n";
   }
   // The table spans the scene's boxes with room around them, clear of the robot's body.
   Vec3 lo(10, -120, 0), hi(150, 120, 0);
@@ -212,7 +214,7 @@ Mjcf build_mjcf(const RobotModel& robot, const Scene& scene, const Box& target,
       free_box(scene.objects[i], "object_" + std::to_string(i), o.object_mass, GeomRole::object);
   x << "  </worldbody>\n  <actuator>\n";
   for (Arm arm : kArms)
-    for (int i = 0; i < kArmDof; ++i) {
+    for (int i = 0; i < robot.arm(arm).dof; ++i) {
       const double effort = robot.arm(arm).joints[i].effort;
       const double e = effort > 0 ? effort : 100.0;  // a URDF without <limit effort>
       x << "    <motor name=\"" << part_name(arm, "m", i + 1) << "\" joint=\""

@@ -18,7 +18,8 @@ struct World::Impl {
   mjModel* m = nullptr;
   mjData* d = nullptr;
   std::string xml;
-  std::array<std::array<int, kArmDof>, 2> qpos{}, dof{}, motor{};
+  std::array<std::array<int, kMaxArmDof>, 2> qpos{}, dof{}, motor{};
+  std::array<int, 2> joints{};  // each arm's dof
   std::array<int, 2> tool{};
   // The free boxes: the target first, then the scene's other objects.
   struct FreeBox {
@@ -93,7 +94,8 @@ World::World(const RobotModel& robot, const Scene& scene, const Box& target,
   w.d = mj_makeData(w.m);
   for (Arm arm : kArms) {
     const int a = Impl::index(arm);
-    for (int i = 0; i < kArmDof; ++i) {
+    w.joints[a] = robot.arm(arm).dof;
+    for (int i = 0; i < w.joints[a]; ++i) {
       const int j = w.id(mjOBJ_JOINT, detail::part_name(arm, "j", i + 1));
       w.qpos[a][i] = w.m->jnt_qposadr[j];
       w.dof[a][i] = w.m->jnt_dofadr[j];
@@ -168,7 +170,7 @@ const std::string& World::mjcf() const {
 
 void World::set_arm(Arm arm, const JointVector& q) {
   const Impl& w = *impl_;
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < w.joints[Impl::index(arm)]; ++i) {
     w.d->qpos[w.qpos[Impl::index(arm)][i]] = q[i];
     w.d->qvel[w.dof[Impl::index(arm)][i]] = 0;
   }
@@ -176,39 +178,39 @@ void World::set_arm(Arm arm, const JointVector& q) {
 }
 
 JointVector World::joint_angles(Arm arm) const {
-  JointVector q;
-  for (int i = 0; i < kArmDof; ++i) q[i] = impl_->d->qpos[impl_->qpos[Impl::index(arm)][i]];
+  JointVector q = JointVector::Zero();
+  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i) q[i] = impl_->d->qpos[impl_->qpos[Impl::index(arm)][i]];
   return q;
 }
 
 JointVector World::joint_velocities(Arm arm) const {
-  JointVector v;
-  for (int i = 0; i < kArmDof; ++i) v[i] = impl_->d->qvel[impl_->dof[Impl::index(arm)][i]];
+  JointVector v = JointVector::Zero();
+  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i) v[i] = impl_->d->qvel[impl_->dof[Impl::index(arm)][i]];
   return v;
 }
 
 JointVector World::torque_limits(Arm arm) const {
-  JointVector t;
-  for (int i = 0; i < kArmDof; ++i)
+  JointVector t = JointVector::Zero();
+  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i)
     t[i] = impl_->m->actuator_ctrlrange[2 * impl_->motor[Impl::index(arm)][i] + 1];
   return t;
 }
 
 JointVector World::mass_diagonal(Arm arm) const {
-  JointVector md;
-  for (int i = 0; i < kArmDof; ++i)
+  JointVector md = JointVector::Zero();
+  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i)
     md[i] = impl_->d->qM[impl_->m->dof_Madr[impl_->dof[Impl::index(arm)][i]]];
   return md;
 }
 
 JointVector World::gravity_torques(Arm arm) const {
-  JointVector g;
-  for (int i = 0; i < kArmDof; ++i) g[i] = impl_->d->qfrc_bias[impl_->dof[Impl::index(arm)][i]];
+  JointVector g = JointVector::Zero();
+  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i) g[i] = impl_->d->qfrc_bias[impl_->dof[Impl::index(arm)][i]];
   return g;
 }
 
 void World::set_torques(Arm arm, const JointVector& tau) {
-  for (int i = 0; i < kArmDof; ++i) impl_->d->ctrl[impl_->motor[Impl::index(arm)][i]] = tau[i];
+  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i) impl_->d->ctrl[impl_->motor[Impl::index(arm)][i]] = tau[i];
 }
 
 void World::step() {

@@ -48,11 +48,13 @@ JointVector at(const TimedJointPath& path, double t) {
 
 ArmCapsules link_capsules(const ArmModel& a, const KinematicsWorkspace& ws) {
   const auto& p = ws.joint_positions;
-  return {{{"link 2", p[1], p[2], a.upper_arm_radius},
-           {"link 3", p[2], p[3], a.forearm_radius},
-           {"wrist", p[3], p[5], a.forearm_radius},
-           {"end-effector", p[5], hand_capsule_end(p[5], ws.tool_position, a.hand_radius),
-            a.hand_radius}}};
+  ArmCapsules out;
+  for (const ArmLink& l : a.links) {
+    const Vec3& from = p[l.from];
+    const Vec3 to = l.to == a.dof ? hand_capsule_end(from, ws.tool_position, l.radius) : p[l.to];
+    out.push_back({l.name.c_str(), from, to, l.radius});
+  }
+  return out;
 }
 
 double capsule_gap(const LinkCapsule& x, const LinkCapsule& y) {
@@ -61,13 +63,14 @@ double capsule_gap(const LinkCapsule& x, const LinkCapsule& y) {
 
 double largest_motion(const RobotModel& model, Arm arm, const JointVector& q0,
                       const JointVector& q1, KinematicsWorkspace& ws) {
+  const int dof = model.arm(arm).dof;
   forward_kinematics(model, arm, q0, ws);
-  std::array<Vec3, kArmDof + 1> before;
-  for (int i = 0; i < kArmDof; ++i) before[i] = ws.joint_positions[i];
-  before[kArmDof] = ws.tool_position;
+  std::array<Vec3, kMaxArmDof + 1> before;
+  for (int i = 0; i < dof; ++i) before[i] = ws.joint_positions[i];
+  before[dof] = ws.tool_position;
   forward_kinematics(model, arm, q1, ws);
-  double most = (ws.tool_position - before[kArmDof]).norm();
-  for (int i = 0; i < kArmDof; ++i)
+  double most = (ws.tool_position - before[dof]).norm();
+  for (int i = 0; i < dof; ++i)
     most = std::max(most, (ws.joint_positions[i] - before[i]).norm());
   return most;
 }

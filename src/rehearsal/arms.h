@@ -13,14 +13,29 @@ namespace cogil {
 
 // One link of an arm as the rehearsal models it: the segment a-b grown by `radius`.
 struct LinkCapsule {
-  const char* link = "";  // "link 2", "link 3", "wrist", "end-effector"
+  const char* link = "";  // the ArmLink's name: "link 2", "link 3", "wrist", "end-effector"
   Vec3 a = Vec3::Zero(), b = Vec3::Zero();
   double radius = 0;
 };
-using ArmCapsules = std::array<LinkCapsule, 4>;  // the end-effector last
 
-// Link 2 (P2-P3, w2), link 3 (P3-P4, w3), the wrist (P4-P6) and the end-effector (P6 to the
-// manipulation point, we) at the configuration `ws` holds (after forward_kinematics).
+// An arm's capsules, the end-effector last; a fixed capacity, so no check allocates.
+class ArmCapsules {
+ public:
+  void push_back(const LinkCapsule& c) { items_[size_++] = c; }
+  std::size_t size() const { return size_; }
+  const LinkCapsule& operator[](std::size_t i) const { return items_[i]; }
+  const LinkCapsule& back() const { return items_[size_ - 1]; }
+  const LinkCapsule* begin() const { return items_.data(); }
+  const LinkCapsule* end() const { return items_.data() + size_; }
+
+ private:
+  std::array<LinkCapsule, kMaxArmLinks> items_{};
+  std::size_t size_ = 0;
+};
+
+// The arm's links (ArmModel::links; for six joints link 2 (P2-P3, w2), link 3 (P3-P4, w3), the
+// wrist (P4-P6) and the end-effector (P6 to the manipulation point, we)) at the configuration `ws`
+// holds (after forward_kinematics). The end-effector's capsule ends at the manipulation point.
 ArmCapsules link_capsules(const ArmModel& arm, const KinematicsWorkspace& ws);
 
 // The gap between two capsules' surfaces (cm); negative when they overlap.

@@ -47,7 +47,7 @@ class CollisionChecker {
   std::vector<BoxObstacle> obstacles_;
   bool check_idle_ = false;
   ArmCapsules idle_{};                     // the other arm at home
-  std::array<std::string, 4> idle_names_;  // "the left arm's link 3" ...
+  std::array<std::string, kMaxArmLinks> idle_names_;  // "the left arm's link 3" ...
   CollisionReport idle_hit_;
   KinematicsWorkspace ws_;
   Vec3 displacement_ = Vec3::Zero();

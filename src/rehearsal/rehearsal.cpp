@@ -63,12 +63,16 @@ struct ArmReach {
   double hand = 0, arm = 0;
 };
 
+// The arm's length is its links' up to the end-effector (for six joints P2-P3-P4-P6).
 ArmReach arm_reach(const RobotModel& model, Arm arm) {
   KinematicsWorkspace ws;
-  forward_kinematics(model, arm, model.arm(arm).home, ws);
+  const ArmModel& a = model.arm(arm);
+  forward_kinematics(model, arm, a.home, ws);
   const auto& p = ws.joint_positions;
-  return {p[1], (ws.tool_position - p[5]).norm(),
-          (p[2] - p[1]).norm() + (p[3] - p[2]).norm() + (p[5] - p[3]).norm()};
+  ArmReach reach{p[1], (ws.tool_position - p[a.dof - 1]).norm(), 0};
+  for (const ArmLink& l : a.links)
+    if (l.to < a.dof) reach.arm += (p[l.to] - p[l.from]).norm();
+  return reach;
 }
 
 bool reachable_region(const ArmReach& r, const WorkspaceParameters& w, const Vec3& p) {

@@ -5,6 +5,6 @@ target_link_libraries(cogil_robot PRIVATE tinyxml2::tinyxml2)
 
 cogil_test(robot_test
            SOURCES test/urdf_reader_test.cpp test/kinematics_test.cpp test/reachability_test.cpp
-                   test/allocation_test.cpp test/description_test.cpp
+                   test/allocation_test.cpp test/description_test.cpp test/redundant_arm_test.cpp
            DEPS cogil::robot cogil_heap_counter)
 cogil_benchmark(robot_bench SOURCES bench/robot_bench.cpp DEPS cogil::robot)

@@ -20,12 +20,12 @@ double halton(int index, int base) {
 }
 
 JointVector restart_seed(const ArmModel& arm, int k, double hand_roll) {
-  constexpr std::array<int, kArmDof - 1> bases = {2, 3, 5, 7, 11};
-  JointVector q;
-  for (int i = 0; i < kArmDof - 1; ++i) {
+  constexpr std::array<int, kMaxArmDof - 1> bases = {2, 3, 5, 7, 11, 13};
+  JointVector q = JointVector::Zero();
+  for (int i = 0; i < arm.dof - 1; ++i) {
     q[i] = arm.lower[i] + (0.1 + 0.8 * halton(k + 1, bases[i])) * (arm.upper[i] - arm.lower[i]);
   }
-  q[kArmDof - 1] = hand_roll;
+  q[arm.dof - 1] = hand_roll;
   return q;
 }
 
@@ -57,11 +57,29 @@ bool converged(const Residual& res, const IkOptions& options) {
          res.axis_error <= options.axis_tolerance;
 }
 
-// Levenberg-Marquardt on the residual [p* - p; w (a* - a)], projected onto the joint limits.
-// d a / d q_k = axis_k x a, so the axis rows of the Jacobian are axis_k x a (eq 76 is solved
-// numerically; the IRS only needs a solution and its residual).
+// The Jacobian of the residual: tool point rows, then w (axis_k x a) rows (d a / d q_k).
+template <int N>
+Eigen::Matrix<double, 6, N> residual_jacobian(const RobotModel& model, Arm arm,
+                                              const JointVector& q, const ToolTarget& target,
+                                              double w, KinematicsWorkspace& ws) {
+  tool_jacobian(model, arm, q, ws);
+  Eigen::Matrix<double, 6, N> j;
+  j.template topRows<3>() = ws.jacobian.template topLeftCorner<3, N>();
+  if (target.constrain_axis) {
+    const Vec3 axis = ws.tool_axis();
+    for (int k = 0; k < N; ++k) j.template block<3, 1>(3, k) = w * ws.joint_axes[k].cross(axis);
+  } else {
+    j.template bottomRows<3>().setZero();
+  }
+  return j;
+}
+
+// Levenberg-Marquardt on the residual [p* - p; w (a* - a)], projected onto the joint limits, for
+// an arm of N joints. Eq 76 is solved numerically; the IRS only needs a solution and its residual.
+template <int N>
 IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, JointVector q,
                     KinematicsWorkspace& ws, const IkOptions& options) {
+  using Vector = Eigen::Matrix<double, N, 1>;
   const ArmModel& a = model.arm(arm);
   const double w = options.axis_weight;
   q = q.cwiseMax(a.lower).cwiseMin(a.upper);
@@ -72,32 +90,26 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
   IkResult result;
   for (; result.iterations < options.max_iterations && !converged(best, options);
        ++result.iterations) {
-    tool_jacobian(model, arm, q, ws);
-    Eigen::Matrix<double, 6, kArmDof> j;
-    j.topRows<3>() = ws.jacobian.topRows<3>();
-    if (target.constrain_axis) {
-      const Vec3 axis = ws.tool_axis();
-      for (int k = 0; k < kArmDof; ++k) j.block<3, 1>(3, k) = w * ws.joint_axes[k].cross(axis);
-    } else {
-      j.bottomRows<3>().setZero();
-    }
+    Eigen::Matrix<double, 6, N> j = residual_jacobian<N>(model, arm, q, target, w, ws);
     // Joints held at a limit by the descent direction g = J^T r leave the problem (active set).
-    const JointVector descent = j.transpose() * best.r;
-    for (int k = 0; k < kArmDof; ++k) {
+    const Vector descent = j.transpose() * best.r;
+    for (int k = 0; k < N; ++k) {
       if ((q[k] <= a.lower[k] && descent[k] < 0) || (q[k] >= a.upper[k] && descent[k] > 0)) {
         j.col(k).setZero();
       }
     }
-    const Eigen::Matrix<double, kArmDof, kArmDof> jtj = j.transpose() * j;
-    const JointVector g = j.transpose() * best.r;
+    const Eigen::Matrix<double, N, N> jtj = j.transpose() * j;
+    const Vector g = j.transpose() * best.r;
     bool improved = false;
     while (!improved && lambda < 1e8) {
-      Eigen::Matrix<double, kArmDof, kArmDof> h = jtj;
+      Eigen::Matrix<double, N, N> h = jtj;
       h.diagonal().array() += lambda * (1.0 + jtj.diagonal().array());
-      JointVector step = h.ldlt().solve(g);
+      Vector step = h.ldlt().solve(g);
       const double largest = step.cwiseAbs().maxCoeff();
       if (largest > 0.5) step *= 0.5 / largest;  // at most 0.5 rad per joint per iteration
-      const JointVector trial = (q + step).cwiseMax(a.lower).cwiseMin(a.upper);
+      JointVector trial = q;
+      trial.template head<N>() += step;
+      trial = trial.cwiseMax(a.lower).cwiseMin(a.upper);
       forward_kinematics(model, arm, trial, ws);
       const Residual res = residual(ws, target, w);
       if (res.cost < best.cost) {
@@ -119,6 +131,45 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
   return result;
 }
 
+IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target,
+                    const JointVector& q, KinematicsWorkspace& ws, const IkOptions& options) {
+  return model.arm(arm).dof == 7 ? solve_from<7>(model, arm, target, q, ws, options)
+                                 : solve_from<6>(model, arm, target, q, ws, options);
+}
+
+// A redundant arm's self-motion toward home: dq = (I - J+ J)(home - q), J+ the damped
+// pseudo-inverse of the residual's Jacobian, scaled to at most `null_space_step`; then back onto
+// the target from q + dq. The hand's roll keeps its value (the tool axis leaves it free).
+IkResult prefer_home(const RobotModel& model, Arm arm, const ToolTarget& target, IkResult best,
+                     KinematicsWorkspace& ws, const IkOptions& options) {
+  constexpr int N = kMaxArmDof;
+  const ArmModel& a = model.arm(arm);
+  const auto distance = [&](const JointVector& q) {
+    return (q - a.home).template head<N - 1>().squaredNorm();
+  };
+  IkOptions back = options;
+  back.max_iterations = 20;
+  for (int step = 0; step < options.null_space_steps; ++step) {
+    const Eigen::Matrix<double, 6, N> j =
+        residual_jacobian<N>(model, arm, best.q, target, options.axis_weight, ws);
+    Eigen::Matrix<double, 6, 6> jjt = j * j.transpose();
+    jjt.diagonal().array() += 1e-6;
+    const Eigen::Matrix<double, N, N> projector =
+        Eigen::Matrix<double, N, N>::Identity() - j.transpose() * jjt.ldlt().solve(j);
+    JointVector toward = a.home - best.q;
+    toward[N - 1] = 0;
+    JointVector dq = projector * toward;
+    const double largest = dq.cwiseAbs().maxCoeff();
+    if (largest < 1e-4) break;
+    if (largest > options.null_space_step) dq *= options.null_space_step / largest;
+    IkResult next = solve_from<N>(model, arm, target, best.q + dq, ws, back);
+    if (!next.success || distance(next.q) >= distance(best.q) - 1e-8) break;
+    next.iterations += best.iterations;
+    next.attempts = best.attempts;
+    best = next;
+  }
+  return best;
+}
 }  // namespace
 
 namespace {
@@ -145,7 +196,7 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
   const ArmModel& a = model.arm(arm);
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();  // orientation of the current frame
   Vec3 p = Vec3::Zero();                            // its origin
-  for (int k = 0; k < kArmDof; ++k) {
+  for (int k = 0; k < a.dof; ++k) {
     const JointModel& joint = a.joints[k];
     p += r * joint.origin.translation();
     if (!joint.origin.linear().isIdentity(0)) r = r * joint.origin.linear();
@@ -160,7 +211,9 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
 const ArmJacobian& tool_jacobian(const RobotModel& model, Arm arm, const JointVector& q,
                                  KinematicsWorkspace& ws) {
   forward_kinematics(model, arm, q, ws);
-  for (int k = 0; k < kArmDof; ++k) {
+  const int dof = model.arm(arm).dof;
+  for (int k = dof; k < kMaxArmDof; ++k) ws.jacobian.col(k).setZero();
+  for (int k = 0; k < dof; ++k) {
     ws.jacobian.block<3, 1>(0, k) =
         ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
     ws.jacobian.block<3, 1>(3, k) = ws.joint_axes[k];
@@ -185,11 +238,12 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
   int iterations = 0;
   for (int attempt = 0; attempt <= options.restarts + 1; ++attempt) {
     JointVector start = seed;
+    const double roll = seed[a.dof - 1];
     if (attempt == 1) {
       start = a.home;
-      start[kArmDof - 1] = seed[kArmDof - 1];
+      start[a.dof - 1] = roll;
     } else if (attempt > 1) {
-      start = restart_seed(a, attempt - 2, seed[kArmDof - 1]);
+      start = restart_seed(a, attempt - 2, roll);
     }
     IkResult r = solve_from(model, arm, target, start, ws, options);
     iterations += r.iterations;
@@ -200,6 +254,7 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
     if (best.success) break;
   }
   best.iterations = iterations;
+  if (best.success && a.redundant()) best = prefer_home(model, arm, target, best, ws, options);
   forward_kinematics(model, arm, best.q, ws);  // leave the workspace at the answer
   return best;
 }

@@ -10,14 +10,15 @@
 namespace cogil {
 
 // Rows 0-2: tool point velocity (cm/rad); rows 3-5: angular velocity (rad/rad). Base frame.
-using ArmJacobian = Eigen::Matrix<double, 6, kArmDof>;
+// Columns past the arm's dof are zero.
+using ArmJacobian = Eigen::Matrix<double, 6, kMaxArmDof>;
 
 inline const Vec3 kToolDown(0, 0, -1);  // the push orientation: hand hanging straight down
 
 // Scratch and results of the last call; one per thread. Not shared between threads.
 struct KinematicsWorkspace {
-  std::array<Vec3, kArmDof> joint_positions;  // P1..P6 of eq 77 (cm, base frame)
-  std::array<Vec3, kArmDof> joint_axes;       // unit axes in the base frame
+  std::array<Vec3, kMaxArmDof> joint_positions;  // P1..P6 (P7) of eq 77 (cm, base frame)
+  std::array<Vec3, kMaxArmDof> joint_axes;       // unit axes in the base frame
   Vec3 tool_position = Vec3::Zero();          // the manipulation point
   Eigen::Matrix3d tool_rotation = Eigen::Matrix3d::Identity();
   ArmJacobian jacobian = ArmJacobian::Zero();
@@ -47,6 +48,10 @@ struct IkOptions {
   double axis_weight = 20.0;         // cm per unit of axis error in the least-squares cost
   int max_iterations = 100;          // per attempt
   int restarts = 12;                 // spread (Halton) starts tried after the seed and home
+  // A redundant arm: steps in the task's null space toward home (the hand's roll excepted), each
+  // followed by a return onto the target, until one no longer brings the arm nearer home.
+  int null_space_steps = 20;
+  double null_space_step = 0.1;  // rad, the largest joint change of one step
 };
 
 struct IkResult {
@@ -61,7 +66,7 @@ struct IkResult {
 // Eq 76: joint angles that put the tool point at `target` (damped least squares with the joint
 // limits enforced), starting from `seed` (warm start from the previous via point), then from
 // home and from a fixed spread of configurations until one converges. On failure, the attempt
-// with the smallest error. InputError for a non-finite target or seed, or an axis not of unit
+// with the smallest error. A redundant arm's answer is then moved toward home in the null space. InputError for a non-finite target or seed, or an axis not of unit
 // length.
 IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& target,
                             const JointVector& seed, KinematicsWorkspace& ws,

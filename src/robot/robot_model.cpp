@@ -10,7 +10,8 @@ namespace cogil {
 namespace {
 
 // Home: the tool point kHomeForward in front of the shoulder and kHomeDrop below it (30 cm above
-// the table), tool axis down, hand roll 0; solved once by IK from a bent-arm guess.
+// the table), tool axis down, hand roll 0; solved once by IK from a bent-arm guess (the middle of
+// each joint's range; a redundant arm's solution is the one nearest it in the null space).
 constexpr double kHomeForward = 30.0;
 constexpr double kHomeDrop = 16.0;
 
@@ -35,7 +36,8 @@ RobotModel::RobotModel(std::string name, std::string source, ArmModel right, Arm
       continue;
     }
     JointVector guess = 0.5 * (arm.lower + arm.upper);
-    guess[kArmDof - 1] = 0;
+    guess[arm.dof - 1] = 0;
+    if (arm.redundant()) arm.home = guess;  // the null space then prefers mid-range
     KinematicsWorkspace ws;
     const ToolTarget target{arm.shoulder + Vec3(kHomeForward, 0, -kHomeDrop)};
     arm.home = inverse_kinematics(*this, arm.arm, target, guess, ws).q;
@@ -47,10 +49,11 @@ WorkspaceParameters RobotModel::workspace(Arm which) const {
   forward_kinematics(*this, which, JointVector::Zero(), ws);
   WorkspaceParameters p;
   p.length_shoulder = ws.joint_positions[1].norm();
-  for (int k = 1; k + 1 < kArmDof; ++k) {
+  const int dof = arm(which).dof;
+  for (int k = 1; k + 1 < dof; ++k) {
     p.length_arm += (ws.joint_positions[k + 1] - ws.joint_positions[k]).norm();
   }
-  p.length_arm += (ws.tool_position - ws.joint_positions[kArmDof - 1]).norm();
+  p.length_arm += (ws.tool_position - ws.joint_positions[dof - 1]).norm();
   return p;
 }
 

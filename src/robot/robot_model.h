@@ -8,8 +8,9 @@
 // What the reader expects of the URDF:
 //   - links "right_tool" and "left_tool": the manipulation point (tool point) of each hand; the
 //     tool frame's z axis is the tool axis, pointing out of the hand;
-//   - on the path from the root to each tool link, exactly six revolute joints, numbered 1..6 as
-//     in eqs 77-80 (any fixed joints between them are folded into the next joint's origin);
+//   - on the path from the root to each tool link, six revolute joints, numbered 1..6 as in eqs
+//     77-80 (any fixed joints between them are folded into the next joint's origin), or seven for a
+//     redundant arm (a description must then name its links, below);
 //   - a collision cylinder on the child links of joints 2, 3 and 6: upper arm (Link 2, P2 -> P3),
 //     forearm (Link 3, P3 -> P4) and hand (end-effector, P6 -> tool point). Their radii are the
 //     widths w2, w3, we of eqs 78-80.
@@ -21,12 +22,17 @@
 //    "arms": {"right": {"tool": "right_tool", "first": "r_base",
 //                       "radii_cm": {"upper_arm": 5.5, "forearm": 4.5, "hand": 4},
 //                       "radii_override_urdf": false,
-//                       "lower_rad": [6], "upper_rad": [6], "effort_nm": [6], "home_rad": [6]},
+//                       "lower_rad": [6], "upper_rad": [6], "effort_nm": [6], "home_rad": [6],
+//                       "links": [{"name": "link 2", "from": 2, "to": 3, "radius_cm": 6}, ...,
+//                                 {"name": "end-effector", "from": 7, "to": "tool",
+//                                  "radius_cm": 4}]},
 //             "left": {...}}}
 // Radii: a URDF collision cylinder wins over radii_cm unless radii_override_urdf is true; a link
 // with neither is an InputError. Joints between the base and the first link are folded into the
 // arm's mounting at their zero position. lower_rad/upper_rad/effort_nm replace the URDF's limits;
-// home_rad replaces the derived home (robot_model.cpp).
+// home_rad replaces the derived home (robot_model.cpp). "links" replaces the capsules of eqs 78-80
+// (required for seven joints): joints numbered from 1, each link from one joint's position to a
+// later joint's or to the tool point; the last is the end-effector, from the last joint to "tool".
 #pragma once
 
 #include <Eigen/Geometry>
@@ -34,13 +40,16 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/types.h"
 
 namespace cogil {
 
-inline constexpr int kArmDof = 6;
-using JointVector = Eigen::Matrix<double, kArmDof, 1>;
+// An arm has six revolute joints (ISAC's, eqs 77-80) or seven (a redundant arm). A JointVector
+// always holds seven; an arm of six leaves the seventh at 0, with limits 0..0.
+inline constexpr int kMaxArmDof = 7;
+using JointVector = Eigen::Matrix<double, kMaxArmDof, 1>;
 
 // One revolute joint of an arm chain.
 struct JointModel {
@@ -55,20 +64,35 @@ struct JointModel {
   double effort = 0;          // N m, from <limit effort>
 };
 
-// One 6-DOF arm: the chain, the tool point and the collision widths of eqs 78-80.
+// One link of an arm as the rehearsal's capsule (eqs 78-80): the segment from joint `from`'s
+// position to joint `to`'s (0-based; `to` == the arm's dof: the tool point), grown by `radius`.
+struct ArmLink {
+  std::string name;  // "link 2", "link 3", "wrist", "end-effector"
+  int from = 0, to = 0;
+  double radius = 0;  // cm
+};
+inline constexpr int kMaxArmLinks = 8;
+
+// One arm of six or seven revolute joints: the chain, the tool point and its links' capsules.
 struct ArmModel {
   Arm arm = Arm::right;
-  std::array<JointModel, kArmDof> joints;
-  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // X_6T: tool frame in joint 6's frame
+  int dof = 6;
+  std::array<JointModel, kMaxArmDof> joints;
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // the tool frame in the last joint's
   std::string tool_link;
-  double upper_arm_radius = 0;   // w2 (cm), Link 2
-  double forearm_radius = 0;     // w3 (cm), Link 3
-  double hand_radius = 0;        // we (cm), end-effector
+  double upper_arm_radius = 0;  // w2 (cm), Link 2
+  double forearm_radius = 0;    // w3 (cm), Link 3
+  double hand_radius = 0;       // we (cm), end-effector
+  // Six joints by default: link 2 (P2-P3, w2), link 3 (P3-P4, w3), the wrist (P4-P6, w3) and the
+  // end-effector (P6 to the tool point, we). The end-effector is always last.
+  std::vector<ArmLink> links;
   Vec3 shoulder = Vec3::Zero();  // P2 at q = 0, base frame (cm): where the upper arm starts
   JointVector lower = JointVector::Zero();
   JointVector upper = JointVector::Zero();
-  // Hands in front of the body above the table, tool axis down (see robot_model.cpp).
+  // Hands in front of the body above the table, tool axis down (see robot_model.cpp). A redundant
+  // arm's inverse kinematics prefers it in the null space (kinematics.h).
   JointVector home = JointVector::Zero();
+  bool redundant() const { return dof > 6; }
 };
 
 // Where the end-effector's capsule (radius we) ends on the way from `wrist` (P6) to `tool`: its
@@ -92,6 +116,8 @@ struct ArmDescription {
   std::optional<double> upper_arm_radius, forearm_radius, hand_radius;  // cm
   bool radii_override_urdf = false;
   std::optional<JointVector> lower, upper, effort, home;
+  int joint_values = 0;        // how many values each of those gives (all give the same)
+  std::vector<ArmLink> links;                             // empty: the six-joint default
 };
 
 // The robot description; the default is what a bare URDF implies (ISAC's conventions).

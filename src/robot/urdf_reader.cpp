@@ -168,7 +168,7 @@ ArmModel build_arm(const Reader& reader, Arm arm, const ArmDescription& d,
   model.tool_link = tool_link;
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();
   int n = 0;
-  std::array<std::string, kArmDof> child_links;
+  std::array<std::string, kMaxArmDof> child_links;
   // Joints before the arm's first link are folded into its mounting at their zero position.
   bool in_arm = d.first_link.empty() || d.first_link == root;
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
@@ -182,9 +182,9 @@ ArmModel build_arm(const Reader& reader, Arm arm, const ArmDescription& d,
     if (j.type == "fixed") continue;
     if (j.type != "revolute")
       reader.fail(path + "@type", j.type, "is not supported (revolute or fixed)");
-    if (n == kArmDof) {
+    if (n == kMaxArmDof) {
       reader.fail(path, "",
-                  "is a 7th revolute joint on the path to '" + tool_link + "' (expected 6)");
+                  "is an 8th revolute joint on the path to '" + tool_link + "' (expected 6 or 7)");
     }
     model.joints[n] = {j.name, pending, j.axis, j.lower, j.upper, j.velocity, j.effort};
     child_links[n] = j.child;
@@ -197,26 +197,64 @@ ArmModel build_arm(const Reader& reader, Arm arm, const ArmDescription& d,
     reader.fail("link[" + d.first_link + "]", "",
                 "is not on the path from '" + root + "' to '" + tool_link + "' (the first link)");
   }
-  if (n != kArmDof) {
+  if (n < 6) {
     reader.fail("link[" + tool_link + "]", std::to_string(n),
-                "revolute joints on its path from the root (expected 6)");
+                "revolute joints on its path from the root (expected 6 or 7)");
   }
+  model.dof = n;
   model.tool = pending;
-  const auto radius = [&](int joint_index, const char* what, const std::optional<double>& given) {
-    const UrdfLink& link = links.at(child_links[joint_index]);
-    if (given && (d.radii_override_urdf || link.cylinder_radius <= 0)) return *given;
-    if (link.cylinder_radius <= 0) {
-      reader.fail("link[" + link.name + "]/collision/geometry/cylinder", "",
-                  std::string("is missing (the ") + what + "'s width)");
+  if (d.joint_values != 0 && d.joint_values != n) {
+    reader.fail("link[" + tool_link + "]", std::to_string(n),
+                "revolute joints on its path, but the description gives " +
+                    std::to_string(d.joint_values) + " values per joint field");
+  }
+  if (!d.links.empty()) {
+    model.links = d.links;
+    for (ArmLink& l : model.links) {
+      if (l.to == kMaxArmDof + 1) l.to = n;  // "tool"
+      if (l.from >= n || l.to > n) {
+        reader.fail("link[" + tool_link + "]", l.name,
+                    "names a joint past the arm's " + std::to_string(n));
+      }
+      const UrdfLink& link = links.at(child_links[l.from]);
+      if (l.radius <= 0 || (link.cylinder_radius > 0 && !d.radii_override_urdf))
+        l.radius = link.cylinder_radius;
+      if (l.radius <= 0) {
+        reader.fail("link[" + link.name + "]/collision/geometry/cylinder", "",
+                    "is missing (the width of the description's '" + l.name + "')");
+      }
     }
-    return link.cylinder_radius;
-  };
-  model.upper_arm_radius = radius(1, "upper arm", d.upper_arm_radius);
-  model.forearm_radius = radius(2, "forearm", d.forearm_radius);
-  model.hand_radius = radius(5, "hand", d.hand_radius);
+    if (model.links.back().to != n || model.links.back().from != n - 1) {
+      reader.fail("link[" + tool_link + "]", model.links.back().name,
+                  "is the description's last link, but not from the last joint to the tool");
+    }
+    model.hand_radius = model.links.back().radius;
+  } else {
+    if (n != 6) {
+      reader.fail("link[" + tool_link + "]", std::to_string(n),
+                  "revolute joints: an arm of 7 needs its links in a robot description");
+    }
+    const auto radius = [&](int joint_index, const char* what,
+                            const std::optional<double>& given) {
+      const UrdfLink& link = links.at(child_links[joint_index]);
+      if (given && (d.radii_override_urdf || link.cylinder_radius <= 0)) return *given;
+      if (link.cylinder_radius <= 0) {
+        reader.fail("link[" + link.name + "]/collision/geometry/cylinder", "",
+                    std::string("is missing (the ") + what + "'s width)");
+      }
+      return link.cylinder_radius;
+    };
+    model.upper_arm_radius = radius(1, "upper arm", d.upper_arm_radius);
+    model.forearm_radius = radius(2, "forearm", d.forearm_radius);
+    model.hand_radius = radius(5, "hand", d.hand_radius);
+    model.links = {{"link 2", 1, 2, model.upper_arm_radius},
+                   {"link 3", 2, 3, model.forearm_radius},
+                   {"wrist", 3, 5, model.forearm_radius},
+                   {"end-effector", 5, 6, model.hand_radius}};
+  }
   if (d.lower) model.lower = *d.lower;
   if (d.upper) model.upper = *d.upper;
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < n; ++i) {
     model.joints[i].lower = model.lower[i];
     model.joints[i].upper = model.upper[i];
     if (d.effort) model.joints[i].effort = (*d.effort)[i];
@@ -271,10 +309,15 @@ RobotModel parse_urdf(std::string_view urdf, const std::string& where,
       where);
 }
 
-JointVector joint_vector(const JsonField& f) {
-  if (f.size() != kArmDof) f.fail("is not an array of 6 numbers (one per joint)");
-  JointVector v;
-  for (int i = 0; i < kArmDof; ++i) v[i] = f.at(static_cast<std::size_t>(i)).number();
+// 6 or 7 numbers, one per joint; every joint field of one arm gives as many.
+JointVector joint_vector(const JsonField& f, int& count) {
+  const int n = static_cast<int>(f.size());
+  if (n != 6 && n != 7) f.fail("is not an array of 6 or 7 numbers (one per joint)");
+  if (count != 0 && n != count)
+    f.fail("has " + std::to_string(n) + " numbers, another joint field " + std::to_string(count));
+  count = n;
+  JointVector v = JointVector::Zero();
+  for (int i = 0; i < n; ++i) v[i] = f.at(static_cast<std::size_t>(i)).number();
   return v;
 }
 
@@ -293,9 +336,37 @@ void check_keys(const JsonField& f, std::initializer_list<const char*> known) {
   }
 }
 
+// {"name": "link 2", "from": 2, "to": 3 | "tool", "radius_cm": 6}, joints numbered from 1.
+std::vector<ArmLink> arm_links(const JsonField& f) {
+  if (f.size() == 0 || f.size() > kMaxArmLinks)
+    f.fail("is not an array of 1 to " + std::to_string(kMaxArmLinks) + " links");
+  std::vector<ArmLink> out;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const JsonField l = f.at(i);
+    check_keys(l, {"name", "from", "to", "radius_cm"});
+    ArmLink link;
+    link.name = l.at("name").string();
+    const JsonField from = l.at("from"), to = l.at("to");
+    const double a = from.number();
+    if (a != std::floor(a) || a < 1 || a > kMaxArmDof) from.fail("is not a joint number 1..7");
+    link.from = static_cast<int>(a) - 1;
+    if (to.json().is_string()) {
+      if (to.string() != "tool") to.fail("is neither a joint number nor \"tool\"");
+      link.to = kMaxArmDof + 1;  // resolved to the arm's dof by the reader
+    } else {
+      const double b = to.number();
+      if (b != std::floor(b) || b <= a || b > kMaxArmDof) to.fail("is not a later joint's number");
+      link.to = static_cast<int>(b) - 1;
+    }
+    if (const auto r = l.find("radius_cm")) link.radius = positive(*r);
+    out.push_back(std::move(link));
+  }
+  return out;
+}
+
 ArmDescription arm_description(const JsonField& f) {
   check_keys(f, {"tool", "first", "radii_cm", "radii_override_urdf", "lower_rad", "upper_rad",
-                 "effort_nm", "home_rad"});
+                 "effort_nm", "home_rad", "links"});
   ArmDescription d;
   d.tool_link = f.at("tool").string();
   if (d.tool_link.empty()) f.at("tool").fail("is empty");
@@ -307,14 +378,16 @@ ArmDescription arm_description(const JsonField& f) {
     if (const auto x = r->find("hand")) d.hand_radius = positive(*x);
   }
   if (const auto o = f.find("radii_override_urdf")) d.radii_override_urdf = o->boolean();
-  if (const auto x = f.find("lower_rad")) d.lower = joint_vector(*x);
-  if (const auto x = f.find("upper_rad")) d.upper = joint_vector(*x);
+  int& n = d.joint_values;
+  if (const auto x = f.find("lower_rad")) d.lower = joint_vector(*x, n);
+  if (const auto x = f.find("upper_rad")) d.upper = joint_vector(*x, n);
   if (const auto x = f.find("effort_nm")) {
-    d.effort = joint_vector(*x);
-    for (int i = 0; i < kArmDof; ++i)
+    d.effort = joint_vector(*x, n);
+    for (int i = 0; i < n; ++i)
       if ((*d.effort)[i] <= 0) x->at(static_cast<std::size_t>(i)).fail("is not positive");
   }
-  if (const auto x = f.find("home_rad")) d.home = joint_vector(*x);
+  if (const auto x = f.find("home_rad")) d.home = joint_vector(*x, n);
+  if (const auto x = f.find("links")) d.links = arm_links(*x);
   return d;
 }
 
@@ -357,7 +430,7 @@ RobotModel read_robot_description(const std::string& path) {
   for (Arm a : kArms) {
     const ArmModel& arm = model.arm(a);
     const JsonField f = arms.at(std::string(to_string(a)));
-    for (int i = 0; i < kArmDof; ++i) {
+    for (int i = 0; i < arm.dof; ++i) {
       if (!(arm.lower[i] < arm.upper[i])) {
         (f.has("lower_rad") ? f.at("lower_rad") : f.at("upper_rad"))
             .at(static_cast<std::size_t>(i))

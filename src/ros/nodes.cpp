@@ -28,7 +28,8 @@ RobotModel robot_of(const NodeOptions& o) {
 
 std::vector<std::string> joint_names(const RobotModel& robot, Arm arm) {
   std::vector<std::string> names;
-  for (const JointModel& j : robot.arm(arm).joints) names.push_back(j.name);
+  const ArmModel& a = robot.arm(arm);
+  for (int i = 0; i < a.dof; ++i) names.push_back(a.joints[i].name);
   return names;
 }
 
@@ -41,7 +42,7 @@ rosio::JointTrajectory to_message(const RobotModel& robot, Arm arm, const JointR
   for (std::size_t k = 0; k < ref.times().size(); ++k) {
     m.times.push_back(ref.times()[k]);
     const JointVector& q = ref.knots()[k];
-    m.positions.emplace_back(q.data(), q.data() + kArmDof);
+    m.positions.emplace_back(q.data(), q.data() + robot.arm(arm).dof);
   }
   return m;
 }
@@ -54,15 +55,17 @@ std::pair<Arm, JointReference> from_message(const RobotModel& robot,
     if (m.joint_names == joint_names(robot, a)) arm = a;
   if (!arm)
     throw_input_error(where, "joint_names", m.joint_names.empty() ? "" : m.joint_names.front(),
-                      "are not one arm's six joints in the URDF's order");
+                      "are not one arm's joints in the URDF's order");
   if (m.times.empty()) throw_input_error(where, "points", "", "is empty");
   JointReference ref;
   for (std::size_t k = 0; k < m.times.size(); ++k) {
     const std::string p = "points[" + std::to_string(k) + "]";
-    if (m.positions[k].size() != kArmDof)
+    const std::size_t n = m.joint_names.size();
+    if (m.positions[k].size() != n)
       throw_input_error(where, p + ".positions", std::to_string(m.positions[k].size()),
-                        "values for 6 joints");
-    const JointVector q = Eigen::Map<const JointVector>(m.positions[k].data());
+                        "values for " + std::to_string(n) + " joints");
+    JointVector q = JointVector::Zero();
+    for (std::size_t i = 0; i < n; ++i) q[static_cast<int>(i)] = m.positions[k][i];
     if (!q.allFinite() || !std::isfinite(m.times[k]) || (k > 0 && m.times[k] < m.times[k - 1]))
       throw_input_error(where, p, std::to_string(m.times[k]), "is not finite or goes back in time");
     ref.add(m.times[k], q);
@@ -205,8 +208,9 @@ void run_body(rosio::Node& node, const NodeOptions& options) {
     std::vector<double> q, qd;
     for (Arm arm : kArms) {
       const JointVector a = world.joint_angles(arm), v = world.joint_velocities(arm);
-      q.insert(q.end(), a.data(), a.data() + kArmDof);
-      qd.insert(qd.end(), v.data(), v.data() + kArmDof);
+      const int n = robot.arm(arm).dof;
+      q.insert(q.end(), a.data(), a.data() + n);
+      qd.insert(qd.end(), v.data(), v.data() + n);
     }
     node.publish_joint_state(names, q, qd);
   };

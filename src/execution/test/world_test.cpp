@@ -28,8 +28,8 @@ TEST(World, KinematicsAgreeWithTheRobotModel) {
   for (Arm arm : kArms) {
     const ArmModel& a = robot().arm(arm);
     for (int n = 0; n < 50; ++n) {
-      JointVector q;
-      for (int i = 0; i < kArmDof; ++i)
+      JointVector q = JointVector::Zero();
+      for (int i = 0; i < a.dof; ++i)
         q[i] = std::uniform_real_distribution<double>(a.lower[i], a.upper[i])(rng);
       world.set_arm(arm, q);
       forward_kinematics(robot(), arm, q, ws);
@@ -45,7 +45,7 @@ TEST(World, JointLimitsTorquesAndMassesComeFromTheUrdf) {
   const mjModel* m = world.model();
   for (Arm arm : kArms) {
     const ArmModel& a = robot().arm(arm);
-    for (int i = 0; i < kArmDof; ++i) {
+    for (int i = 0; i < a.dof; ++i) {
       const std::string name = std::string(to_string(arm)) + "_j" + std::to_string(i + 1);
       const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
       ASSERT_GE(j, 0) << name;

@@ -19,7 +19,8 @@ std::vector<JointVector> configurations(Arm arm, int n) {
   const ArmModel& a = isac().arm(arm);
   std::vector<JointVector> qs(n);
   for (JointVector& q : qs) {
-    for (int i = 0; i < kArmDof; ++i)
+    q.setZero();
+    for (int i = 0; i < a.dof; ++i)
       q[i] = std::uniform_real_distribution<>(a.lower[i], a.upper[i])(rng);
   }
   return qs;

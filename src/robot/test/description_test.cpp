@@ -23,7 +23,8 @@ const RobotModel& ur5e() {
 void expect_same_arm(const ArmModel& a, const ArmModel& b) {
   EXPECT_EQ(a.arm, b.arm);
   EXPECT_EQ(a.tool_link, b.tool_link);
-  for (int i = 0; i < kArmDof; ++i) {
+  EXPECT_EQ(a.dof, b.dof);
+  for (int i = 0; i < a.dof; ++i) {
     const JointModel &x = a.joints[i], &y = b.joints[i];
     EXPECT_EQ(x.name, y.name);
     EXPECT_TRUE(x.origin.matrix() == y.origin.matrix()) << x.name;
@@ -93,8 +94,8 @@ TEST(RobotDescription, HomeLimitsAndTorquesFromTheDescription) {
                    "left": {"tool": "left_tool"}})");
   const RobotModel m = read_robot_model(path);
   const ArmModel& right = m.arm(Arm::right);
-  JointVector home;
-  home << 0.3, 0.2, 1, 0, 0, 0;
+  JointVector home = JointVector::Zero();
+  home.head<6>() << 0.3, 0.2, 1, 0, 0, 0;
   EXPECT_TRUE(right.home == home);
   EXPECT_EQ(right.upper[0], 2.5);
   EXPECT_EQ(right.joints[0].upper, 2.5);
@@ -128,7 +129,7 @@ TEST(RobotDescription, BadInputNamesFileFieldAndValue) {
       write_description("length", R"("arms": {"right": {"tool": "right_tool", "lower_rad": [0, 0]},
                             "left": {"tool": "left_tool"}})");
   EXPECT_EQ(error_of(length),
-            length + ": arms.right.lower_rad: [0,0] is not an array of 6 numbers (one per joint)");
+            length + ": arms.right.lower_rad: [0,0] is not an array of 6 or 7 numbers (one per joint)");
   const std::string first = write_description(
       "first", R"("arms": {"right": {"tool": "right_tool", "first": "l_upper_arm"},
                            "left": {"tool": "left_tool"}})");

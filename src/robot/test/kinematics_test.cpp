@@ -68,8 +68,8 @@ TEST(Kinematics, JacobianMatchesCentralDifferences) {
     for (int n = 0; n < 50; ++n) {
       const JointVector q = test::random_configuration(isac(), arm, rng);
       const ArmJacobian j = tool_jacobian(isac(), arm, q, ws);
-      ArmJacobian numeric;
-      for (int k = 0; k < kArmDof; ++k) {
+      ArmJacobian numeric = ArmJacobian::Zero();
+      for (int k = 0; k < isac().arm(arm).dof; ++k) {
         const JointVector dq = h * JointVector::Unit(k);
         forward_kinematics(isac(), arm, q + dq, plus);
         forward_kinematics(isac(), arm, q - dq, minus);
@@ -116,7 +116,7 @@ TEST(Kinematics, ArmsAreMirrorImages) {
     const JointVector q = test::random_configuration(isac(), Arm::right, rng);
     forward_kinematics(isac(), Arm::right, q, right);
     forward_kinematics(isac(), Arm::left, q, left);
-    for (int k = 0; k < kArmDof; ++k) {
+    for (int k = 0; k < isac().arm(Arm::right).dof; ++k) {
       EXPECT_LT((left.joint_positions[k] - m * right.joint_positions[k]).norm(), 1e-9)
           << "P" << k + 1;
     }

@@ -16,8 +16,8 @@ inline const RobotModel& isac() {
 inline JointVector random_configuration(const RobotModel& model, Arm arm, std::mt19937& rng,
                                         double margin = 0) {
   const ArmModel& a = model.arm(arm);
-  JointVector q;
-  for (int i = 0; i < kArmDof; ++i) {
+  JointVector q = JointVector::Zero();
+  for (int i = 0; i < a.dof; ++i) {
     q[i] = std::uniform_real_distribution<double>(a.lower[i] + margin, a.upper[i] - margin)(rng);
   }
   return q;

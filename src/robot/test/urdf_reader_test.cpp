@@ -87,7 +87,7 @@ TEST(UrdfReader, RejectsMalformedFilesNamingTheElement) {
                "link[r_forearm]/collision/geometry/cylinder: is missing (the forearm's width)");
   expect_error(replace(good, R"(<joint name="l_wrist_pitch" type="revolute">)",
                        R"(<joint name="l_wrist_pitch" type="fixed">)"),
-               "link[left_tool]: 5 revolute joints on its path from the root (expected 6)");
+               "link[left_tool]: 5 revolute joints on its path from the root (expected 6 or 7)");
   expect_error(replace(good, R"(<joint name="r_elbow" type="revolute">)",
                        R"(<joint name="r_elbow" type="prismatic">)"),
                "joint[r_elbow]@type: prismatic is not supported");

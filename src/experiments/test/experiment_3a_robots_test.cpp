@@ -1,6 +1,7 @@
-// Experiment 3A on the dual UR5e (data/robot/dual_ur5e.json): not the dissertation's robot, so
-// not its Table 6; what must hold on any robot is that the decision's chosen arm moves the box
-// at least 5 cm in physics and that a box beyond both arms is refused.
+// Experiment 3A on robots from descriptions (data/robot/dual_ur5e.json, six joints an arm;
+// dual_panda.json, seven): not the dissertation's robot, so not its Table 6; what must hold on any
+// robot is that the decision's chosen arm moves the box at least 5 cm in physics, that no
+// approved arm touches anything there, and that a box beyond both arms is refused.
 #include <gtest/gtest.h>
 
 #include "core/files.h"
@@ -9,8 +10,10 @@
 namespace cogil {
 namespace {
 
-TEST(Experiment3aUr5e, ChosenPushesMoveTheBoxInPhysics) {
-  const RobotModel robot = read_robot_model(data_path("robot/dual_ur5e.json"));
+class Experiment3aRobot : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Experiment3aRobot, ChosenPushesMoveTheBoxInPhysics) {
+  const RobotModel robot = read_robot_model(data_path(GetParam()));
   const ExperimentReport r = experiment_3a(robot);
   ASSERT_EQ(r.rows.size(), 10u);
   std::string decisions;
@@ -27,10 +30,14 @@ TEST(Experiment3aUr5e, ChosenPushesMoveTheBoxInPhysics) {
     }
   }
   EXPECT_GE(pushes, 8);
-  // Location 10, (70, 90): 1.1 m from the left shoulder, past a UR5e's reach hand-down.
+  // Location 10, (70, 90): over a metre from the left shoulder, past either arm's reach hand-down.
   EXPECT_EQ(r.rows.back().at("decision").get<std::string>(), "refuse");
   RecordProperty("decisions", decisions);
 }
+
+INSTANTIATE_TEST_SUITE_P(Robots, Experiment3aRobot,
+                         ::testing::Values("robot/dual_ur5e.json", "robot/dual_panda.json"),
+                         [](const auto& info) { return info.index == 0 ? "ur5e" : "panda"; });
 
 }  // namespace
 }  // namespace cogil

@@ -1,0 +1,94 @@
+// Robots from descriptions (data/robot/dual_ur5e.json: six joints an arm; dual_panda.json: seven)
+// in MuJoCo: the world is built from the description, agrees with its kinematics, takes its
+// torques and masses from it, and a rehearsed reach-and-push moves the box in physics.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <map>
+#include <random>
+
+#include "core/files.h"
+#include "execution/world.h"
+#include "fixtures.h"
+#include "robot/kinematics.h"
+
+namespace cogil {
+namespace {
+
+struct Described {
+  const char* file;
+  int dof;
+  double effort_first, effort_last;  // N m, the first and the last joint's
+  double mass_b2;                    // kg, the link joint 2 moves
+};
+
+const Described kRobots[] = {{"robot/dual_ur5e.json", 6, 150, 28, 8.058},
+                             {"robot/dual_panda.json", 7, 87, 12, 0.646926}};
+
+class DescribedWorld : public ::testing::TestWithParam<Described> {
+ protected:
+  const RobotModel& robot() {
+    static std::map<std::string, RobotModel> models;
+    const std::string file = GetParam().file;
+    if (!models.contains(file)) models.emplace(file, read_robot_model(data_path(file)));
+    return models.at(file);
+  }
+};
+
+const Box kBox{"box", Vec3(50, -35, -46), Vec3(18, 18, 12), "yellow"};
+
+Scene scene_of(const Box& box) {
+  Scene s;
+  s.objects = {box};
+  return s;
+}
+
+TEST_P(DescribedWorld, BuildsAndAgreesWithTheKinematics) {
+  World world(robot(), scene_of(kBox), kBox);
+  const mjModel* m = world.model();
+  std::mt19937 rng(11);
+  KinematicsWorkspace ws;
+  for (Arm arm : kArms) {
+    const ArmModel& a = robot().arm(arm);
+    ASSERT_EQ(a.dof, GetParam().dof);
+    for (int n = 0; n < 30; ++n) {
+      JointVector q = JointVector::Zero();
+      for (int i = 0; i < a.dof; ++i)
+        q[i] = std::uniform_real_distribution<double>(a.lower[i], a.upper[i])(rng);
+      world.set_arm(arm, q);
+      forward_kinematics(robot(), arm, q, ws);
+      EXPECT_LT((world.tool_point(arm) - ws.tool_position).norm(), 1e-6);
+      EXPECT_LT((world.joint_angles(arm) - q).norm(), 1e-12);
+    }
+    EXPECT_DOUBLE_EQ(world.torque_limits(arm)[0], GetParam().effort_first);
+    EXPECT_DOUBLE_EQ(world.torque_limits(arm)[a.dof - 1], GetParam().effort_last);
+    // Masses from the URDF the description names.
+    const std::string upper = std::string(to_string(arm)) + "_b2";
+    EXPECT_DOUBLE_EQ(m->body_mass[mj_name2id(m, mjOBJ_BODY, upper.c_str())], GetParam().mass_b2);
+  }
+}
+
+TEST_P(DescribedWorld, RehearsedPushMovesTheBoxInPhysics) {
+  Task task;
+  task.target = kBox;
+  task.direction = Direction::right;
+  KinematicsWorkspace ws;
+  forward_kinematics(robot(), Arm::right, robot().arm(Arm::right).home, ws);
+  const std::vector<BehaviorMotion> motion = generate_motion(
+      {test::table4("reaching"), test::table4("pushing right")}, task, ws.tool_position);
+  const Scene scene = scene_of(kBox);
+  const Rehearsal r = rehearse(robot(), Arm::right, motion, scene, kBox);
+  ASSERT_TRUE(r.ok()) << to_string(r.verdict) << " at " << r.behavior << " " << r.link;
+  const ExecutionResult e = execute(robot(), scene, kBox, Arm::right, motion, r.joint_path);
+  EXPECT_TRUE(e.success);
+  EXPECT_GE(e.displacement_along, 5.0);
+  EXPECT_FALSE(e.early_target_contact);
+  RecordProperty("displacement_along_cm", std::to_string(e.displacement_along));
+  RecordProperty("reach_error_cm", std::to_string(e.reach_error));
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, DescribedWorld, ::testing::ValuesIn(kRobots),
+                         [](const auto& info) { return info.index == 0 ? "ur5e" : "panda"; });
+
+}  // namespace
+}  // namespace cogil
