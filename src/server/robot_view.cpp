@@ -11,10 +11,10 @@ Json robot_json(const RobotModel& robot) {
     const ArmModel& arm = robot.arm(a);
     forward_kinematics(robot, a, arm.home, ws);
     Json joints = Json::array();
-    for (const JointModel& j : arm.joints) joints.push_back(j.name);
+    for (int i = 0; i < arm.dof; ++i) joints.push_back(arm.joints[i].name);
     arms[to_string(a)] = {
         {"joints", std::move(joints)},
-        {"home", std::vector<double>(arm.home.data(), arm.home.data() + arm.home.size())},
+        {"home", std::vector<double>(arm.home.data(), arm.home.data() + arm.dof)},
         {"tool", arm.tool_link}};
   }
   return {{"name", robot.name()}, {"urdf", "/api/robot.urdf"}, {"arms", std::move(arms)}};
@@ -36,8 +36,9 @@ Json rehearsal_views(const Plan& plan, const RobotModel& robot) {
       start += tr.duration();
     }
     const Arm arm = a.arm == Strategy::left ? Arm::left : Arm::right;
+    const int dof = robot.arm(arm).dof;
     for (const JointVector& q : a.rehearsal.joint_path) {
-      joints.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+      joints.push_back(std::vector<double>(q.data(), q.data() + dof));
       forward_kinematics(robot, arm, q, ws);
       tool.push_back({ws.tool_position.x(), ws.tool_position.y(), ws.tool_position.z()});
     }
