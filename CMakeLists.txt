@@ -15,10 +15,16 @@ endif()
 
 option(COGIL_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(COGIL_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(COGIL_FUZZ "Add the libFuzzer harnesses of fuzz/ (configure with clang++; make fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(COGIL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(COGIL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -98,6 +104,9 @@ endforeach()
 add_subdirectory(tools/demos)
 add_subdirectory(apps/cli)
 add_subdirectory(tools/figures)
+if(COGIL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 get_property(benchmarks GLOBAL PROPERTY COGIL_BENCHMARK_PROGRAMS)
 list(JOIN benchmarks "\n" benchmarks)

@@ -29,7 +29,7 @@ configure_file(${PROJECT_SOURCE_DIR}/ros/package.xml ${PROJECT_BINARY_DIR}/packa
 cogil_test(ros_test SOURCES test/ros_test.cpp DEPS cogil::ros cogil::teaching)
 add_dependencies(ros_test cogil-ros)
 cogil_benchmark(ros_bench SOURCES bench/ros_bench.cpp DEPS cogil::ros)
-add_dependencies(ros_bench cogil-ros)
 if(TARGET ros_bench)
+  add_dependencies(ros_bench cogil-ros)
   target_compile_definitions(ros_bench PRIVATE COGIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
 endif()
