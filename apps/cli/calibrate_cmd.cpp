@@ -32,8 +32,10 @@ void add_calibrate_command(CLI::App& app) {
       if (options->arm.empty() || options->arm == to_string(arm))
         measured.push_back(calibrate(robot, arm, body));
     Json report = {{"library", options->library}, {"arms", Json::array()}};
-    for (const Calibration& c : measured) {
-      const StoredCalibration s = store_calibration(library, c);
+    const std::vector<StoredCalibration> stored = store_calibrations(library, measured);
+    for (std::size_t i = 0; i < measured.size(); ++i) {
+      const Calibration& c = measured[i];
+      const StoredCalibration& s = stored[i];
       report["arms"].push_back(to_json(c, s));
       if (options->json) continue;
       std::printf(

@@ -6,6 +6,20 @@
 #include "executive/plan_report.h"
 
 namespace cogil::cli {
+namespace {
+
+// Why a plan moves nothing, for the execution guard's refusal.
+std::string not_approved(const Plan& plan) {
+  if (plan.decision == Decision::learn) return plan.message;
+  std::string verdicts;
+  for (const Attempt& a : plan.attempts)
+    verdicts += std::string(verdicts.empty() ? "" : ", ") + to_string(a.arm) + " " +
+                (a.skipped.empty() ? to_string(a.rehearsal.verdict) : "not rehearsed");
+  return "the rehearsal approved no motion (" + verdicts +
+         "); --arm right|left forces an arm and records the run as forced";
+}
+
+}  // namespace
 
 void add_execute_command(CLI::App& app) {
   struct Options : PlanInputs {
@@ -34,13 +48,12 @@ void add_execute_command(CLI::App& app) {
     const Box* target = scene.find_object(command.object);
     if (!target) target = &scene.objects.front();
     ExecutionResult result;
+    Json guard = {{"forced", false}, {"approved", true}, {"rehearsal_verdict", "ok"}};
     if (options->arm.empty()) {
-      if (plan.decision == Decision::learn || plan.decision == Decision::refuse) {
-        report["execution"] = nullptr;
-        if (options->json) return print_json(report);
-        std::cout << plan.message << "\n";
-        return;
-      }
+      // The execution guard: nothing runs that the rehearsal has not approved.
+      if (plan.decision == Decision::learn || plan.decision == Decision::refuse)
+        throw_input_error(options->scene.empty() ? options->view : options->scene, "command",
+                          "\"" + command.text + "\"", "is not executed: " + not_approved(plan));
       result = execute_plan(robot, scene, *target, plan, body);
     } else {
       if (plan.decision == Decision::learn)
@@ -58,11 +71,19 @@ void add_execute_command(CLI::App& app) {
                           "cannot be forced: it " + forced->skipped);
       result = execute(robot, scene, *target, *arm_from_string(options->arm), forced->motion,
                        forced->rehearsal.joint_path, body);
+      guard = {{"forced", true},
+               {"approved", forced->rehearsal.ok()},
+               {"rehearsal_verdict", to_string(forced->rehearsal.verdict)}};
     }
     report["execution"] = to_json(result, false);
+    report["execution"].update(guard);
     if (!options->save.empty()) std::ofstream(options->save) << to_json(result, true).dump(1);
     if (options->json) return print_json(report);
     std::cout << plan.message << "\n";
+    if (guard["forced"])
+      std::cout << "forced: the " << options->arm << " arm ran, its rehearsal verdict "
+                << guard["rehearsal_verdict"].get<std::string>()
+                << (guard["approved"] ? " (approved)" : " (not approved)") << "\n";
     for (const ExecutionResult& g : result.goals)
       std::cout << g.target << " (" << to_string(g.arm)
                 << " arm): " << (g.success ? "success" : "failure") << ", moved "

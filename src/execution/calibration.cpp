@@ -58,22 +58,33 @@ ExecutionOptions body_error_options(const std::string& name) {
   throw_input_error("command line", "--body-error", "'" + name + "'", "is not one of: none, isac");
 }
 
-StoredCalibration store_calibration(BehaviorLibrary& library, const Calibration& c) {
-  Compensation stored = library.compensation(c.arm);
-  StoredCalibration out{false, stored.threshold, ""};
-  if (c.magnitude() > stored.threshold) {
-    char why[160];
-    std::snprintf(why, sizeof why,
-                  "the %s arm's error %.2f cm exceeds the threshold %.2f cm: the compensator "
-                  "cannot correct it",
-                  to_string(c.arm), c.magnitude(), stored.threshold);
-    out.reason = why;
-    return out;
+std::vector<StoredCalibration> store_calibrations(BehaviorLibrary& library,
+                                                  const std::vector<Calibration>& calibrations) {
+  std::vector<StoredCalibration> out;
+  std::vector<std::pair<Arm, Compensation>> writes;
+  for (const Calibration& c : calibrations) {
+    Compensation stored = library.compensation(c.arm);
+    StoredCalibration s{false, stored.threshold, ""};
+    if (c.magnitude() > stored.threshold) {
+      char why[160];
+      std::snprintf(why, sizeof why,
+                    "the %s arm's error %.2f cm exceeds the threshold %.2f cm: the compensator "
+                    "cannot correct it",
+                    to_string(c.arm), c.magnitude(), stored.threshold);
+      s.reason = why;
+    } else {
+      stored.error = c.error;
+      writes.emplace_back(c.arm, stored);
+      s.stored = true;
+    }
+    out.push_back(s);
   }
-  stored.error = c.error;
-  library.set_compensation(c.arm, stored);
-  out.stored = true;
+  if (!writes.empty()) library.set_compensations(writes);
   return out;
+}
+
+StoredCalibration store_calibration(BehaviorLibrary& library, const Calibration& c) {
+  return store_calibrations(library, {c}).front();
 }
 
 Json to_json(const Calibration& c, const StoredCalibration& s) {

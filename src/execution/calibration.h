@@ -60,6 +60,10 @@ struct StoredCalibration {
 // Stores the calibration's error for its arm, keeping the stored threshold, unless its magnitude
 // exceeds that threshold: the arm is then too far off for the compensator, and nothing changes.
 StoredCalibration store_calibration(BehaviorLibrary& library, const Calibration& calibration);
+// The same for several arms, written in one transaction (all that may be stored, or none when
+// the write fails).
+std::vector<StoredCalibration> store_calibrations(BehaviorLibrary& library,
+                                                  const std::vector<Calibration>& calibrations);
 
 Json to_json(const Calibration& calibration, const StoredCalibration& stored);
 

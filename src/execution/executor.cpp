@@ -398,6 +398,11 @@ ExecutionResult execute_plan(const RobotModel& robot, const Scene& scene, const 
                              const Plan& plan, const ExecutionOptions& options) {
   if (plan.motion.empty())
     throw_input_error("plan", "motion", to_string(plan.decision), "has no motion to execute");
+  // The execution guard: a plan's motion runs only when the rehearsal approved it (a refused
+  // plan still carries its last attempt's motion); forcing an arm goes through execute().
+  if (plan.decision == Decision::refuse)
+    throw_input_error("plan", "decision", to_string(plan.decision),
+                      "approved no motion: it is not executed");
   if (!plan.goals.empty()) {
     std::vector<GoalRun> goals;
     for (const GoalPlan& g : plan.goals) goals.push_back({g.target, g.arm, g.motion, g.joint_path});

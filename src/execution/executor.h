@@ -155,7 +155,8 @@ std::array<JointReference, 2> joint_schedule(const RobotModel& robot, const Plan
                                              const ExecutionOptions& options = {});
 
 // A plan's chosen motion (plan.motion, plan.motion_arms, plan.joint_path; a two-goal plan's
-// goals together). InputError when the plan has no motion (decision learn).
+// goals together). InputError when the plan has no motion (decision learn) or the rehearsal
+// approved none (decision refuse: the execution guard).
 ExecutionResult execute_plan(const RobotModel& robot, const Scene& scene, const Box& target,
                              const Plan& plan, const ExecutionOptions& options = {});
 

@@ -99,6 +99,10 @@ int BehaviorLibrary::schema_version() const {
 }
 
 void BehaviorLibrary::migrate() {
+  if (schema_version() == kSchemaVersion) return;
+  // Read again inside the write lock: another program may have created or migrated the file
+  // since.
+  sql::Transaction transaction(*db_);
   const int version = schema_version();
   if (version == kSchemaVersion) return;
   if (version > kSchemaVersion)
@@ -110,7 +114,6 @@ void BehaviorLibrary::migrate() {
     if (tables.integer(0) != 0)
       throw_input_error(path(), "", "", "is an SQLite file but not a behavior library");
   }
-  sql::Transaction transaction(*db_);
   for (int v = version; v < kSchemaVersion; ++v) db_->exec(kMigrations[v]);
   db_->exec("PRAGMA user_version = " + std::to_string(kSchemaVersion));
   transaction.commit();
@@ -213,16 +216,26 @@ Compensation BehaviorLibrary::compensation(Arm arm) const {
 }
 
 void BehaviorLibrary::set_compensation(Arm arm, const Compensation& c) {
-  if (!c.error.allFinite() || !(c.threshold >= 0))
-    throw_input_error(path(), "compensator", to_string(arm), "has a non-finite error or threshold");
+  set_compensations({{arm, c}});
+}
+
+void BehaviorLibrary::set_compensations(
+    const std::vector<std::pair<Arm, Compensation>>& compensations) {
+  for (const auto& [arm, c] : compensations)
+    if (!c.error.allFinite() || !(c.threshold >= 0))
+      throw_input_error(path(), "compensator", to_string(arm),
+                        "has a non-finite error or threshold");
   sql::Transaction transaction(*db_);
-  before_write("compensator");
-  sql::Statement s(db_->handle(),
-                   "INSERT OR REPLACE INTO compensator(arm, error_x, error_y, error_z, threshold)"
-                   " VALUES(?,?,?,?,?)");
-  s.bind(1, std::string_view(to_string(arm)));
-  s.bind(2, c.error.x()).bind(3, c.error.y()).bind(4, c.error.z()).bind(5, c.threshold);
-  s.run();
+  for (const auto& [arm, c] : compensations) {
+    before_write(std::string("compensator ") + to_string(arm));
+    sql::Statement s(db_->handle(),
+                     "INSERT OR REPLACE INTO compensator(arm, error_x, error_y, error_z, threshold)"
+                     " VALUES(?,?,?,?,?)");
+    s.bind(1, std::string_view(to_string(arm)));
+    s.bind(2, c.error.x()).bind(3, c.error.y()).bind(4, c.error.z()).bind(5, c.threshold);
+    s.run();
+  }
+  before_write("commit");
   transaction.commit();
 }
 

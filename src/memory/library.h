@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/types.h"
@@ -57,6 +58,8 @@ class BehaviorLibrary {
 
   Compensation compensation(Arm arm) const;
   void set_compensation(Arm arm, const Compensation& compensation);
+  // Several arms in one transaction: all or none (a calibration of both arms).
+  void set_compensations(const std::vector<std::pair<Arm, Compensation>>& compensations);
 
   // Test hook: called with a step name before each write statement inside a transaction, so a
   // test can make a write fail midway by throwing.

@@ -9,7 +9,19 @@
 namespace cogil::sql {
 
 namespace {
+// How long a program waits for another one's write to end before it reports the library busy.
+constexpr int kBusyTimeoutMs = 5000;
+
+// A library another program kept locked for the whole busy timeout is reported like bad input
+// (exit 2, nothing written: the command can be run again); any other SQLite failure is internal.
 [[noreturn]] void fail(sqlite3* db, std::string_view what) {
+  if ((sqlite3_errcode(db) & 0xff) == SQLITE_BUSY) {
+    const char* file = sqlite3_db_filename(db, "main");
+    throw_input_error(file ? file : "library", "", "",
+                      "library busy: another program kept it locked for " +
+                          std::to_string(kBusyTimeoutMs / 1000) +
+                          " s; nothing was written, try again");
+  }
   throw std::runtime_error(std::string(what) + ": " + sqlite3_errmsg(db));
 }
 }  // namespace
@@ -81,7 +93,7 @@ Database::Database(const std::string& path) : path_(path) {
     sqlite3_close(db_);
     throw_input_error(path, "", "", "cannot be opened as a behavior library (" + why + ")");
   }
-  sqlite3_busy_timeout(db_, 5000);
+  sqlite3_busy_timeout(db_, kBusyTimeoutMs);
   char* error = nullptr;
   if (sqlite3_exec(db_, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, &error) !=
       SQLITE_OK) {
@@ -89,6 +101,16 @@ Database::Database(const std::string& path) : path_(path) {
     sqlite3_free(error);
     sqlite3_close(db_);
     throw_input_error(path, "", "", "is not a behavior library (" + why + ")");
+  }
+  // Write-ahead logging: a reader sees the last committed state while a writer writes, and a
+  // writer killed at any moment leaves the last commit (the log is replayed or dropped on open).
+  if (sqlite3_exec(db_, "PRAGMA journal_mode=WAL", nullptr, nullptr, nullptr) != SQLITE_OK) {
+    try {
+      fail(db_, "journal_mode=WAL");
+    } catch (...) {
+      sqlite3_close(db_);
+      throw;
+    }
   }
 }
 
@@ -101,6 +123,7 @@ void Database::exec(std::string_view sql) {
   if (sqlite3_exec(db_, std::string(sql).c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
     const std::string why = error ? error : "unknown error";
     sqlite3_free(error);
+    if ((sqlite3_errcode(db_) & 0xff) == SQLITE_BUSY) fail(db_, sql);
     throw std::runtime_error("sql '" + std::string(sql) + "': " + why);
   }
 }

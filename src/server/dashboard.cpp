@@ -19,8 +19,9 @@ namespace cogil {
 
 namespace {
 
+// Text from a request (a command) may be any bytes: invalid UTF-8 is replaced, not thrown on.
 Reply json_reply(const Json& j, int status = 200) {
-  return {status, "application/json", j.dump()};
+  return {status, "application/json", j.dump(-1, ' ', false, Json::error_handler_t::replace)};
 }
 
 RobotModel robot_of(const DashboardOptions& o) {
@@ -80,6 +81,7 @@ Reply dashboard_get(const DashboardOptions& o, const std::string& path,
 bool serve_dashboard(const DashboardOptions& options, const std::string& host, int port,
                      std::atomic<bool>* stop, std::atomic<int>* bound_port) {
   httplib::Server server;
+  apply_limits(server, options.limits);
   server.Get(R"(/.*)", [&options](const httplib::Request& request, httplib::Response& response) {
     std::map<std::string, std::string> query(request.params.begin(), request.params.end());
     const Reply r = dashboard_get(options, request.path, query);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/json_field.h"
+#include "server/limits.h"
 
 namespace cogil {
 
@@ -16,6 +17,7 @@ struct DashboardOptions {
   std::string library;  // SQLite behavior library
   std::string scene;    // scene JSON
   std::string robot;    // URDF; empty: the bundled ISAC model
+  ServerLimits limits;  // what clients may send (server/limits.h)
 };
 
 struct Reply {
