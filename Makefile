@@ -5,6 +5,8 @@
 # make bench: every Google Benchmark program, then `cogil bench`.
 # make figures: Fig. 98's feasible area (cogil experiment fig98, drawn with matplotlib) in out/figures/.
 # make demo-ros: the pushing scenario across the ROS 1 nodes (roscore on loopback).
+# make fuzz FUZZ_SECONDS=N: every libFuzzer harness of fuzz/ for N s each (clang, in build-fuzz/).
+# make test-sanitize: the fast tests built with ASan + UBSan (g++, in build-asan/; .ci/run runs it).
 PACKAGES := cmake g++ make libeigen3-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev \
             libgtest-dev libbenchmark-dev libtinyxml2-dev libmujoco-dev libqhull-dev \
             pkg-config pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev espeak-ng sox \
@@ -14,7 +16,8 @@ PACKAGES := cmake g++ make libeigen3-dev nlohmann-json3-dev libcli11-dev libsqli
             python3-matplotlib \
             libroscpp-dev libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libtrajectory-msgs-dev \
             libvisualization-msgs-dev librosbag-dev python3-roslaunch python3-rostopic rosout \
-            python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-trajectory-msgs
+            python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-trajectory-msgs \
+            clang libclang-rt-14-dev
 JOBS ?= $(shell nproc)
 BUILD_TYPE ?= RelWithDebInfo
 BENCH_ARGS ?=
@@ -24,7 +27,7 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 # The first python3 on PATH that has matplotlib (Debian's python3-matplotlib is /usr/bin's).
 PYTHON ?= $(shell for p in $$(which -a python3); do $$p -c 'import matplotlib' 2>/dev/null && { echo $$p; break; }; done)
 
-.PHONY: build deps test test-fast demo demo-ros bench figures format clean
+.PHONY: build deps test test-fast demo demo-ros bench figures format clean fuzz test-sanitize
 
 build: deps
 	cmake -S . -B build -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) >/dev/null
@@ -67,5 +70,22 @@ figures: build
 format:
 	git ls-files '*.h' '*.cpp' | xargs clang-format -i
 
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOGIL_FUZZ=ON \
+	  -DCOGIL_BENCHMARKS=OFF >/dev/null
+	cmake --build build-fuzz -j $(JOBS) --target fuzzers
+	./fuzz/run.sh build-fuzz $(FUZZ_SECONDS)
+
+# -O1 keeps the sanitizer build and its test run within CI's time; leaks are not checked (the
+# third-party libraries' own allocations at exit would drown the project's).
+export ASAN_OPTIONS ?= detect_leaks=0:abort_on_error=1:strict_string_checks=1
+export UBSAN_OPTIONS ?= print_stacktrace=1:halt_on_error=1
+test-sanitize: deps
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+	  -DCOGIL_SANITIZE=ON -DCOGIL_BENCHMARKS=OFF >/dev/null
+	cmake --build build-asan -j $(JOBS)
+	cd build-asan && ctest --output-on-failure -j $(JOBS) --timeout 900 -LE slow
+
 clean:
-	rm -rf build
+	rm -rf build build-fuzz build-asan

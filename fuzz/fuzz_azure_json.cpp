@@ -1,12 +1,13 @@
-// fuzz: an Azure Kinect body-tracking JSON stream (perception/skeleton.h read_azure_kinect). Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: an Azure Kinect body-tracking JSON stream (perception/skeleton.h read_azure_kinect). Bad
+// input must be an InputError; anything else escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "core/error.h"
-#include "perception/skeleton.h"
 #include "fuzz_input.h"
+#include "perception/skeleton.h"
 
 using namespace cogil;
 

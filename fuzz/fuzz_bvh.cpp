@@ -1,12 +1,13 @@
-// fuzz: a BVH motion capture stream (perception/skeleton.h read_bvh). Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: a BVH motion capture stream (perception/skeleton.h read_bvh). Bad input must be an
+// InputError; anything else escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "core/error.h"
-#include "perception/skeleton.h"
 #include "fuzz_input.h"
+#include "perception/skeleton.h"
 
 using namespace cogil;
 

@@ -1,12 +1,13 @@
-// fuzz: the camera file (perception/camera.h read_camera). Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: the camera file (perception/camera.h read_camera). Bad input must be an InputError;
+// anything else escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "core/error.h"
-#include "perception/camera.h"
 #include "fuzz_input.h"
+#include "perception/camera.h"
 
 using namespace cogil;
 

@@ -1,13 +1,14 @@
-// fuzz: the command grammar and the dialogue's cues (language/command.h, dialogue.h). Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: the command grammar and the dialogue's cues (language/command.h, dialogue.h). Bad input
+// must be an InputError; anything else escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "core/error.h"
+#include "fuzz_input.h"
 #include "language/command.h"
 #include "language/dialogue.h"
-#include "fuzz_input.h"
 
 using namespace cogil;
 

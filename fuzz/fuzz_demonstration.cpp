@@ -1,4 +1,5 @@
-// fuzz: the demonstration file (core/files.h read_demonstration). Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: the demonstration file (core/files.h read_demonstration). Bad input must be an InputError;
+// anything else escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>

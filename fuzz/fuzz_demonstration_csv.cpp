@@ -1,12 +1,13 @@
-// fuzz: a CSV demonstration (learning/csv.h) with the JSON beside it. Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: a CSV demonstration (learning/csv.h) with the JSON beside it. Bad input must be an
+// InputError; anything else escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "core/error.h"
-#include "learning/csv.h"
 #include "fuzz_input.h"
+#include "learning/csv.h"
 
 using namespace cogil;
 

@@ -1,12 +1,13 @@
-// fuzz: a library record's stored models (memory/behavior.h parse_learned_models). Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: a library record's stored models (memory/behavior.h parse_learned_models). Bad input must
+// be an InputError; anything else escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "core/error.h"
-#include "memory/behavior.h"
 #include "fuzz_input.h"
+#include "memory/behavior.h"
 
 using namespace cogil;
 

@@ -1,12 +1,13 @@
-// fuzz: the JSON robot description naming a URDF beside it (robot/robot_model.h). Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: the JSON robot description naming a URDF beside it (robot/robot_model.h). Bad input must be
+// an InputError; anything else escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "core/error.h"
-#include "robot/robot_model.h"
 #include "fuzz_input.h"
+#include "robot/robot_model.h"
 
 using namespace cogil;
 

@@ -1,4 +1,5 @@
-// fuzz: the scene file (core/files.h read_scene). Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: the scene file (core/files.h read_scene). Bad input must be an InputError; anything else
+// escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>

@@ -1,12 +1,13 @@
-// fuzz: a Kinect skeleton CSV stream (perception/skeleton.h read_kinect_csv). Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: a Kinect skeleton CSV stream (perception/skeleton.h read_kinect_csv). Bad input must be an
+// InputError; anything else escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "core/error.h"
-#include "perception/skeleton.h"
 #include "fuzz_input.h"
+#include "perception/skeleton.h"
 
 using namespace cogil;
 

@@ -1,12 +1,13 @@
-// fuzz: URDF text (robot/robot_model.h parse_robot_model). Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: URDF text (robot/robot_model.h parse_robot_model). Bad input must be an InputError;
+// anything else escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "core/error.h"
-#include "robot/robot_model.h"
 #include "fuzz_input.h"
+#include "robot/robot_model.h"
 
 using namespace cogil;
 

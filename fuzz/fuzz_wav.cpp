@@ -1,12 +1,13 @@
-// fuzz: WAV audio (speech/wav.h read_wav and read_utterance, which resamples). Bad input must be an InputError; anything else escaping is a finding.
+// fuzz: WAV audio (speech/wav.h read_wav and read_utterance, which resamples). Bad input must be an
+// InputError; anything else escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "core/error.h"
-#include "speech/wav.h"
 #include "fuzz_input.h"
+#include "speech/wav.h"
 
 using namespace cogil;
 

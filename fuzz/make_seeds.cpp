@@ -34,7 +34,8 @@ void write_text(const fs::path& path, const std::string& text) {
 
 void write_bytes(const fs::path& path, const wire::Bytes& bytes) {
   std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
 }
 
 Demonstration short_demo(const std::string& file, std::size_t samples) {
@@ -83,12 +84,13 @@ void models() {
   DmpOptions dmp_options;
   write_text(corpus("library_models") / "dmp.json",
              Json{{"dmp", to_json(learn_dmp(reach, dmp_options))}}.dump());
-  write_text(corpus("library_models") / "reproduction.json",
-             Json{{"reproduction", to_json(learn_reproduction(reach))},
-                  {"displacement", {0, 0, 15}}}
-                 .dump());
+  write_text(
+      corpus("library_models") / "reproduction.json",
+      Json{{"reproduction", to_json(learn_reproduction(reach))}, {"displacement", {0, 0, 15}}}
+          .dump());
   write_text(corpus("library_models") / "rhythmic.json",
-             Json{{"rhythmic", to_json(learn_rhythmic_dmp(cycle))}, {"cycles", 3},
+             Json{{"rhythmic", to_json(learn_rhythmic_dmp(cycle))},
+                  {"cycles", 3},
                   {"coaching", {{"push_offset", {1, -2, 0}}}}}
                  .dump());
 }
@@ -96,7 +98,8 @@ void models() {
 void audio() {
   Audio a;
   a.sample_rate = 8000;
-  for (int i = 0; i < 160; ++i) a.samples.push_back(static_cast<std::int16_t>((i % 16) * 1000 - 8000));
+  for (int i = 0; i < 160; ++i)
+    a.samples.push_back(static_cast<std::int16_t>((i % 16) * 1000 - 8000));
   write_wav((corpus("wav") / "tone_8k.wav").string(), a);
   a.sample_rate = 16000;
   write_wav((corpus("wav") / "tone_16k.wav").string(), a);
@@ -105,7 +108,8 @@ void audio() {
 void robots() {
   for (const char* name : {"isac", "dual_ur5e"}) {
     fs::copy_file(data_path(std::string("robot/") + name + ".urdf"),
-                  corpus("urdf") / (std::string(name) + ".urdf"), fs::copy_options::overwrite_existing);
+                  corpus("urdf") / (std::string(name) + ".urdf"),
+                  fs::copy_options::overwrite_existing);
     fs::copy_file(data_path(std::string("robot/") + name + ".json"),
                   corpus("robot_description") / (std::string(name) + ".json"),
                   fs::copy_options::overwrite_existing);

@@ -123,8 +123,9 @@ ExperimentReport experiment_2(const RobotModel& robot) {
                 {"decision", decision_of(plan)},
                 {"attempts", attempts_json(plan)}};
     std::string body = "not executed";
-    // Only an approved motion runs (the execution guard).
-    if (!plan.motion.empty() && plan.decision != Decision::refuse) {  // executed in MuJoCo: the gripper takes the toy, the toy follows
+    // Executed in MuJoCo (only an approved motion: the execution guard): the gripper takes the
+    // toy, the toy follows.
+    if (!plan.motion.empty() && plan.decision != Decision::refuse) {
       ExecutionOptions o;
       o.record_dt = 0;
       const ExecutionResult e = execute_plan(robot, scene_with(box), box, plan, o);

@@ -34,11 +34,12 @@ TEST(ExecuteGuard, ARefusedPlanIsNotExecutedAndNothingIsWritten) {
   const std::string db = table4_library(dir);
   const std::string scene = box_at(dir, 70, 90);
   const std::string save = dir / "run.json";
-  const CliRun plan = run_cogil("plan --library " + db + " --scene " + scene + kCommand + " --json");
+  const CliRun plan =
+      run_cogil("plan --library " + db + " --scene " + scene + kCommand + " --json");
   ASSERT_EQ(plan.status, 0) << plan.err;
   ASSERT_EQ(json::parse(plan.out)["decision"], "refuse");
-  const CliRun r =
-      run_cogil("execute --library " + db + " --scene " + scene + kCommand + " --json --save " + save);
+  const CliRun r = run_cogil("execute --library " + db + " --scene " + scene + kCommand +
+                             " --json --save " + save);
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
@@ -94,8 +95,8 @@ TEST(ExecuteGuard, ARefusedPlanRunsOnlyWhenForced) {
   TempDir dir("guard_refuse_forced");
   const std::string db = table4_library(dir);
   const std::string scene = box_at(dir, 70, 90);
-  const CliRun r = run_cogil("execute --library " + db + " --scene " + scene + kCommand +
-                             " --arm left --json");
+  const CliRun r =
+      run_cogil("execute --library " + db + " --scene " + scene + kCommand + " --arm left --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["decision"], "refuse");

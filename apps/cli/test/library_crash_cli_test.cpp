@@ -185,7 +185,8 @@ TEST(LibraryCrash, LibraryAddAndRemoveKilledLeaveAWholeRecordOrNone) {
     const bool add = !present;
     std::vector<std::string> args = {"library", "--library", db};
     if (add)
-      args.insert(args.end(), {"--add", "grasping", "--pre", "1", "--internal", "0", "--post", "3"});
+      args.insert(args.end(),
+                  {"--add", "grasping", "--pre", "1", "--internal", "0", "--post", "3"});
     else
       args.insert(args.end(), {"--remove", "grasping"});
     loop.run(args, usual, [&](int) {
@@ -303,8 +304,8 @@ TEST(LibraryConcurrencyCli, AWriterLockedOutSaysLibraryBusy) {
   sqlite3* holder = nullptr;
   ASSERT_EQ(sqlite3_open(db.c_str(), &holder), SQLITE_OK);
   ASSERT_EQ(sqlite3_exec(holder, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr), SQLITE_OK);
-  const CliRun r = run_cogil("library --library " + db +
-                             " --add grasping --pre 1 --internal 0 --post 3");
+  const CliRun r =
+      run_cogil("library --library " + db + " --add grasping --pre 1 --internal 0 --post 3");
   sqlite3_exec(holder, "ROLLBACK", nullptr, nullptr, nullptr);
   sqlite3_close(holder);
   EXPECT_EQ(r.status, 2);

@@ -57,7 +57,12 @@ void BM_DashboardPlanLoad(benchmark::State& state) {
   state.counters["p99_ms"] = percentile(0.99);
   state.counters["errors"] = errors;
 }
-BENCHMARK(BM_DashboardPlanLoad)->Arg(8)->Arg(1)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_DashboardPlanLoad)
+    ->Arg(8)
+    ->Arg(1)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace cogil

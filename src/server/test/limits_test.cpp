@@ -94,9 +94,9 @@ TEST(DashboardLimits, AnOverlongRequestLineIs4xx) {
   const int status = raw_status(d.port(), get("/api/plan?command=" + std::string(20000, 'a')));
   EXPECT_GE(status, 400);
   EXPECT_LT(status, 500);
-  const int header =
-      raw_status(d.port(), "GET /api/status HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Big: " +
-                               std::string(20000, 'b') + "\r\nConnection: close\r\n\r\n");
+  const int header = raw_status(
+      d.port(), "GET /api/status HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Big: " + std::string(20000, 'b') +
+                    "\r\nConnection: close\r\n\r\n");
   EXPECT_GE(header, 400);
   EXPECT_LT(header, 500);
   expect_still_serving(d);
@@ -122,10 +122,10 @@ TEST(DashboardLimits, MalformedQueriesAre400WithAJsonError) {
 
 TEST(DashboardLimits, PathTraversalNeverReachesAFile) {
   const test::RunningDashboard d("limits_traversal");
-  for (const char* target :
-       {"/../../../../etc/passwd", "/%2e%2e/%2e%2e/%2e%2e/etc/passwd", "/..%2f..%2f..%2fetc%2fpasswd",
-        "/api/../../../etc/passwd", "//etc/passwd", "/assets/../../CMakeLists.txt",
-        "/..\\..\\etc\\passwd", "/api/scene/../../../etc/hostname", "/.%00./etc/passwd"}) {
+  for (const char* target : {"/../../../../etc/passwd", "/%2e%2e/%2e%2e/%2e%2e/etc/passwd",
+                             "/..%2f..%2f..%2fetc%2fpasswd", "/api/../../../etc/passwd",
+                             "//etc/passwd", "/assets/../../CMakeLists.txt", "/..\\..\\etc\\passwd",
+                             "/api/scene/../../../etc/hostname", "/.%00./etc/passwd"}) {
     std::string answer;
     const int status = raw_status(d.port(), get(target), &answer);
     EXPECT_GE(status, 400) << target;

@@ -51,8 +51,9 @@ TEST(DashboardLoad, EightClientsTwoThousandPlansEveryAnswerCorrect) {
         client.set_keep_alive(c % 2 == 0);  // half reuse their connection, half reconnect
         for (int i = c; i < requests; i += kClients) {
           const bool ask_right = i % 4 != 3;
-          const auto r = client.Get(ask_right ? "/api/plan?command=push%20the%20box%20to%20the%20right"
-                                              : "/api/plan?command=push+the+box+to+the+left");
+          const auto r =
+              client.Get(ask_right ? "/api/plan?command=push%20the%20box%20to%20the%20right"
+                                   : "/api/plan?command=push+the+box+to+the+left");
           if (!r) {
             ++failed[c];
             continue;
