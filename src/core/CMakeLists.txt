@@ -5,3 +5,4 @@ cogil_test(core_test SOURCES test/files_test.cpp test/features_test.cpp DEPS cog
 # Test support: linked into a test, counts the whole program's heap allocations (heap_counter.h).
 add_library(cogil_heap_counter OBJECT test/heap_counter.cpp)
 target_include_directories(cogil_heap_counter PUBLIC ${PROJECT_BINARY_DIR}/include/core)
+cogil_test(core_reader_regressions_test SOURCES test/reader_regressions_test.cpp DEPS cogil::core)

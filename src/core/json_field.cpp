@@ -1,6 +1,8 @@
 #include "core/json_field.h"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -85,6 +87,10 @@ double JsonField::non_negative() const {
 
 int JsonField::integer() const {
   if (!value_->is_number_integer()) fail("is not an integer");
+  if (value_->is_number_unsigned() ? value_->get<std::uint64_t>() > INT_MAX
+                                   : value_->get<std::int64_t>() < INT_MIN ||
+                                         value_->get<std::int64_t>() > INT_MAX)
+    fail("is not an integer in range");
   return value_->get<int>();
 }
 

@@ -11,3 +11,4 @@ target_include_directories(cogil_perception SYSTEM PUBLIC ${OPENCV_INCLUDE_DIR})
 target_link_libraries(cogil_perception PUBLIC ${OPENCV_IMGCODECS} ${OPENCV_IMGPROC} ${OPENCV_CORE})
 
 cogil_test(perception_test SOURCES test/perception_test.cpp test/grip_test.cpp DEPS cogil::perception)
+cogil_test(perception_reader_regressions_test SOURCES test/reader_regressions_test.cpp DEPS cogil::perception)

@@ -61,7 +61,7 @@ class Parser {
   }
 
   // After ROOT/JOINT name or End Site: { OFFSET x y z [CHANNELS n ...] children }.
-  void block(int index) {
+  void block(int index, int depth) {
     expect("{");
     expect("OFFSET");
     Vec3 offset;
@@ -89,21 +89,27 @@ class Parser {
       if (t.text == "}") return;
       if (joints[std::size_t(index)].name.empty()) fail(t, "an End Site has no children");
       if (t.text == "JOINT") {
-        add(next().text, index);
+        add(next().text, index, depth + 1);
       } else if (t.text == "End") {
         expect("Site");
-        add("", index);
+        add("", index, depth + 1);
       } else {
         fail(t, "is not JOINT, End Site or '}' (a broken hierarchy)");
       }
     }
   }
-  void add(const std::string& name, int parent) {
+  void add(const std::string& name, int parent, int depth = 0) {
+    // Deeper than any body (a hand's finger is about 10 joints from the root): a broken or
+    // hostile file, refused before it can exhaust the stack.
+    if (depth > kMaxDepth)
+      fail(t_[i_ - 1], "nests joints deeper than " + std::to_string(kMaxDepth) + " levels");
     const int index = int(joints.size());
     joints.push_back({name, parent, Vec3::Zero(), {}, 0, {}});
     if (parent >= 0) joints[std::size_t(parent)].children.push_back(index);
-    block(index);
+    block(index, depth);
   }
+
+  static constexpr int kMaxDepth = 64;
 
   std::vector<Token> t_;
   std::string file_;
@@ -200,7 +206,9 @@ SkeletonStream read_bvh(const std::string& path, const SkeletonOptions& options)
   p.expect("Frames:");
   const Token frames_token = p.peek();
   const double frames = p.number();
-  if (frames < 1 || frames != std::floor(frames)) p.fail(frames_token, "is not a frame count");
+  // Every frame needs a line of its own, so more frames than lines cannot be there.
+  if (frames < 1 || frames != std::floor(frames) || frames > double(p.t_.size()))
+    p.fail(frames_token, "is not a frame count (1 up to the file's lines)");
   p.expect("Frame");
   p.expect("Time:");
   const Token dt_token = p.peek();
