@@ -33,6 +33,6 @@ target_sources(fuzz_bridge_frames PRIVATE ${PROJECT_SOURCE_DIR}/src/bridge/frame
 target_include_directories(fuzz_bridge_frames PRIVATE ${PROJECT_BINARY_DIR}/include/bridge)
 # fuzz_make_seeds DIR: rewrites the seed corpora (fuzz/corpus) from the project's writers.
 add_executable(fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE cogil_demo_tools cogil::perception cogil::speech
+target_link_libraries(fuzz_make_seeds PRIVATE cogil_demo_tools cogil::primitives cogil::perception cogil::speech
                                               cogil::wire)
 add_custom_target(fuzzers DEPENDS ${COGIL_FUZZ_HARNESSES})

@@ -9,15 +9,17 @@
 namespace cogil::fuzz {
 
 const std::string& scratch_dir() {
-  static const std::string dir = [] {
+  // Never destroyed: the exit handler that removes the folder runs after static destructors.
+  static const std::string* dir = [] {
     const std::filesystem::path base =
         std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
     const auto path = base / ("cogil-fuzz-" + std::to_string(getpid()));
     std::filesystem::create_directories(path);
-    std::atexit([] { std::filesystem::remove_all(scratch_dir()); });
-    return path.string();
+    return new std::string(path.string());
   }();
-  return dir;
+  static const bool cleanup = std::atexit([] { std::filesystem::remove_all(*dir); }) == 0;
+  (void)cleanup;
+  return *dir;
 }
 
 std::string write_input(const std::uint8_t* data, std::size_t size, const std::string& extension) {

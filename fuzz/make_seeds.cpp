@@ -156,7 +156,8 @@ wire::Bytes frame(std::uint16_t kind, const wire::Bytes& payload) {
 void packets() {
   wire::ViaPointPacket via;
   via.op = wire::OpCode::move_right;
-  for (int i = 0; i < wire::kPoints; ++i) via.points[i] = Vec3(30 + i * 0.1, -25, -20 - i * 0.2);
+  for (std::size_t i = 0; i < wire::kPoints; ++i)
+    via.points[i] = Vec3(30 + i * 0.1, -25, -20 - i * 0.2);
   const wire::DemonstrationPacket demo = wire::to_packet(short_demo("reaching/01.json", 40));
   wire::Bytes a = {0};
   const wire::Bytes via_bytes = wire::encode(via);

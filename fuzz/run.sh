@@ -3,6 +3,7 @@
 # a seed corpus in fuzz/corpus) for SECONDS on a working copy of its seeds in BUILD_DIR/corpus, then
 # prints one line per harness: executions, executions/s, coverage (cov: edges, ft: features) and
 # the findings left in BUILD_DIR/artifacts. Exit status 1 when any harness found something.
+# FUZZ_RUNS=N stops each harness after N executions instead (SECONDS 0: no time limit).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 build=$1
@@ -19,7 +20,7 @@ for h in "${harnesses[@]}"; do
   work="$build/corpus/$h"
   mkdir -p "$work"
   log="$build/logs/$h.log"
-  "$build/fuzz/fuzz_$h" -max_total_time="$seconds" -print_final_stats=1 -timeout=10 \
+  "$build/fuzz/fuzz_$h" -max_total_time="$seconds" -runs="${FUZZ_RUNS:--1}" -print_final_stats=1 -timeout=10 \
     -rss_limit_mb=2048 -artifact_prefix="$build/artifacts/$h-" "$work" "fuzz/corpus/$h" >"$log" 2>&1
   rc=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
