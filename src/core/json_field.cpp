@@ -87,9 +87,9 @@ double JsonField::non_negative() const {
 
 int JsonField::integer() const {
   if (!value_->is_number_integer()) fail("is not an integer");
-  if (value_->is_number_unsigned() ? value_->get<std::uint64_t>() > INT_MAX
-                                   : value_->get<std::int64_t>() < INT_MIN ||
-                                         value_->get<std::int64_t>() > INT_MAX)
+  if (value_->is_number_unsigned()
+          ? value_->get<std::uint64_t>() > INT_MAX
+          : value_->get<std::int64_t>() < INT_MIN || value_->get<std::int64_t>() > INT_MAX)
     fail("is not an integer in range");
   return value_->get<int>();
 }

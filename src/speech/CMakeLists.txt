@@ -19,3 +19,5 @@ cogil_test(speech_test
            DEPS cogil::speech Threads::Threads LABELS slow)
 cogil_benchmark(speech_bench SOURCES bench/speech_bench.cpp DEPS cogil::speech)
 
+# Fuzzers' findings in the WAV reader (fast: no recogniser).
+cogil_test(wav_regressions_test SOURCES test/wav_regressions_test.cpp DEPS cogil::speech)

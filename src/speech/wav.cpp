@@ -103,7 +103,9 @@ Audio read_wav(const std::string& path, double max_seconds) {
       }
       return audio;
     }
-    at += 8 + size + (size & 1u);  // chunks are padded to even sizes
+    // Chunks are padded to even sizes. In 64 bits: 8 + size in 32 wrapped to 0 for a size near
+    // 2^32, and the loop read the same chunk for ever (found by fuzz/fuzz_wav).
+    at += 8 + std::size_t{size} + (size & 1u);
     in.seekg(static_cast<std::streamoff>(at));
   }
   throw_input_error(path, have_format ? "data chunk" : "fmt chunk", "", "is missing");

@@ -34,7 +34,8 @@ TEST(ReaderRegressions, AnIntegerOutOfRangeIsNotNarrowed) {
     EXPECT_NE(e.find("in range"), std::string::npos) << grip << ": " << e;
   }
   EXPECT_EQ(input_error(demo_with_grip(1)), "");
-  EXPECT_NE(input_error(demo_with_grip(2)).find("is not 0 (open) or 1 (closed)"), std::string::npos);
+  EXPECT_NE(input_error(demo_with_grip(2)).find("is not 0 (open) or 1 (closed)"),
+            std::string::npos);
 }
 
 }  // namespace

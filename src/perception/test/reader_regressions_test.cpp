@@ -51,7 +51,8 @@ TEST(ReaderRegressions, TheBvhReaderReadsTheHierarchyItRefusesBelow) {
 // Joints nested 100 000 deep recursed once per level and overflowed the stack (a crash).
 TEST(ReaderRegressions, ABvhNestedDeeperThanAnyBodyIsRefused) {
   std::string nested;
-  for (int i = 0; i < 100000; ++i) nested += "JOINT j" + std::to_string(i) + " { OFFSET 0 0 0 CHANNELS 0\n";
+  for (int i = 0; i < 100000; ++i)
+    nested += "JOINT j" + std::to_string(i) + " { OFFSET 0 0 0 CHANNELS 0\n";
   for (int i = 0; i < 100000; ++i) nested += "}\n";
   const std::string file = temp_file("deep.bvh", bvh("Frames: 1", nested));
   const std::string e = input_error([&] { read_bvh(file, {}); });
