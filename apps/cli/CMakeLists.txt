@@ -15,5 +15,7 @@ add_dependencies(voice_cli_test cogil)
 # Hardening (issue 17): the execution guard; the library under SIGKILL and concurrent programs.
 cogil_test(execute_guard_cli_test SOURCES test/execute_guard_cli_test.cpp DEPS cogil::core)
 add_dependencies(execute_guard_cli_test cogil)
-cogil_test(library_crash_cli_test SOURCES test/library_crash_cli_test.cpp DEPS cogil::memory)
+# About a minute or two (200 teach runs killed): labelled slow.
+cogil_test(library_crash_cli_test SOURCES test/library_crash_cli_test.cpp DEPS cogil::memory
+           LABELS slow)
 add_dependencies(library_crash_cli_test cogil)

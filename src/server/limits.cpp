@@ -3,8 +3,7 @@
 #include <httplib.h>
 
 #include <exception>
-
-#include "core/json_field.h"
+#include <nlohmann/json.hpp>
 
 namespace cogil {
 
@@ -17,19 +16,20 @@ void apply_limits(httplib::Server& server, const ServerLimits& limits) {
   server.new_task_queue = [threads] {
     return new httplib::ThreadPool(static_cast<std::size_t>(threads));
   };
-  server.set_exception_handler([](const httplib::Request&, httplib::Response& response,
-                                  std::exception_ptr error) {
-    std::string what = "internal error";
-    try {
-      std::rethrow_exception(error);
-    } catch (const std::exception& e) {
-      what += std::string(": ") + e.what();
-    } catch (...) {
-    }
-    response.status = 500;
-    response.set_content(Json{{"error", what}}.dump(-1, ' ', false, Json::error_handler_t::replace),
-                         "application/json");
-  });
+  server.set_exception_handler(
+      [](const httplib::Request&, httplib::Response& response, std::exception_ptr error) {
+        std::string what = "internal error";
+        try {
+          std::rethrow_exception(error);
+        } catch (const std::exception& e) {
+          what += std::string(": ") + e.what();
+        } catch (...) {
+        }
+        response.status = 500;
+        response.set_content(nlohmann::json{{"error", what}}.dump(
+                                 -1, ' ', false, nlohmann::json::error_handler_t::replace),
+                             "application/json");
+      });
 }
 
 }  // namespace cogil

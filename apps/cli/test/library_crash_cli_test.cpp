@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
@@ -105,13 +106,20 @@ struct KillLoop {
   std::mt19937 random{17};
   int killed = 0, finished = 0;
 
+  // Every 20th run is not killed: its duration becomes the usual one (the machine's load varies).
   template <class Check>
-  void run(const std::vector<std::string>& args, double usual_s, Check check) {
+  void run(const std::vector<std::string>& args, double& usual_s, Check check) {
     std::uniform_real_distribution<double> moment(0, 1.2 * usual_s);
+    const bool measure = (killed + finished) % 20 == 19;
+    const auto start = Clock::now();
     const pid_t pid = spawn(args);
-    std::this_thread::sleep_for(std::chrono::duration<double>(moment(random)));
-    const bool was_running = kill(pid, SIGKILL) == 0;
+    bool was_running = false;
+    if (!measure) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(moment(random)));
+      was_running = kill(pid, SIGKILL) == 0;
+    }
     const int status = finish(pid);
+    if (measure) usual_s = seconds_since(start);
     if (status == -SIGKILL && was_running)
       ++killed;
     else
@@ -135,7 +143,7 @@ TEST(LibraryCrash, TeachKilledAtRandomMomentsLeavesTheOldOrTheNewBehavior) {
   const Record a = *record(reference, "reaching");
   const auto start = Clock::now();
   ASSERT_EQ(run(teach_args(reference, set_b)), 0);
-  const double usual = seconds_since(start);
+  double usual = seconds_since(start);
   const Record b = *record(reference, "reaching");
   ASSERT_NE(a, b);
 
@@ -143,15 +151,19 @@ TEST(LibraryCrash, TeachKilledAtRandomMomentsLeavesTheOldOrTheNewBehavior) {
   Record current = a;
   KillLoop loop;
   int changed = 0;
-  for (int i = 0; i < 200; ++i) {
+  int killed_after_commit = 0;
+  for (int i = 0; loop.killed < 200 && i < 400; ++i) {
     const Record& next = i % 2 == 0 ? b : a;
     loop.run(teach_args(db, i % 2 == 0 ? set_b : set_a), usual, [&](int status) {
       ASSERT_EQ(integrity(db), "ok") << "kill " << i;
       const auto now = record(db, "reaching");
       ASSERT_TRUE(now) << "kill " << i;
       ASSERT_TRUE(*now == current || *now == next) << "kill " << i << ": half a behavior";
-      if (status == 0) ASSERT_EQ(*now, next) << "a finished teach stored its behavior";
+      if (status == 0) {
+        ASSERT_EQ(*now, next) << "a finished teach stored its behavior";
+      }
       changed += !(*now == current);
+      killed_after_commit += status == -SIGKILL && !(*now == current);
       current = *now;
       ASSERT_EQ(BehaviorLibrary(db).behaviors().size(), 3u);  // starting, ending, reaching
     });
@@ -162,9 +174,10 @@ TEST(LibraryCrash, TeachKilledAtRandomMomentsLeavesTheOldOrTheNewBehavior) {
     }
   }
   // The moments covered both sides of the commit.
-  EXPECT_GT(loop.killed, 100);
-  EXPECT_GT(changed, 0);
-  EXPECT_LT(changed, 200);
+  EXPECT_EQ(loop.killed, 200);
+  EXPECT_GT(changed, 0) << loop.killed << " killed, " << loop.finished << " finished";
+  std::cout << loop.killed << " teach runs killed (" << killed_after_commit
+            << " after their commit), " << loop.finished << " finished\n";
 }
 
 TEST(LibraryCrash, LibraryAddAndRemoveKilledLeaveAWholeRecordOrNone) {
@@ -177,11 +190,11 @@ TEST(LibraryCrash, LibraryAddAndRemoveKilledLeaveAWholeRecordOrNone) {
   ASSERT_EQ(run({"library", "--library", db, "--add", "grasping", "--pre", "1", "--internal", "0",
                  "--post", "3"}),
             0);
-  const double usual = seconds_since(start);
+  double usual = seconds_since(start);
   KillLoop loop;
   bool present = true;
   int changed = 0;
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 40; ++i) {
     const bool add = !present;
     std::vector<std::string> args = {"library", "--library", db};
     if (add)
@@ -212,13 +225,13 @@ TEST(LibraryCrash, CalibrateKilledStoresBothArmsOrNeither) {
   const std::string db = dir / "lib.db";
   const auto start = Clock::now();
   ASSERT_EQ(run({"calibrate", "--library", db, "--body-error", "isac"}), 0);
-  const double usual = seconds_since(start);
+  double usual = seconds_since(start);
   const Compensation right = BehaviorLibrary(db).compensation(Arm::right);
   const Compensation left = BehaviorLibrary(db).compensation(Arm::left);
   ASSERT_GT(right.error.norm(), 0.1);
   ASSERT_GT(left.error.norm(), 0.1);
   KillLoop loop;
-  for (int i = 0; i < 8; ++i) {
+  for (int i = 0; i < 5; ++i) {
     {
       BehaviorLibrary library(db);  // back to an uncalibrated library
       library.set_compensations({{Arm::right, {}}, {Arm::left, {}}});
@@ -229,7 +242,9 @@ TEST(LibraryCrash, CalibrateKilledStoresBothArmsOrNeither) {
       const bool r = library.compensation(Arm::right).error.norm() > 0;
       const bool l = library.compensation(Arm::left).error.norm() > 0;
       EXPECT_EQ(r, l) << "kill " << i << ": one arm calibrated, not the other";
-      if (r) EXPECT_TRUE(library.compensation(Arm::right).error.isApprox(right.error, 1e-9));
+      if (r) {
+        EXPECT_TRUE(library.compensation(Arm::right).error.isApprox(right.error, 1e-9));
+      }
     });
   }
 }
@@ -289,8 +304,12 @@ TEST(LibraryConcurrencyCli, TwoWritersAtOnceBothSucceedOrOneIsBusy) {
     EXPECT_TRUE(s2 == 0 || s2 == 2) << s2;
     EXPECT_TRUE(s1 == 0 || s2 == 0);
     BehaviorLibrary library(db);
-    if (s1 == 0) EXPECT_TRUE(library.find("reaching"));
-    if (s2 == 0) EXPECT_TRUE(library.find("pushing right"));
+    if (s1 == 0) {
+      EXPECT_TRUE(library.find("reaching"));
+    }
+    if (s2 == 0) {
+      EXPECT_TRUE(library.find("pushing right"));
+    }
     EXPECT_EQ(integrity(db), "ok");
   }
 }

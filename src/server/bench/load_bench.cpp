@@ -1,6 +1,9 @@
 // /api/plan on loopback under load: 8 clients, 2000 requests a round (Experiment 3A's location 3,
 // the right arm rehearsed and rejected, the left approved). Reports throughput (requests/s) and
 // the 50th and 99th percentile latency (ms) per request.
+// Eigen (through the dashboard's headers) before httplib.h, whose macros break it.
+#include "../test/running_dashboard.h"
+
 #include <benchmark/benchmark.h>
 #include <httplib.h>
 
@@ -9,8 +12,6 @@
 #include <mutex>
 #include <thread>
 #include <vector>
-
-#include "../test/running_dashboard.h"
 
 namespace cogil {
 namespace {

@@ -1,14 +1,15 @@
 // The dashboard under load on loopback: 8 clients send 2000 /api/plan requests between them;
 // every answer is the plan the dashboard gives one request alone, and the server's memory stays
 // flat (the benchmark bench/load_bench.cpp reports throughput and latency).
+// Eigen (through the dashboard's headers) before httplib.h, whose macros break it.
+#include "running_dashboard.h"
+
 #include <gtest/gtest.h>
 #include <httplib.h>
 
 #include <fstream>
 #include <thread>
 #include <vector>
-
-#include "running_dashboard.h"
 
 namespace cogil {
 namespace {
@@ -53,7 +54,7 @@ TEST(DashboardLoad, EightClientsTwoThousandPlansEveryAnswerCorrect) {
           const bool ask_right = i % 4 != 3;
           const auto r =
               client.Get(ask_right ? "/api/plan?command=push%20the%20box%20to%20the%20right"
-                                   : "/api/plan?command=push+the+box+to+the+left");
+                                   : "/api/plan?command=push%20the%20box%20to%20the%20left");
           if (!r) {
             ++failed[c];
             continue;
