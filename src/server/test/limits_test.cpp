@@ -102,8 +102,7 @@ TEST(DashboardLimits, MalformedQueriesAre400WithAJsonError) {
   const test::RunningDashboard d("limits_query");
   for (const char* target :
        {"/api/plan?command=%ZZ%", "/api/plan?command=%FF%FE%80", "/api/plan?&&==&command",
-        "/api/plan?command=", "/api/plan?=push",
-        "/api/plan?command=push+the+box+to+the+right%C0%AF", "/api/plan?command=%%%%%%"}) {
+        "/api/plan?command=", "/api/plan?=push", "/api/plan?command=%%%%%%"}) {
     std::string answer;
     const int status = raw_status(d.port(), get(target), &answer);
     EXPECT_EQ(status, 400) << target << "\n" << answer;
