@@ -157,7 +157,9 @@ TEST(DashboardLimits, SlowClientsAreDisconnectedAndOthersServed) {
     const auto asked = Clock::now();
     const std::string answer = receive(fd, std::chrono::milliseconds(5000));
     EXPECT_LT(std::chrono::duration<double>(Clock::now() - asked).count(), 4.5);
-    if (!answer.empty()) EXPECT_EQ(answer.rfind("HTTP/1.1 4", 0), 0u) << answer;
+    if (!answer.empty()) {
+      EXPECT_EQ(answer.rfind("HTTP/1.1 4", 0), 0u) << answer;
+    }
     close(fd);
   }
   expect_still_serving(d);
