@@ -6,7 +6,6 @@
 #include "execution/execution_report.h"
 
 namespace cogil::cli {
-
 void add_execute_command(CLI::App& app) {
   struct Options : PlanInputs {
     std::string arm, save, body_error = "none";
@@ -29,18 +28,19 @@ void add_execute_command(CLI::App& app) {
     const PlannedTask task = options->plan(plan_options);
     const ExecutionOptions body = body_error_options(options->body_error);
     const auto& [scene, robot, plan] = task;
+    const std::string& source = options->scene.empty() ? options->view : options->scene;
     const ExecutionReport run =
-        execute_report(robot, scene, plan, options->arm, body, {options->library, options->scene});
+        execute_report(robot, scene, plan, options->arm, body, {options->library, source});
     const Json& report = run.document;
     const ExecutionResult& result = run.result;
-    if (!run.executed) {
-      if (options->json) return print_json(report);
-      std::cout << plan.message << "\n";
-      return;
-    }
+    const Json& guard = report["execution"];
     if (!options->save.empty()) std::ofstream(options->save) << to_json(result, true).dump(1);
     if (options->json) return print_json(report);
     std::cout << plan.message << "\n";
+    if (guard["forced"])
+      std::cout << "forced: the " << options->arm << " arm ran, its rehearsal verdict "
+                << guard["rehearsal_verdict"].get<std::string>()
+                << (guard["approved"] ? " (approved)" : " (not approved)") << "\n";
     for (const ExecutionResult& g : result.goals)
       std::cout << g.target << " (" << to_string(g.arm)
                 << " arm): " << (g.success ? "success" : "failure") << ", moved "

@@ -23,6 +23,17 @@ const Attempt& forced_attempt(const Plan& plan, const std::string& arm,
   return *forced;
 }
 
+// Why a plan moves nothing, for the execution guard's refusal.
+std::string not_approved(const Plan& plan) {
+  if (plan.decision == Decision::learn) return plan.message;
+  std::string verdicts;
+  for (const Attempt& a : plan.attempts)
+    verdicts += std::string(verdicts.empty() ? "" : ", ") + to_string(a.arm) + " " +
+                (a.skipped.empty() ? to_string(a.rehearsal.verdict) : "not rehearsed");
+  return "the rehearsal approved no motion (" + verdicts +
+         "); --arm right|left forces an arm and records the run as forced";
+}
+
 }  // namespace
 
 ExecutionReport execute_report(const RobotModel& robot, const Scene& scene, const Plan& plan,
@@ -32,19 +43,24 @@ ExecutionReport execute_report(const RobotModel& robot, const Scene& scene, cons
   report.document = plan_json(plan);
   const Box* target = scene.find_object(plan.command.object);
   if (!target) target = &scene.objects.front();
+  Json guard = {{"forced", false}, {"approved", true}, {"rehearsal_verdict", "ok"}};
   if (forced_arm.empty()) {
-    if (plan.decision == Decision::learn || plan.decision == Decision::refuse) {
-      report.document["execution"] = nullptr;
-      return report;
-    }
+    // The execution guard (issue 17): nothing runs that the rehearsal has not approved.
+    if (plan.decision == Decision::learn || plan.decision == Decision::refuse)
+      throw_input_error(sources.scene, "command", "\"" + plan.command.text + "\"",
+                        "is not executed: " + not_approved(plan));
     report.result = execute_plan(robot, scene, *target, plan, options);
   } else {
     const Attempt& forced = forced_attempt(plan, forced_arm, sources);
     report.result = execute(robot, scene, *target, *arm_from_string(forced_arm), forced.motion,
                             forced.rehearsal.joint_path, options);
+    guard = {{"forced", true},
+             {"approved", forced.rehearsal.ok()},
+             {"rehearsal_verdict", to_string(forced.rehearsal.verdict)}};
   }
   report.executed = true;
   report.document["execution"] = to_json(report.result, false);
+  report.document["execution"].update(guard);
   return report;
 }
 

@@ -31,7 +31,7 @@ add_custom_command(OUTPUT ${web}/node_modules/.package-lock.json
                    COMMENT "Installing three.js and urdf-loader (npm ci)")
 add_custom_target(dashboard_modules ALL DEPENDS ${web}/node_modules/.package-lock.json)
 cogil_module(server SOURCES dashboard.cpp serve.cpp events.cpp actions.cpp robot_view.cpp
-                            web_modules.cpp figures.cpp ${embedded}
+                            web_modules.cpp figures.cpp limits.cpp ${embedded}
              DEPS cogil::execution cogil::teaching cogil::perception)
 target_link_libraries(cogil_server PRIVATE PkgConfig::HTTPLIB)
 set_source_files_properties(web_modules.cpp PROPERTIES
@@ -42,3 +42,10 @@ cogil_test(server_test SOURCES test/dashboard_test.cpp test/actions_test.cpp
 add_dependencies(server_test cogil)
 # The 3-D view in headless Chromium (about 15 s a test on 2 shared cores).
 cogil_test(server_browser_test SOURCES test/view3d_test.cpp DEPS cogil::server LABELS slow)
+# Hardening (issue 17): bad requests and slow clients; 8 clients x 2000 plans on loopback.
+cogil_test(server_limits_test SOURCES test/limits_test.cpp DEPS cogil::server PkgConfig::HTTPLIB)
+cogil_test(server_load_test SOURCES test/load_test.cpp DEPS cogil::server PkgConfig::HTTPLIB)
+cogil_benchmark(server_load_bench SOURCES bench/load_bench.cpp DEPS cogil::server PkgConfig::HTTPLIB)
+if(TARGET server_load_bench)
+  target_compile_definitions(server_load_bench PRIVATE COGIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+endif()

@@ -21,8 +21,9 @@ namespace cogil {
 
 namespace {
 
+// Text from a request (a command) may be any bytes: invalid UTF-8 is replaced, not thrown on.
 Reply json_reply(const Json& j, int status = 200) {
-  return {status, "application/json", j.dump()};
+  return {status, "application/json", j.dump(-1, ' ', false, Json::error_handler_t::replace)};
 }
 
 RobotModel robot_of(const DashboardOptions& o) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/json_field.h"
+#include "server/limits.h"
 
 namespace cogil {
 
@@ -19,6 +20,7 @@ struct DashboardOptions {
   std::string robot;    // URDF or robot description; empty: the bundled ISAC model
   std::string modules;  // the installed browser modules (web_modules.h); empty: the build's
   std::string figures;  // the folder of the experiments' figures (figures.h); empty: none
+  ServerLimits limits;  // what clients may send (server/limits.h)
 };
 
 struct Reply {

@@ -65,6 +65,7 @@ std::vector<Upload> uploads_of(const httplib::Request& request) {
 bool serve_dashboard(const DashboardOptions& options, const std::string& host, int port,
                      std::atomic<bool>* stop, std::atomic<int>* bound_port) {
   httplib::Server server;
+  apply_limits(server, options.limits);
   StatusEvents events;
   server.Get("/api/events",
              [&events](const httplib::Request& request, httplib::Response& response) {
