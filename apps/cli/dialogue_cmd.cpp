@@ -15,8 +15,8 @@
 #include "core/files.h"
 #include "robot/robot_model.h"
 #include "speech/live.h"
-#include "speech/speaker_profile.h"
 #include "speech/speaker.h"
+#include "speech/speaker_profile.h"
 #include "teaching/acquire.h"
 #include "teaching/dialogue_lines.h"
 

@@ -61,16 +61,17 @@ void add_listen_command(CLI::App& app) {
         options->speaker.empty() ? ListenOptions{} : read_speaker_options(options->speaker);
     if (!options->calibrate.empty()) {
       const auto recordings = read_calibration_set(options->calibrate);
-      const std::string out = options->out.empty()
-                                  ? (std::filesystem::path(options->calibrate) / "speaker.json").string()
-                                  : options->out;
+      const std::string out =
+          options->out.empty()
+              ? (std::filesystem::path(options->calibrate) / "speaker.json").string()
+              : options->out;
       Recognizer recognizer;
       const SpeakerProfile profile = calibrate_speaker(recognizer, recordings, listen_options);
       write_speaker_profile(out, profile);
       if (options->json) return print_json(to_json(profile));
       std::cout << "calibrated on " << recordings.size() << " recordings: max_normalized_gap "
-                << profile.options.max_normalized_gap << " (was " << listen_options.max_normalized_gap
-                << "), written to " << out << "\n";
+                << profile.options.max_normalized_gap << " (was "
+                << listen_options.max_normalized_gap << "), written to " << out << "\n";
       return;
     }
     if (options->wav != "-") {

@@ -67,7 +67,8 @@ ListenResult understand(Recognizer& recognizer, const Audio& input, const Listen
     resampled = {resample(input.samples, input.sample_rate, kRecognizerRate), kRecognizerRate};
   const Audio& audio = input.sample_rate == kRecognizerRate ? input : resampled;
   const Levels levels = measure_levels(audio);
-  if (is_speech_level(levels, options)) return judge(recognizer.decode(audio.samples), levels, options);
+  if (is_speech_level(levels, options))
+    return judge(recognizer.decode(audio.samples), levels, options);
   return judge({}, levels, options);
 }
 

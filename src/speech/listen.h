@@ -68,10 +68,12 @@ std::optional<bool> parse_answer(const std::string& text);
 // recogniser built on first use and shared by later calls, one call at a time.
 ListenResult listen(const std::string& wav_path, const ListenOptions& options = {});
 
-// {"text", "understood", "parsed" (to_json(Command) or null), "answer" ("yes", "no" or null), "cue" ({"kind", "ordinal"} or
+// {"text", "understood", "parsed" (to_json(Command) or null), "answer" ("yes", "no" or null), "cue"
+// ({"kind", "ordinal"} or
 //  null), "rejection", "reason",
 //  "runner_up" (text or null), "runner_up_margin", "confirm",
-//  "scores": {"normalized_gap", "phone_loop_per_frame", "gap_per_frame", "grammar", "phone_loop", "frames", "word_frames", "decode_ms",
+//  "scores": {"normalized_gap", "phone_loop_per_frame", "gap_per_frame", "grammar", "phone_loop",
+//  "frames", "word_frames", "decode_ms",
 //             "loudest_dbfs", "floor_dbfs"}}
 Json to_json(const ListenResult& result);
 

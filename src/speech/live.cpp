@@ -1,5 +1,6 @@
 #include "speech/live.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace cogil {
@@ -14,8 +15,7 @@ void listen_live(AudioStream& stream, Recognizer& recognizer, const ListenOption
     const auto start = std::chrono::steady_clock::now();
     LiveResult live{understand(recognizer, u.audio, options), u.start_s, u.end_s, u.closed_s, 0};
     live.understand_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     on_result(live);
   };
   for (bool more = true; more;) {

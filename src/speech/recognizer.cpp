@@ -187,7 +187,8 @@ std::vector<Alternative> alternatives(ps_decoder_t* ps, const std::string& best)
     const char* hyp = ps_nbest_hyp(nb, &score);
     if (!top) top = score;
     if (!hyp || best == hyp) continue;
-    if (std::none_of(found.begin(), found.end(), [&](const Alternative& a) { return a.sentence == hyp; }))
+    if (std::none_of(found.begin(), found.end(),
+                     [&](const Alternative& a) { return a.sentence == hyp; }))
       found.push_back({hyp, logmath_log_to_ln(ps_get_logmath(ps), *top - score) * kScoreScale});
   }
   if (nb) ps_nbest_free(nb);

@@ -19,6 +19,7 @@ Segmenter::Segmenter(int sample_rate, VadOptions options)
       options_(options),
       frame_(static_cast<std::size_t>(std::max(1, sample_rate / 100))) {
   partial_.reserve(frame_);
+  history_.reserve(kHistoryFrames);
 }
 
 std::size_t Segmenter::capacity_bound() const {
@@ -38,12 +39,20 @@ std::vector<Utterance> Segmenter::feed(std::span<const std::int16_t> samples) {
 void Segmenter::frame_done(std::vector<Utterance>& out) {
   const double db = frame_dbfs(partial_);
   const std::int64_t index = frames_seen_++;
-  if (!have_background_) background_db_ = db, have_background_ = true;
+  // The background is the 10th percentile of the last 3 s of frames: the pauses of speech and
+  // the room between utterances, not the speech (before any frame: quiet enough for min_dbfs).
+  if (history_.size() < kHistoryFrames) {
+    history_.push_back(db);
+  } else {
+    history_[static_cast<std::size_t>(index) % kHistoryFrames] = db;
+  }
+  scratch_ = history_;
+  const auto tenth = scratch_.begin() + static_cast<std::ptrdiff_t>(scratch_.size() / 10);
+  std::nth_element(scratch_.begin(), tenth, scratch_.end());
+  background_db_ =
+      history_.size() < kHistoryFrames / 10 ? options_.min_dbfs - options_.start_db : *tenth;
   const bool loud = db > background_db_ + options_.start_db && db > options_.min_dbfs;
   const bool voiced = db > background_db_ + options_.continue_db && db > options_.min_dbfs;
-  // The background follows quiet frames: down at once, up slowly (about 6 dB a second), so
-  // that speech does not lift it and a louder room does after a while.
-  if (!open_ && !loud) background_db_ = db < background_db_ ? db : background_db_ + 0.06;
   const std::size_t pre_roll_max = static_cast<std::size_t>(options_.pre_roll_ms / 1000 * rate_);
   if (!open_) {
     loud_run_ = loud ? loud_run_ + 1 : 0;

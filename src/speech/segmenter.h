@@ -12,8 +12,8 @@
 
 namespace cogil {
 
-// An energy detector over 10 ms frames against a tracked background level. A frame is loud
-// when it is `start_db` over the background (and over `min_dbfs`); `start_frames` loud frames
+// An energy detector over 10 ms frames against the background level (segmenter.cpp). A frame is
+// loud when it is `start_db` over the background (and over `min_dbfs`); `start_frames` loud frames
 // in a row start an utterance; `end_ms` without a frame `continue_db` over the background end
 // it. Utterances shorter than `min_speech_ms` of loud frames are clicks, not speech.
 struct VadOptions {
@@ -23,15 +23,15 @@ struct VadOptions {
   int start_frames = 3;
   double end_ms = 200;
   double min_speech_ms = 150;
-  double pre_roll_ms = 200;  // kept before the first loud frame (a soft onset)
+  double pre_roll_ms = 200;                   // kept before the first loud frame (a soft onset)
   double max_seconds = kMaxUtteranceSeconds;  // longer is cut here and goes on as the next
 };
 
 struct Utterance {
-  Audio audio;           // pre-roll, speech, and up to end_ms of the silence after it
-  double start_s = 0;    // stream time of the first loud frame
-  double end_s = 0;      // stream time of the end of the last loud frame
-  double closed_s = 0;   // stream time at which the detector decided it had ended
+  Audio audio;          // pre-roll, speech, and up to end_ms of the silence after it
+  double start_s = 0;   // stream time of the first loud frame
+  double end_s = 0;     // stream time of the end of the last loud frame
+  double closed_s = 0;  // stream time at which the detector decided it had ended
 };
 
 class Segmenter {
@@ -61,8 +61,9 @@ class Segmenter {
   bool open_ = false;
   int loud_run_ = 0, quiet_run_ = 0, loud_frames_ = 0;
   std::int64_t frames_seen_ = 0, first_loud_ = 0, last_loud_ = 0;
+  static constexpr std::size_t kHistoryFrames = 300;
+  std::vector<double> history_, scratch_;  // frame levels (dBFS), a ring of the last 3 s
   double background_db_ = 0;
-  bool have_background_ = false;
 };
 
 }  // namespace cogil

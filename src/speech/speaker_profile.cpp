@@ -1,6 +1,7 @@
 #include "speech/speaker_profile.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -121,7 +122,8 @@ Json to_json(const SpeakerProfile& p) {
 
 void write_speaker_profile(const std::string& path, const SpeakerProfile& profile) {
   std::ofstream out(path);
-  if (!(out << to_json(profile).dump(2) << "\n")) throw_input_error(path, "", "", "cannot be written");
+  if (!(out << to_json(profile).dump(2) << "\n"))
+    throw_input_error(path, "", "", "cannot be written");
 }
 
 ListenOptions read_speaker_options(const std::string& path) {
@@ -131,8 +133,9 @@ ListenOptions read_speaker_options(const std::string& path) {
   options.max_normalized_gap = root.at("max_normalized_gap").number();
   options.confirm_margin = root.at("confirm_margin").non_negative();
   if (options.max_normalized_gap > ListenOptions{}.max_normalized_gap + kMaxGapRaise)
-    root.at("max_normalized_gap").fail("is above the largest a calibration sets (" +
-                                      std::to_string(ListenOptions{}.max_normalized_gap + kMaxGapRaise) + ")");
+    root.at("max_normalized_gap")
+        .fail("is above the largest a calibration sets (" +
+              std::to_string(ListenOptions{}.max_normalized_gap + kMaxGapRaise) + ")");
   return options;
 }
 

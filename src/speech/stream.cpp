@@ -50,7 +50,9 @@ AudioStream::AudioStream(std::istream& in, std::string name, int raw_rate)
         if (!have_format) throw_input_error(name_, "data chunk", "", "comes before the fmt chunk");
         return;
       }
-      if (size > (1u << 20)) throw_input_error(name_, id + " chunk", std::to_string(size) + " bytes", "is too long for a header");
+      if (size > (1u << 20))
+        throw_input_error(name_, id + " chunk", std::to_string(size) + " bytes",
+                          "is too long for a header");
       const std::string body = read_bytes(in_, size + (size & 1u));
       if (body.size() < size) throw_input_error(name_, id + " chunk", "", "is truncated");
       if (id == "fmt ") {
@@ -67,8 +69,9 @@ AudioStream::AudioStream(std::istream& in, std::string name, int raw_rate)
   pending_ = head + read_bytes(in_, kSniffBytes - head.size());
   if (pending_.empty()) throw_input_error(name_, "", "", "is empty (no audio)");
   if (looks_like_text(pending_))
-    throw_input_error(name_, "", "\"" + pending_.substr(0, std::min<std::size_t>(pending_.find('\n'), 20)) + "\"",
-                      "is text, not audio (expected a WAV stream or raw 16-bit PCM)");
+    throw_input_error(
+        name_, "", "\"" + pending_.substr(0, std::min<std::size_t>(pending_.find('\n'), 20)) + "\"",
+        "is text, not audio (expected a WAV stream or raw 16-bit PCM)");
 }
 
 bool AudioStream::read(std::size_t frames, std::vector<std::int16_t>& out) {

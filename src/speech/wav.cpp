@@ -57,8 +57,7 @@ std::string seconds_text(double s) {
 }  // namespace
 
 PcmFormat parse_pcm_format(const std::string& fmt_chunk, const std::string& where) {
-  const Format f =
-      parse_format(fmt_chunk, 0, static_cast<std::uint32_t>(fmt_chunk.size()), where);
+  const Format f = parse_format(fmt_chunk, 0, static_cast<std::uint32_t>(fmt_chunk.size()), where);
   return {f.channels, static_cast<int>(f.rate)};
 }
 

@@ -66,7 +66,8 @@ void BM_LiveResultDelay(benchmark::State& state) {
     AudioStream stream(in, "bench");
     double delay_s = 0;
     listen_live(stream, recognizer, {}, {}, [&](const LiveResult& r) {
-      if (!r.result.understood()) state.SkipWithError(("not understood: " + r.result.reason).c_str());
+      if (!r.result.understood())
+        state.SkipWithError(("not understood: " + r.result.reason).c_str());
       waited_ms = 1000 * (r.closed_s - r.end_s);
       understand_ms = r.understand_ms;
       delay_s = r.closed_s - r.end_s + r.understand_ms / 1000;
@@ -82,7 +83,8 @@ BENCHMARK(BM_LiveResultDelay)->Unit(benchmark::kMillisecond)->UseManualTime()->I
 void BM_SegmenterMinute(benchmark::State& state) {
   std::vector<std::int16_t> minute(60 * kRecognizerRate);
   for (std::size_t i = 0; i < minute.size(); ++i)
-    minute[i] = static_cast<std::int16_t>((i / 16000) % 6 < 1 ? (i * 7919) % 8000 - 4000 : (i * 31) % 41 - 20);
+    minute[i] = static_cast<std::int16_t>((i / 16000) % 6 < 1 ? (i * 7919) % 8000 - 4000
+                                                              : (i * 31) % 41 - 20);
   for (auto _ : state) {
     Segmenter segmenter(kRecognizerRate);
     benchmark::DoNotOptimize(segmenter.feed(minute));

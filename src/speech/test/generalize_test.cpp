@@ -44,7 +44,8 @@ std::vector<Heard> recordings(const SynthVoice& v, const std::vector<Sentence>& 
   for (bool noisy : {false, true}) {
     for (const Sentence& s : commands) all.push_back({s.text, s.parts, "", {}, {}});
     for (std::size_t k = 0; k < off_task; ++k)
-      all.push_back({off_task_sentences()[k * 3 % off_task_sentences().size()], std::nullopt, "", {}, {}});
+      all.push_back(
+          {off_task_sentences()[k * 3 % off_task_sentences().size()], std::nullopt, "", {}, {}});
     for (std::size_t i = all.size() - commands.size() - off_task; i < all.size(); ++i)
       all[i].path = spoken_wav(all[i].text, v, noisy);
   }
@@ -89,9 +90,10 @@ TEST(Generalize, CalibrationAndHeldOutVoicesPerVoice) {
       decode_all(all);
       const Tally t = tally(all, {});
       per_voice[v.label()] = t;
-      std::printf("%-9s %-24s commands %3d/%3d understood (%d asked back), off-task %d/%d accepted\n",
-                  set ? "held-out" : "calib.", v.label().c_str(), t.understood, t.commands,
-                  t.asked, t.accepted, t.off_task);
+      std::printf(
+          "%-9s %-24s commands %3d/%3d understood (%d asked back), off-task %d/%d accepted\n",
+          set ? "held-out" : "calib.", v.label().c_str(), t.understood, t.commands, t.asked,
+          t.accepted, t.off_task);
       Tally& s = sets[set];
       s.commands += t.commands, s.understood += t.understood, s.asked += t.asked;
       s.off_task += t.off_task, s.accepted += t.accepted;
@@ -134,10 +136,11 @@ TEST(Generalize, CalibrationOnFiveSentencesRaisesAccuracyOnTheRestOfThatVoice) {
   Recognizer recognizer;
   const SpeakerProfile profile = calibrate_speaker(recognizer, five);
   const Tally before = tally(all, {}), after = tally(all, profile.options);
-  std::printf("%s: max_normalized_gap %.2f -> %.2f; commands %d -> %d of %d, off-task %d -> %d of %d\n",
-              voice.label().c_str(), ListenOptions{}.max_normalized_gap,
-              profile.options.max_normalized_gap, before.understood, after.understood,
-              before.commands, before.accepted, after.accepted, before.off_task);
+  std::printf(
+      "%s: max_normalized_gap %.2f -> %.2f; commands %d -> %d of %d, off-task %d -> %d of %d\n",
+      voice.label().c_str(), ListenOptions{}.max_normalized_gap, profile.options.max_normalized_gap,
+      before.understood, after.understood, before.commands, before.accepted, after.accepted,
+      before.off_task);
   EXPECT_GT(profile.options.max_normalized_gap, ListenOptions{}.max_normalized_gap);
   EXPECT_GT(after.understood, before.understood);
   EXPECT_LE(after.accepted, after.off_task * 5 / 100);

@@ -26,13 +26,13 @@ std::string raw_bytes(const std::vector<std::int16_t>& samples) {
   return b;
 }
 
-// Faint pink-ish noise (-60 dBFS), as a quiet room between commands.
-void add_quiet(std::vector<std::int16_t>& out, double seconds, std::minstd_rand& rng) {
-  std::normal_distribution<double> n(0, 30);
+// A quiet room (low-passed noise near -60 dBFS) under the whole stream.
+void add_room(std::vector<std::int16_t>& stream, std::minstd_rand& rng) {
+  std::normal_distribution<double> n(0, 14);
   double low = 0;
-  for (int i = 0; i < static_cast<int>(seconds * kRecognizerRate); ++i) {
+  for (std::int16_t& s : stream) {
     low = 0.9 * low + n(rng);
-    out.push_back(static_cast<std::int16_t>(low));
+    s = static_cast<std::int16_t>(std::clamp(s + low, -32768.0, 32767.0));
   }
 }
 
@@ -50,20 +50,26 @@ TEST(Live, AStreamOfCommandsSeparatedBySilenceGivesOneResultPerCommandInOrder) {
   std::vector<std::int16_t> stream;
   std::vector<Spoken> placed;
   std::minstd_rand rng(7);
-  add_quiet(stream, 0.8, rng);
+  stream.resize(static_cast<std::size_t>(0.8 * kRecognizerRate), 0);
   for (const auto& [text, voice] : said) {
     const Audio a = read_utterance(spoken_wav(text, voice, false));
     const double start = static_cast<double>(stream.size()) / kRecognizerRate;
-    for (std::size_t i = 0; i < a.samples.size(); ++i)
-      stream.push_back(static_cast<std::int16_t>(a.samples[i] + (i % 3) - 1));
+    stream.insert(stream.end(), a.samples.begin(), a.samples.end());
     placed.push_back({text, start, static_cast<double>(stream.size()) / kRecognizerRate});
-    add_quiet(stream, 1.0, rng);
+    stream.resize(stream.size() + kRecognizerRate, 0);
   }
+  add_room(stream, rng);
   std::istringstream in(raw_bytes(stream));
   AudioStream audio(in, "test stream");
   Recognizer recognizer;
   std::vector<LiveResult> results;
-  listen_live(audio, recognizer, {}, {}, [&](const LiveResult& r) { results.push_back(r); });
+  listen_live(audio, recognizer, {}, {}, [&](const LiveResult& r) {
+    std::printf("result %.2f-%.2f s: \"%s\" %s\n", r.start_s, r.end_s, r.result.text.c_str(),
+                r.result.reason.c_str());
+    results.push_back(r);
+  });
+  for (const Spoken& p : placed)
+    std::printf("placed %.2f-%.2f s: %s\n", p.start_s, p.end_s, p.text.c_str());
   ASSERT_EQ(results.size(), said.size());
   for (std::size_t i = 0; i < said.size(); ++i) {
     const ListenResult& r = results[i].result;
@@ -73,9 +79,9 @@ TEST(Live, AStreamOfCommandsSeparatedBySilenceGivesOneResultPerCommandInOrder) {
     EXPECT_GT(results[i].start_s, placed[i].start_s - 0.05) << said[i].first;
     EXPECT_LT(results[i].end_s, placed[i].end_s + 0.05) << said[i].first;
     EXPECT_LT(results[i].closed_s - results[i].end_s, 0.25) << said[i].first;
-    std::printf("%s: %.2f-%.2f s (recording %.2f-%.2f s), understood in %.0f ms\n",
-                r.text.c_str(), results[i].start_s, results[i].end_s, placed[i].start_s,
-                placed[i].end_s, results[i].understand_ms);
+    std::printf("%s: %.2f-%.2f s (recording %.2f-%.2f s), understood in %.0f ms\n", r.text.c_str(),
+                results[i].start_s, results[i].end_s, placed[i].start_s, placed[i].end_s,
+                results[i].understand_ms);
   }
 }
 
@@ -88,14 +94,19 @@ TEST(Live, AWavStreamOfUnknownLengthIsReadToItsEnd) {
     std::ifstream f(path, std::ios::binary);
     f.read(header.data(), 44);
   }
-  for (int i = 40; i < 44; ++i) header[i] = '\xFF';  // as arecord writes to a pipe
-  std::istringstream in(header + raw_bytes(a.samples));
+  for (int i = 40; i < 44; ++i) header[i] = '\xFF';         // as arecord writes to a pipe
+  std::vector<std::int16_t> samples(a.sample_rate / 2, 0);  // half a second before the speech
+  samples.insert(samples.end(), a.samples.begin(), a.samples.end());
+  std::istringstream in(header + raw_bytes(samples));
   AudioStream audio(in, "stdin");
   EXPECT_TRUE(audio.is_wav());
   EXPECT_EQ(audio.sample_rate(), 22050);
   Recognizer recognizer;
   std::vector<LiveResult> results;
   listen_live(audio, recognizer, {}, {}, [&](const LiveResult& r) { results.push_back(r); });
+  for (const LiveResult& r : results)
+    std::printf("result %.2f-%.2f s of %.2f s: \"%s\"\n", r.start_s, r.end_s, a.seconds(),
+                r.result.text.c_str());
   ASSERT_EQ(results.size(), 1u);
   EXPECT_EQ(results[0].result.text, "release the box");
 }
@@ -129,7 +140,8 @@ TEST(Live, StreamsThatAreNotAudioOrAtARateOutOfRangeAreBadInput) {
 }
 
 // An hour of audio straight into the detector: a quiet room with a 1.2 s burst shaped like a
-// word every 6 s, and one 90 s stretch of loud noise. Decoding an hour would take many minutes
+// word every 6 s, and one 90 s stretch of speech-like sound without a pause (a 220 Hz tone,
+// 150 ms on, 50 ms off). Decoding an hour would take many minutes
 // here, so the recogniser is left out; what is measured is what grows with the stream.
 TEST(Live, AnHourOfAudioGoesThroughTheDetectorInFlatMemory) {
   Segmenter segmenter(kRecognizerRate);
@@ -143,9 +155,12 @@ TEST(Live, AnHourOfAudioGoesThroughTheDetectorInFlatMemory) {
     for (int i = 0; i < kRecognizerRate; ++i) {
       const double t = (second % 6) + static_cast<double>(i) / kRecognizerRate;
       double v = 20 * n(rng);
-      if (loud_stretch) v = 3000 * n(rng);
-      else if (t >= 2 && t < 3.2) v += 4000 * std::sin(2 * M_PI * 220 * t) * std::sin(M_PI * (t - 2) / 1.2);
-      chunk[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(std::clamp(v, -32768.0, 32767.0));
+      if (loud_stretch)
+        v += std::fmod(t, 0.2) < 0.15 ? 4000 * std::sin(2 * M_PI * 220 * t) : 0;
+      else if (t >= 2 && t < 3.2)
+        v += 4000 * std::sin(2 * M_PI * 220 * t) * std::sin(M_PI * (t - 2) / 1.2);
+      chunk[static_cast<std::size_t>(i)] =
+          static_cast<std::int16_t>(std::clamp(v, -32768.0, 32767.0));
     }
     for (const Utterance& u : segmenter.feed(chunk)) {
       ++utterances;
@@ -154,7 +169,7 @@ TEST(Live, AnHourOfAudioGoesThroughTheDetectorInFlatMemory) {
     most = std::max(most, segmenter.buffered_samples());
   }
   if (segmenter.finish()) ++utterances;
-  // 600 bursts; the loud stretch covers 15 of them and is cut at 60 s into two utterances.
+  // 600 bursts; the stretch covers 15 of them and is cut at 60 s into two utterances.
   EXPECT_EQ(utterances, 600u - 15u + 2u);
   EXPECT_LE(most, segmenter.capacity_bound());
   EXPECT_LE(longest, static_cast<std::size_t>((kMaxUtteranceSeconds + 0.3) * kRecognizerRate));

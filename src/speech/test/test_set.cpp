@@ -119,21 +119,25 @@ std::string SynthVoice::label() const {
 // slowed and sped up, and its 8 kHz kal (telephone band).
 const std::vector<SynthVoice>& calibration_voices() {
   using S = SynthVoice::Synthesizer;
-  static const std::vector<SynthVoice> voices = {
-      {S::espeak, "en-us+klatt", 150, 35}, {S::espeak, "en-us+klatt3", 135, 80},
-      {S::espeak, "en-us+klatt4", 170, 55}, {S::espeak, "en-us+klatt5", 190, 70},
-      {S::flite, "kal16", 100, 50}};
+  static const std::vector<SynthVoice> voices = {{S::espeak, "en-us+klatt", 150, 35},
+                                                 {S::espeak, "en-us+klatt3", 135, 80},
+                                                 {S::espeak, "en-us+klatt4", 170, 55},
+                                                 {S::espeak, "en-us+klatt5", 190, 70},
+                                                 {S::flite, "kal16", 100, 50}};
   return voices;
 }
 
 const std::vector<SynthVoice>& held_out_voices() {
   using S = SynthVoice::Synthesizer;
-  static const std::vector<SynthVoice> voices = {
-      {S::espeak, "en-us", 175, 50},       {S::espeak, "en-gb", 130, 50},
-      {S::espeak, "en-us+f3", 150, 60},    {S::espeak, "en-us+m3", 200, 45},
-      {S::espeak, "en-us+klatt2", 115, 40}, {S::flite, "slt", 100, 50},
-      {S::flite, "awb", 130, 50},          {S::flite, "rms", 85, 50},
-      {S::flite, "kal", 120, 50}};
+  static const std::vector<SynthVoice> voices = {{S::espeak, "en-us", 175, 50},
+                                                 {S::espeak, "en-gb", 130, 50},
+                                                 {S::espeak, "en-us+f3", 150, 60},
+                                                 {S::espeak, "en-us+m3", 200, 45},
+                                                 {S::espeak, "en-us+klatt2", 115, 40},
+                                                 {S::flite, "slt", 100, 50},
+                                                 {S::flite, "awb", 130, 50},
+                                                 {S::flite, "rms", 85, 50},
+                                                 {S::flite, "kal", 120, 50}};
   return voices;
 }
 
