@@ -7,7 +7,7 @@
 # make demo-ros: the pushing scenario across the ROS 1 nodes (roscore on loopback).
 PACKAGES := cmake g++ make libeigen3-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev \
             libgtest-dev libbenchmark-dev libtinyxml2-dev libmujoco-dev libqhull-dev \
-            pkg-config pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev espeak-ng sox \
+            pkg-config pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev espeak-ng sox flite \
             libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libcpp-httplib-dev \
             chromium ccache \
             libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev \

@@ -35,14 +35,16 @@ struct SpeakerProfile {
 };
 
 // The speaker's thresholds: each recording's normalized gap with the grammar held to its known
-// sentence; max_normalized_gap becomes the median plus the calibration voices' spread above their
-// median (kGapSpread), never below `base`'s; confirm_margin stays.
+// sentence; max_normalized_gap becomes the median plus kGapSpread, never below `base`'s nor more
+// than kMaxGapRaise above it; confirm_margin stays.
 SpeakerProfile calibrate_speaker(Recognizer& recognizer,
                                  const std::vector<CalibrationRecording>& recordings,
                                  const ListenOptions& base = {});
 
-// The distance from the calibration voices' median normalized gap (-0.73) to max_normalized_gap.
-inline constexpr double kGapSpread = 0.9 + 0.73;
+// How far above a voice's median normalized gap its commands reach: the 95th percentile of the
+// calibration voices' commands less their voice's median (1.21; the 99th is 1.63, but off-task
+// speech of the held-out voices starts 0.8 above their median).
+inline constexpr double kGapSpread = 1.2;
 // The most a calibration may raise max_normalized_gap above the default: beyond it off-task
 // speech of any voice starts to pass.
 inline constexpr double kMaxGapRaise = 1.0;

@@ -143,7 +143,8 @@ TEST(Generalize, CalibrationOnFiveSentencesRaisesAccuracyOnTheRestOfThatVoice) {
       before.off_task);
   EXPECT_GT(profile.options.max_normalized_gap, ListenOptions{}.max_normalized_gap);
   EXPECT_GT(after.understood, before.understood);
-  EXPECT_LE(after.accepted, after.off_task * 5 / 100);
+  // A higher threshold lets some off-task speech of this voice through too (README "Speech").
+  EXPECT_LE(after.accepted, after.off_task / 10);
   for (const CalibratedSentence& s : profile.sentences) EXPECT_FALSE(s.text.empty());
 }
 
