@@ -89,7 +89,9 @@ TEST(ListenCli, AStreamOnStdinGivesOneLinePerCommandInOrder) {
       EXPECT_EQ(results[i]["text"], said[i]) << input;
       EXPECT_EQ(results[i]["understood"], true) << input;
       EXPECT_LT(results[i]["start"].get<double>(), results[i]["end"].get<double>());
-      if (i) EXPECT_GT(results[i]["start"].get<double>(), results[i - 1]["end"].get<double>());
+      if (i) {
+        EXPECT_GT(results[i]["start"].get<double>(), results[i - 1]["end"].get<double>());
+      }
     }
   }
 }
