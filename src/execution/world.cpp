@@ -179,13 +179,15 @@ void World::set_arm(Arm arm, const JointVector& q) {
 
 JointVector World::joint_angles(Arm arm) const {
   JointVector q = JointVector::Zero();
-  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i) q[i] = impl_->d->qpos[impl_->qpos[Impl::index(arm)][i]];
+  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i)
+    q[i] = impl_->d->qpos[impl_->qpos[Impl::index(arm)][i]];
   return q;
 }
 
 JointVector World::joint_velocities(Arm arm) const {
   JointVector v = JointVector::Zero();
-  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i) v[i] = impl_->d->qvel[impl_->dof[Impl::index(arm)][i]];
+  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i)
+    v[i] = impl_->d->qvel[impl_->dof[Impl::index(arm)][i]];
   return v;
 }
 
@@ -205,12 +207,14 @@ JointVector World::mass_diagonal(Arm arm) const {
 
 JointVector World::gravity_torques(Arm arm) const {
   JointVector g = JointVector::Zero();
-  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i) g[i] = impl_->d->qfrc_bias[impl_->dof[Impl::index(arm)][i]];
+  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i)
+    g[i] = impl_->d->qfrc_bias[impl_->dof[Impl::index(arm)][i]];
   return g;
 }
 
 void World::set_torques(Arm arm, const JointVector& tau) {
-  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i) impl_->d->ctrl[impl_->motor[Impl::index(arm)][i]] = tau[i];
+  for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i)
+    impl_->d->ctrl[impl_->motor[Impl::index(arm)][i]] = tau[i];
 }
 
 void World::step() {

@@ -70,8 +70,7 @@ double largest_motion(const RobotModel& model, Arm arm, const JointVector& q0,
   before[dof] = ws.tool_position;
   forward_kinematics(model, arm, q1, ws);
   double most = (ws.tool_position - before[dof]).norm();
-  for (int i = 0; i < dof; ++i)
-    most = std::max(most, (ws.joint_positions[i] - before[i]).norm());
+  for (int i = 0; i < dof; ++i) most = std::max(most, (ws.joint_positions[i] - before[i]).norm());
   return most;
 }
 

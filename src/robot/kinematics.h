@@ -19,7 +19,7 @@ inline const Vec3 kToolDown(0, 0, -1);  // the push orientation: hand hanging st
 struct KinematicsWorkspace {
   std::array<Vec3, kMaxArmDof> joint_positions;  // P1..P6 (P7) of eq 77 (cm, base frame)
   std::array<Vec3, kMaxArmDof> joint_axes;       // unit axes in the base frame
-  Vec3 tool_position = Vec3::Zero();          // the manipulation point
+  Vec3 tool_position = Vec3::Zero();             // the manipulation point
   Eigen::Matrix3d tool_rotation = Eigen::Matrix3d::Identity();
   ArmJacobian jacobian = ArmJacobian::Zero();
 
@@ -66,8 +66,8 @@ struct IkResult {
 // Eq 76: joint angles that put the tool point at `target` (damped least squares with the joint
 // limits enforced), starting from `seed` (warm start from the previous via point), then from
 // home and from a fixed spread of configurations until one converges. On failure, the attempt
-// with the smallest error. A redundant arm's answer is then moved toward home in the null space. InputError for a non-finite target or seed, or an axis not of unit
-// length.
+// with the smallest error. A redundant arm's answer is then moved toward home in the null space.
+// InputError for a non-finite target or seed, or an axis not of unit length.
 IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& target,
                             const JointVector& seed, KinematicsWorkspace& ws,
                             const IkOptions& options = {});

@@ -117,7 +117,7 @@ struct ArmDescription {
   bool radii_override_urdf = false;
   std::optional<JointVector> lower, upper, effort, home;
   int joint_values = 0;        // how many values each of those gives (all give the same)
-  std::vector<ArmLink> links;                             // empty: the six-joint default
+  std::vector<ArmLink> links;  // empty: the six-joint default
 };
 
 // The robot description; the default is what a bare URDF implies (ISAC's conventions).

@@ -234,8 +234,7 @@ ArmModel build_arm(const Reader& reader, Arm arm, const ArmDescription& d,
       reader.fail("link[" + tool_link + "]", std::to_string(n),
                   "revolute joints: an arm of 7 needs its links in a robot description");
     }
-    const auto radius = [&](int joint_index, const char* what,
-                            const std::optional<double>& given) {
+    const auto radius = [&](int joint_index, const char* what, const std::optional<double>& given) {
       const UrdfLink& link = links.at(child_links[joint_index]);
       if (given && (d.radii_override_urdf || link.cylinder_radius <= 0)) return *given;
       if (link.cylinder_radius <= 0) {

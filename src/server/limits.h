@@ -12,9 +12,9 @@ namespace cogil {
 
 struct ServerLimits {
   std::size_t max_body = 16 << 20;  // bytes of a request body (a teach upload); more is 413
-  int read_timeout_s = 5;            // a client that stalls mid-request this long is disconnected
-  int write_timeout_s = 5;           // a client that stops reading its answer this long, too
-  int keep_alive_s = 5;              // an idle kept-alive connection is closed after this
+  int read_timeout_s = 5;           // a client that stalls mid-request this long is disconnected
+  int write_timeout_s = 5;          // a client that stops reading its answer this long, too
+  int keep_alive_s = 5;             // an idle kept-alive connection is closed after this
   int threads = 16;  // requests served at once (cpp-httplib's pool); more wait their turn
 };
 

@@ -12,10 +12,9 @@ Json robot_json(const RobotModel& robot) {
     forward_kinematics(robot, a, arm.home, ws);
     Json joints = Json::array();
     for (int i = 0; i < arm.dof; ++i) joints.push_back(arm.joints[i].name);
-    arms[to_string(a)] = {
-        {"joints", std::move(joints)},
-        {"home", std::vector<double>(arm.home.data(), arm.home.data() + arm.dof)},
-        {"tool", arm.tool_link}};
+    arms[to_string(a)] = {{"joints", std::move(joints)},
+                          {"home", std::vector<double>(arm.home.data(), arm.home.data() + arm.dof)},
+                          {"tool", arm.tool_link}};
   }
   return {{"name", robot.name()}, {"urdf", "/api/robot.urdf"}, {"arms", std::move(arms)}};
 }
