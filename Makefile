@@ -24,6 +24,8 @@ BENCH_ARGS ?=
 # ccache keys paths relative to the clone, so a fresh clone elsewhere reuses what an earlier one
 # compiled.
 export CCACHE_BASEDIR ?= $(CURDIR)
+# With -g, ccache otherwise hashes the working directory, so a clone elsewhere never hits.
+export CCACHE_NOHASHDIR ?= 1
 # The first python3 on PATH that has matplotlib (Debian's python3-matplotlib is /usr/bin's).
 PYTHON ?= $(shell for p in $$(which -a python3); do $$p -c 'import matplotlib' 2>/dev/null && { echo $$p; break; }; done)
 
