@@ -2,7 +2,9 @@
 
 #include <sqlite3.h>
 
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include "core/error.h"
 
@@ -104,7 +106,16 @@ Database::Database(const std::string& path) : path_(path) {
   }
   // Write-ahead logging: a reader sees the last committed state while a writer writes, and a
   // writer killed at any moment leaves the last commit (the log is replayed or dropped on open).
-  if (sqlite3_exec(db_, "PRAGMA journal_mode=WAL", nullptr, nullptr, nullptr) != SQLITE_OK) {
+  // Switching a new file to WAL takes an exclusive lock for which SQLite does not always call the
+  // busy handler (two programs creating one library): retried here for the busy timeout.
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(kBusyTimeoutMs);
+  int rc = SQLITE_OK;
+  while (
+      (rc = sqlite3_exec(db_, "PRAGMA journal_mode=WAL", nullptr, nullptr, nullptr)) != SQLITE_OK &&
+      (sqlite3_errcode(db_) & 0xff) == SQLITE_BUSY && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (rc != SQLITE_OK) {
     try {
       fail(db_, "journal_mode=WAL");
     } catch (...) {
