@@ -129,9 +129,7 @@ std::string command_jsgf() {
   g << ";\n<this_is> = that's | that is | this is;\n"
        "<cue> = <this_is> the <ordinal> demonstration | i am ready | stop recording"
        " | <this_is> the end of the demonstrations;\n";
-  // The answer to the dialogue's "did you say ...?" (README "Speech").
-  g << "<answer> = yes | no;\n";
-  g << "public <utterance> = <command> | <cue> | <answer>;\n";
+  g << "public <utterance> = <command> | <cue>;\n";
   return g.str();
 }
 
@@ -145,7 +143,7 @@ std::vector<std::string> grammar_words() {
         if (seen.insert(w).second) words.push_back(w);
   }
   for (const std::string& sentence : cue_sentences())
-    for (const std::string& w : split(sentence + " that is this yes no"))
+    for (const std::string& w : split(sentence + " that is this"))
       if (seen.insert(w).second) words.push_back(w);
   return words;
 }
