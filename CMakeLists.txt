@@ -12,6 +12,16 @@ endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
+# Line tables only (-g1): backtraces and profiles keep file and line, and a file compiles 16-34 %
+# faster than with CMake's -g (measured on 5 files, README "Build").
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "RelWithDebInfo flags")
+# Unity builds: the files of a target are compiled 8 at a time as one, so the templates of json,
+# Eigen and GoogleTest are instantiated once per batch; 17-40 % less compile time again.
+option(COGIL_UNITY "Compile each target's files in batches of 8 (CMake's unity build)" ON)
+if(COGIL_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 option(COGIL_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(COGIL_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -41,6 +51,28 @@ endif()
 enable_testing()
 include(GoogleTest)
 
+# Precompiled headers: nlohmann/json, Eigen and (in tests) GoogleTest take 4-6 s each to parse on
+# this project's 2-core machines and nearly every file includes them; parsed once, a cold build
+# takes about half as long. Every module, test, benchmark and the program reuse one of two headers,
+# so they must share compile flags (ros_io, built as C++17 for roscpp, does not use them).
+option(COGIL_PCH "Precompile the third-party headers every file includes" ON)
+set(COGIL_PCH_HEADERS <algorithm> <array> <cmath> <cstdint> <filesystem> <fstream> <functional> <map>
+                      <memory> <optional> <sstream> <string> <string_view> <vector>
+                      <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry>)
+if(COGIL_PCH)
+  add_library(cogil_pch STATIC cmake/pch.cpp)
+  target_link_libraries(cogil_pch PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+  target_precompile_headers(cogil_pch PRIVATE ${COGIL_PCH_HEADERS})
+  add_library(cogil_test_pch STATIC cmake/pch.cpp)
+  target_link_libraries(cogil_test_pch PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json GTest::gtest)
+  target_precompile_headers(cogil_test_pch PRIVATE ${COGIL_PCH_HEADERS} <gtest/gtest.h>)
+endif()
+function(cogil_use_pch target pch)
+  if(COGIL_PCH)
+    target_precompile_headers(${target} REUSE_FROM ${pch})
+  endif()
+endfunction()
+
 # cogil_module(NAME SOURCES... DEPS ...): one library per module of DESIGN.md's flow. Its headers
 # are reached as "NAME/x.h" through an include root of its own (build/include/NAME holds one link,
 # NAME -> src/NAME), so a module sees only its own headers and those of the modules it links: an
@@ -60,6 +92,7 @@ function(cogil_module name)
   cogil_include_root(${name} ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(cogil_${name} PUBLIC ${COGIL_INCLUDE_ROOT})
   target_link_libraries(cogil_${name} PUBLIC ${M_DEPS})
+  cogil_use_pch(cogil_${name} cogil_pch)
 endfunction()
 
 # cogil_test(NAME SOURCES... DEPS ... [LABELS ...]): a GoogleTest program registered with ctest.
@@ -67,9 +100,8 @@ endfunction()
 function(cogil_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE COGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             COGIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_link_libraries(${name} PRIVATE ${T_DEPS} cogil_test_paths GTest::gtest_main)
+  cogil_use_pch(${name} cogil_test_pch)
   set(labels ${T_LABELS})
   if(NOT labels)
     set(labels fast)
@@ -87,7 +119,8 @@ function(cogil_benchmark name)
   endif()
   cmake_parse_arguments(B "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${B_SOURCES})
-  target_link_libraries(${name} PRIVATE ${B_DEPS} benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE ${B_DEPS} cogil_test_paths benchmark::benchmark_main)
+  cogil_use_pch(${name} cogil_pch)
   target_compile_definitions(${name} PRIVATE COGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_property(GLOBAL APPEND PROPERTY COGIL_BENCHMARK_PROGRAMS $<TARGET_FILE:${name}>)
 endfunction()

@@ -26,6 +26,8 @@ BENCH_ARGS ?=
 export CCACHE_BASEDIR ?= $(CURDIR)
 # With -g, ccache otherwise hashes the working directory, so a clone elsewhere never hits.
 export CCACHE_NOHASHDIR ?= 1
+# Precompiled headers (COGIL_PCH) are cached only with these.
+export CCACHE_SLOPPINESS ?= pch_defines,time_macros,include_file_mtime,include_file_ctime
 # The first python3 on PATH that has matplotlib (Debian's python3-matplotlib is /usr/bin's).
 PYTHON ?= $(shell for p in $$(which -a python3); do $$p -c 'import matplotlib' 2>/dev/null && { echo $$p; break; }; done)
 

@@ -5,6 +5,9 @@ add_executable(cogil main.cpp library_cmd.cpp graph_cmd.cpp sequence_cmd.cpp pla
 target_include_directories(cogil PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogil PRIVATE cogil::demo cogil::server cogil::bridge CLI11::CLI11)
 set_target_properties(cogil PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+if(COGIL_PCH)  # CLI11 is another 6 s per file to parse
+  target_precompile_headers(cogil PRIVATE ${COGIL_PCH_HEADERS} <CLI/CLI.hpp>)
+endif()
 
 foreach(t cli_test plan_cli_test teach_cli_test vision_cli_test calibrate_cli_test)
   cogil_test(${t} SOURCES test/${t}.cpp DEPS cogil::core cogil::primitives)

@@ -27,10 +27,6 @@ void tell(StatusEvents* events, const std::string& task, const std::string& stag
   if (events) events->publish(task, stage, detail);
 }
 
-Reply json_reply(const Json& j, int status = 200) {
-  return {status, "application/json", j.dump()};
-}
-
 const std::string& required(const Params& params, const std::string& where,
                             const std::string& field) {
   const auto it = params.find(field);
@@ -54,10 +50,6 @@ int integer(const Params& params, const std::string& where, const std::string& f
   }
   if (used != text.size()) throw_input_error(where, field, text, "is not an integer");
   return value;
-}
-
-RobotModel robot_of(const DashboardOptions& o) {
-  return read_robot_model(o.robot.empty() ? default_robot_urdf() : o.robot);
 }
 
 // A folder of its own for one upload, removed with it.
@@ -93,6 +85,14 @@ Json library_document(const BehaviorLibrary& library, const std::string& file) {
 
 }  // namespace
 
+Reply json_reply(const Json& j, int status) {
+  return {status, "application/json", j.dump(-1, ' ', false, Json::error_handler_t::replace)};
+}
+
+RobotModel dashboard_robot(const DashboardOptions& o) {
+  return read_robot_model(o.robot.empty() ? default_robot_urdf() : o.robot);
+}
+
 Plan plan_command(const DashboardOptions& o, const std::string& command, StatusEvents* events,
                   bool rehearse_every_arm) {
   tell(events, "command", "parsing", command);
@@ -104,7 +104,7 @@ Plan plan_command(const DashboardOptions& o, const std::string& command, StatusE
     tell(events, "command", stage, detail);
   };
   const Plan plan =
-      plan_task(BehaviorLibrary(o.library), robot_of(o), scene, o.scene, parsed, options);
+      plan_task(BehaviorLibrary(o.library), dashboard_robot(o), scene, o.scene, parsed, options);
   tell(events, "command", "decision", std::string(to_string(plan.decision)) + ": " + plan.message);
   return plan;
 }
@@ -123,7 +123,7 @@ Reply execute_action(const DashboardOptions& o, const Params& params, StatusEven
     tell(events, "command", "execution", text);
   };
   const Scene scene = read_scene(o.scene);
-  const RobotModel robot = robot_of(o);
+  const RobotModel robot = dashboard_robot(o);
   ExecutionReport run = execute_report(robot, scene, plan, arm, body, {o.library, o.scene});
   tell(events, "command", "executed",
        run.executed ? (run.result.success ? "success" : "failure") : "nothing executed");

@@ -17,6 +17,12 @@ namespace cogil {
 
 using Params = std::map<std::string, std::string>;
 
+// A JSON reply. Text from a request (a command) may be any bytes: invalid UTF-8 is replaced.
+Reply json_reply(const Json& j, int status = 200);
+
+// The robot the dashboard serves: options.robot, or the bundled ISAC model.
+RobotModel dashboard_robot(const DashboardOptions& options);
+
 // Parses and plans `command` (stages parsing, sequencing, generation, rehearsal per arm,
 // decision). `events` may be null. InputError for bad input.
 Plan plan_command(const DashboardOptions& options, const std::string& command, StatusEvents* events,

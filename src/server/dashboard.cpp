@@ -21,21 +21,12 @@ namespace cogil {
 
 namespace {
 
-// Text from a request (a command) may be any bytes: invalid UTF-8 is replaced, not thrown on.
-Reply json_reply(const Json& j, int status = 200) {
-  return {status, "application/json", j.dump(-1, ' ', false, Json::error_handler_t::replace)};
-}
-
-RobotModel robot_of(const DashboardOptions& o) {
-  return read_robot_model(o.robot.empty() ? default_robot_urdf() : o.robot);
-}
-
 Reply plan_reply(const DashboardOptions& o, const std::string& command, StatusEvents* events) {
   const Plan plan = plan_command(o, command, events);
   Json j = plan_json(plan);
   j["scene"] = to_json(read_scene(o.scene));
   j["hand_paths"] = hand_paths(plan);  // the IRS view
-  j["rehearsal"] = rehearsal_views(plan, robot_of(o));
+  j["rehearsal"] = rehearsal_views(plan, dashboard_robot(o));
   return json_reply(j);
 }
 
@@ -59,7 +50,7 @@ Reply graph_reply(const DashboardOptions& o, const std::map<std::string, std::st
 }
 
 Reply urdf_reply(const DashboardOptions& o) {
-  std::ifstream in(robot_of(o).urdf(), std::ios::binary);
+  std::ifstream in(dashboard_robot(o).urdf(), std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   return {200, "application/xml", text.str()};
@@ -78,7 +69,7 @@ Reply dashboard_get(const DashboardOptions& o, const std::string& path,
       return json_reply({{"library", o.library},
                          {"scene", o.scene},
                          {"behaviors", BehaviorLibrary(o.library).behaviors().size()},
-                         {"robot", robot_of(o).name()}});
+                         {"robot", dashboard_robot(o).name()}});
     }
     if (path == "/api/library")
       return json_reply({{"behaviors", behaviors_json(BehaviorLibrary(o.library).behaviors())}});
@@ -86,7 +77,7 @@ Reply dashboard_get(const DashboardOptions& o, const std::string& path,
     if (path == "/api/scene") return json_reply(to_json(read_scene(o.scene)));
     if (path == "/api/figures") return figure_list(o.figures);
     if (path.rfind("/figures/", 0) == 0) return figure_file(o.figures, path.substr(9));
-    if (path == "/api/robot") return json_reply(robot_json(robot_of(o)));
+    if (path == "/api/robot") return json_reply(robot_json(dashboard_robot(o)));
     if (path == "/api/robot.urdf") return urdf_reply(o);
     if (path == "/api/plan") {
       const auto command = query.find("command");

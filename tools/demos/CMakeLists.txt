@@ -3,6 +3,7 @@
 add_library(cogil_demo_tools STATIC generator.cpp bundled_sets.cpp skeleton_streams.cpp)
 target_include_directories(cogil_demo_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogil_demo_tools PUBLIC cogil::learning)
+cogil_use_pch(cogil_demo_tools cogil_pch)
 add_executable(cogil_make_demos make_demos.cpp)
 target_link_libraries(cogil_make_demos PRIVATE cogil_demo_tools)
 cogil_test(demo_tools_test SOURCES test/generator_test.cpp test/bundled_test.cpp

@@ -6,12 +6,11 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <random>
 
 namespace cogil {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 const char* side(Arm arm) {
   return arm == Arm::right ? "Right" : "Left";
@@ -124,7 +123,7 @@ std::vector<SkeletonPose> drive_skeleton(const Demonstration& demo, const RobotA
     Vec3 n = Vec3(0, 0, -1) - f * f.dot(Vec3(0, 0, -1));
     if (n.norm() < 1e-6) n = Vec3(1, 0, 0) - f * f.x();
     const double phase = (demo.samples[i].t - demo.samples.front().t) / duration;
-    const double bend = (20 + 10 * std::sin(2 * kPi * phase)) * kPi / 180;
+    const double bend = (20 + 10 * std::sin(2 * std::numbers::pi * phase)) * std::numbers::pi / 180;
     pose.orientation = (std::cos(bend) * f + std::sin(bend) * n.normalized()).normalized();
     pose.joints["Elbow" + s] = elbow;
     pose.joints["Wrist" + s] = wrist;
@@ -296,7 +295,7 @@ void write_bvh(const std::vector<SkeletonPose>& poses, const TrackerNoise& noise
   std::snprintf(text, sizeof text, "Frame Time: %.6f\n", dt);
   out << text;
   const auto euler = [&](const Eigen::Matrix3d& r) {
-    const Vec3 e = r.eulerAngles(a0, a1, a2) * 180 / kPi;
+    const Vec3 e = r.eulerAngles(a0, a1, a2) * 180 / std::numbers::pi;
     char t[96];
     std::snprintf(t, sizeof t, " %.5f %.5f %.5f", e.x(), e.y(), e.z());
     return std::string(t);

@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "core/test/cli_run.h"
+#include "core/test/paths.h"
 #include "memory/library.h"
 
 namespace cogil::test {
@@ -38,7 +39,7 @@ pid_t spawn(const std::vector<std::string>& args) {
     dup2(null, 1);
     dup2(null, 2);
     std::vector<char*> argv;
-    const std::string program = COGIL_BINARY_DIR "/cogil";
+    const std::string program = test::binary_dir() + "/cogil";
     argv.push_back(const_cast<char*>(program.c_str()));
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);

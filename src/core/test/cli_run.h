@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include "core/test/paths.h"
 
 namespace cogil::test {
 
@@ -28,7 +29,7 @@ inline CliRun run_cogil(const std::string& args) {
   const std::string out = (dir / ("cogil_out_" + std::to_string(::getpid()))).string();
   const std::string err = out + ".err";
   const std::string command =
-      std::string(COGIL_BINARY_DIR) + "/cogil " + args + " >" + out + " 2>" + err + " </dev/null";
+      test::binary_dir() + "/cogil " + args + " >" + out + " 2>" + err + " </dev/null";
   const int raw = std::system(command.c_str());
   CliRun run;
   run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -58,14 +59,14 @@ class TempDir {
 // A bundled demonstration file or set folder: $COGIL_DATA/demos/<path>.
 inline std::string demos(const std::string& path) {
   const char* data = std::getenv("COGIL_DATA");
-  return std::string(data ? data : COGIL_SOURCE_DIR "/data") + "/demos/" + path;
+  return std::string(data ? data : test::source_dir() + "/data") + "/demos/" + path;
 }
 
 // run_cogil() with `input_file` on stdin.
 inline CliRun run_with_input(const std::string& args, const std::string& input_file) {
   const std::string out = input_file + ".out", err = input_file + ".err";
-  const std::string command = std::string(COGIL_BINARY_DIR) + "/cogil " + args + " <" + input_file +
-                              " >" + out + " 2>" + err;
+  const std::string command =
+      test::binary_dir() + "/cogil " + args + " <" + input_file + " >" + out + " 2>" + err;
   const int raw = std::system(command.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }

@@ -9,12 +9,12 @@
 #include "execution/executor.h"
 #include "memory/library.h"
 #include "motion/task.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil::test {
 
 inline const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
+  return isac();
 }
 
 inline Behavior table4(const std::string& name) {

@@ -16,14 +16,15 @@ Scene two_objects(const Vec3& box, const Vec3& ball) {
   return scene;
 }
 
-Plan planned(const Scene& scene, const std::string& command) {
+Plan planned_two_goals(const Scene& scene, const std::string& command) {
   return plan_task(table4_library(), {}, {}, test::robot(), scene, "scene.json",
                    parse_command(command));
 }
 
 TEST(TwoGoalsOnTheBody, BothTargetsMoveTheirWayWithoutTheArmsTouching) {
   const Scene scene = two_objects(Vec3(45, -30, -46), Vec3(45, 30, -46));
-  const Plan p = planned(scene, "push the box to the right and push the ball to the left");
+  const Plan p =
+      planned_two_goals(scene, "push the box to the right and push the ball to the left");
   ASSERT_EQ(p.decision, Decision::both) << p.message;
   const ExecutionResult r = execute_plan(test::robot(), scene, scene.objects[0], p);
   EXPECT_EQ(r.arm, Strategy::both);
@@ -46,7 +47,7 @@ TEST(TwoGoalsOnTheBody, BothTargetsMoveTheirWayWithoutTheArmsTouching) {
 
 TEST(TwoGoalsOnTheBody, ArmsTheRehearsalSawMeetingMeetInPhysics) {
   const Scene scene = two_objects(Vec3(45, -12, -46), Vec3(45, 12, -46));
-  const Plan p = planned(scene, "reach the ball and reach the box");
+  const Plan p = planned_two_goals(scene, "reach the ball and reach the box");
   ASSERT_GE(p.attempts.size(), 3u);
   ASSERT_EQ(p.attempts[2].rehearsal.verdict, Verdict::collision_arm);
   // The crossed assignment the rehearsal refused, forced onto the body.
@@ -69,7 +70,8 @@ TEST(TwoGoalsOnTheBody, ArmsTheRehearsalSawMeetingMeetInPhysics) {
 
 TEST(TwoGoalsOnTheBody, GoalsOnOneArmOrOneObjectAreBadInput) {
   const Scene scene = two_objects(Vec3(45, -30, -46), Vec3(45, 30, -46));
-  const Plan p = planned(scene, "push the box to the right and push the ball to the left");
+  const Plan p =
+      planned_two_goals(scene, "push the box to the right and push the ball to the left");
   ASSERT_EQ(p.goals.size(), 2u);
   std::vector<GoalRun> same_arm;
   for (const GoalPlan& g : p.goals) same_arm.push_back({g.target, Arm::right, g.motion, {}});

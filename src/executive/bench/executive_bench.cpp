@@ -3,14 +3,10 @@
 #include <benchmark/benchmark.h>
 
 #include "executive/executive.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
-
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
 
 std::vector<Behavior> behaviors() {
   std::vector<Behavior> all(2);
@@ -34,7 +30,7 @@ void BM_PlanTwoGoals(benchmark::State& state) {
   const Command command = parse_command("push the box to the right and push the ball to the left");
   Plan plan;
   for (auto _ : state) {
-    plan = plan_task(all, {}, {}, robot(), scene, "scene.json", command);
+    plan = plan_task(all, {}, {}, test::isac(), scene, "scene.json", command);
     benchmark::DoNotOptimize(plan);
   }
   if (plan.decision != Decision::both) state.SkipWithError("the plan is not both");
@@ -43,7 +39,7 @@ BENCHMARK(BM_PlanTwoGoals)->Unit(benchmark::kMicrosecond);
 
 void BM_RehearseArms(benchmark::State& state) {
   const Plan plan =
-      plan_task(behaviors(), {}, {}, robot(), two_objects(), "scene.json",
+      plan_task(behaviors(), {}, {}, test::isac(), two_objects(), "scene.json",
                 parse_command("push the box to the right and push the ball to the left"));
   if (plan.goals.size() != 2) {
     state.SkipWithError("the plan has no two goals");
@@ -54,7 +50,7 @@ void BM_RehearseArms(benchmark::State& state) {
   for (const GoalPlan& g : plan.goals)
     paths[g.arm == Arm::right ? 0 : 1] = {via_point_times(g.motion, options.settle_time),
                                           g.joint_path};
-  for (auto _ : state) benchmark::DoNotOptimize(rehearse_arms(robot(), paths[0], paths[1]));
+  for (auto _ : state) benchmark::DoNotOptimize(rehearse_arms(test::isac(), paths[0], paths[1]));
 }
 BENCHMARK(BM_RehearseArms)->Unit(benchmark::kMicrosecond);
 

@@ -2,14 +2,10 @@
 
 #include "core/error.h"
 #include "executive/executive.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
-
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
 
 std::vector<Behavior> library_behaviors(bool with_push = true) {
   std::vector<Behavior> all(2);
@@ -28,7 +24,7 @@ Scene box_at(double x, double y) {
 }
 
 Plan plan(const Scene& scene, const std::string& text, bool with_push = true) {
-  return plan_task(library_behaviors(with_push), {}, {}, robot(), scene, "scene.json",
+  return plan_task(library_behaviors(with_push), {}, {}, test::isac(), scene, "scene.json",
                    parse_command(text));
 }
 
@@ -111,8 +107,8 @@ TEST(Executive, CompensatorShiftsTheGoals) {
   c.error = Vec3(0, 0, 3);
   const auto behaviors = library_behaviors();
   const Command command = parse_command("push the box to the right");
-  const Plan plain = plan_task(behaviors, {}, {}, robot(), box_at(40, -40), "s", command);
-  const Plan shifted = plan_task(behaviors, c, {}, robot(), box_at(40, -40), "s", command);
+  const Plan plain = plan_task(behaviors, {}, {}, test::isac(), box_at(40, -40), "s", command);
+  const Plan shifted = plan_task(behaviors, c, {}, test::isac(), box_at(40, -40), "s", command);
   EXPECT_NEAR(
       (shifted.motion[0].trajectory.points.back() - plain.motion[0].trajectory.points.back()).z(),
       3.0, 1e-9);

@@ -9,16 +9,12 @@
 #include "primitives/dmp.h"
 #include "primitives/reproduction.h"
 #include "primitives/rhythmic_dmp.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
 
 using M = GenerationMethod;
-
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
 
 const Box kBox{"box", Vec3(40, -40, -46), Vec3(18, 18, 12), "yellow"};
 const Vec3 kTop = kBox.centre() + Vec3(0, 0, 6);
@@ -44,7 +40,7 @@ std::vector<BehaviorMotion> planned(std::vector<Behavior> taught, const std::str
   c.verb = "test";
   c.object = "box";
   if (avoid) c.subgoals.push_back({"avoid", "obstacles", ""});
-  const Plan plan = plan_task(all, {}, {}, robot(), scene, "scene.json", c);
+  const Plan plan = plan_task(all, {}, {}, test::isac(), scene, "scene.json", c);
   EXPECT_FALSE(plan.motion.empty()) << plan.message;
   return plan.motion;
 }

@@ -2,14 +2,10 @@
 
 #include "core/error.h"
 #include "executive/executive.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
-
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
 
 std::vector<Behavior> behaviors() {
   std::vector<Behavior> all(2);
@@ -27,8 +23,8 @@ Scene two_objects(const Vec3& box, const Vec3& ball) {
   return scene;
 }
 
-Plan plan(const Scene& scene, const std::string& text) {
-  return plan_task(behaviors(), {}, {}, robot(), scene, "scene.json", parse_command(text));
+Plan plan_two_goals(const Scene& scene, const std::string& text) {
+  return plan_task(behaviors(), {}, {}, test::isac(), scene, "scene.json", parse_command(text));
 }
 
 // The total number of via points of a goal's motion.
@@ -39,8 +35,8 @@ std::size_t via_points(const std::vector<BehaviorMotion>& motion) {
 }
 
 TEST(TwoGoals, EachGoalGetsAnArmAndTheDecisionIsBoth) {
-  const Plan p = plan(two_objects(Vec3(45, -30, -46), Vec3(45, 30, -46)),
-                      "push the box to the right and push the ball to the left");
+  const Plan p = plan_two_goals(two_objects(Vec3(45, -30, -46), Vec3(45, 30, -46)),
+                                "push the box to the right and push the ball to the left");
   ASSERT_EQ(p.decision, Decision::both) << p.message;
   ASSERT_EQ(p.goals.size(), 2u);
   EXPECT_EQ(p.goals[0].target.name, "box");
@@ -67,8 +63,8 @@ TEST(TwoGoals, EachGoalGetsAnArmAndTheDecisionIsBoth) {
 TEST(TwoGoals, TheOtherGoalsObjectIsAnObstacleToEachArm) {
   // The ball sits on the box's push path: pushing the box to the left would drive it into the
   // ball, so no arm may take that goal; the plan refuses and says why.
-  const Plan p = plan(two_objects(Vec3(45, -10, -46), Vec3(45, 10, -46)),
-                      "push the box to the left and reach the ball");
+  const Plan p = plan_two_goals(two_objects(Vec3(45, -10, -46), Vec3(45, 10, -46)),
+                                "push the box to the left and reach the ball");
   EXPECT_EQ(p.decision, Decision::refuse) << p.message;
   bool box_blocked_by_ball = false;
   for (const Attempt& a : p.attempts)
@@ -80,8 +76,8 @@ TEST(TwoGoals, ArmsThatWouldCrossAreRehearsedAgainstEachOther) {
   // The first goal's object on the left, the second's on the right: the right arm on the first
   // and the left on the second would cross in front of the body; the rehearsal of both arms at
   // once finds them meeting, and the goals change arms.
-  const Plan p =
-      plan(two_objects(Vec3(45, -12, -46), Vec3(45, 12, -46)), "reach the ball and reach the box");
+  const Plan p = plan_two_goals(two_objects(Vec3(45, -12, -46), Vec3(45, 12, -46)),
+                                "reach the ball and reach the box");
   ASSERT_EQ(p.decision, Decision::both) << p.message;
   EXPECT_EQ(p.goals[0].target.name, "ball");
   EXPECT_EQ(p.goals[0].arm, Arm::left);
@@ -96,16 +92,18 @@ TEST(TwoGoals, ArmsThatWouldCrossAreRehearsedAgainstEachOther) {
 
 TEST(TwoGoals, BadCommandsAreInputErrors) {
   const Scene scene = two_objects(Vec3(45, -30, -46), Vec3(45, 30, -46));
-  EXPECT_THROW(plan(scene, "push the box to the right and push the toy to the left"), InputError);
+  EXPECT_THROW(plan_two_goals(scene, "push the box to the right and push the toy to the left"),
+               InputError);
   Scene one;
   one.objects.push_back({"box", Vec3(45, -30, -46), Vec3(18, 18, 12), "yellow"});
   // "the object" is the scene's only object: the box, named twice.
-  EXPECT_THROW(plan(one, "push the box to the right and push the object to the left"), InputError);
+  EXPECT_THROW(plan_two_goals(one, "push the box to the right and push the object to the left"),
+               InputError);
 }
 
 TEST(TwoGoals, AGoalNotLearnedAsksToBeTaught) {
-  const Plan p = plan(two_objects(Vec3(45, -30, -46), Vec3(45, 30, -46)),
-                      "push the box to the right and wave the ball");
+  const Plan p = plan_two_goals(two_objects(Vec3(45, -30, -46), Vec3(45, 30, -46)),
+                                "push the box to the right and wave the ball");
   EXPECT_EQ(p.decision, Decision::learn);
   ASSERT_FALSE(p.missing.empty());
   EXPECT_EQ(p.missing.front(), "waving");

@@ -9,14 +9,10 @@
 #include "experiments/body_experiments.h"
 #include "experiments/experiments.h"
 #include "language/command.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
-
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
 
 // A box somewhere on the table in front of ISAC, in half the scenes an obstacle near it (beside,
 // ahead or behind, of Exp. 3B's sizes), never interpenetrating.
@@ -59,12 +55,12 @@ RandomTrials random_trials(unsigned seed, int scenes, double with_obstacle,
   for (int i = 0; i < scenes; ++i) {
     const Scene scene = random_scene(rng, with_obstacle);
     const std::string command = commands[std::uniform_int_distribution<int>(0, 2)(rng)] + suffix;
-    const Plan plan = plan_task(behaviors, {}, {}, robot(), scene, "random scene",
+    const Plan plan = plan_task(behaviors, {}, {}, test::isac(), scene, "random scene",
                                 parse_command(command), options);
     for (const Attempt& a : plan.attempts)
       out.ompl += a.rehearsal.ok() && !a.motion.empty() &&
                   a.motion.front().method == GenerationMethod::ompl;
-    const std::vector<ArmTrial> trials = arm_trials(robot(), scene, scene.objects[0], plan);
+    const std::vector<ArmTrial> trials = arm_trials(test::isac(), scene, scene.objects[0], plan);
     const std::string id = "scene " + std::to_string(i) + " (" + command + ")";
     out.tally.add(id, trials);
     for (const ArmTrial& t : trials) {
@@ -102,10 +98,10 @@ TEST(BodyExperiments, ArmTrialsExecuteTheChosenAndTheForcedArm) {
   scene.objects.push_back({"box", Vec3(40, 25, -46), Vec3(18, 18, 12), "yellow"});
   PlanOptions options;
   options.rehearse_every_arm = true;
-  const Plan plan = plan_task(experiment_behaviors(), {}, {}, robot(), scene, "3a",
+  const Plan plan = plan_task(experiment_behaviors(), {}, {}, test::isac(), scene, "3a",
                               parse_command("push the box to the right"), options);
   ASSERT_EQ(plan.decision, Decision::left);
-  const std::vector<ArmTrial> trials = arm_trials(robot(), scene, scene.objects[0], plan);
+  const std::vector<ArmTrial> trials = arm_trials(test::isac(), scene, scene.objects[0], plan);
   ASSERT_EQ(trials.size(), 2u);
   EXPECT_EQ(trials[0].arm, "right");
   EXPECT_EQ(trials[0].role, "forced");

@@ -7,13 +7,9 @@
 namespace cogil {
 namespace {
 
-const RobotModel& robot() {
-  return test::isac();
-}
-
 // Table 16's eight cases: errors of a few cm without the compensator, under 10% of it with.
 TEST(Compensator, Experiment1cLeavesLittleOfTheError) {
-  const CompensatorExperiment e = experiment_1c(robot());
+  const CompensatorExperiment e = experiment_1c(test::isac());
   ASSERT_EQ(e.cases.size(), 8u);
   for (const CompensatorCase& c : e.cases) {
     EXPECT_GT(c.error_without, 1.0) << c.id;

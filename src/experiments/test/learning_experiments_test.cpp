@@ -12,12 +12,8 @@
 namespace cogil {
 namespace {
 
-const RobotModel& robot() {
-  return test::isac();
-}
-
 TEST(LearningExperiments, OneAStoresTable27AndPlansThePushes) {
-  const ExperimentReport t = experiment_1a(robot());
+  const ExperimentReport t = experiment_1a(test::isac());
   EXPECT_EQ(t.summary["features_agree_with_table27"], t.summary["sets"]);
   EXPECT_EQ(t.summary["pushes"], 8);
   EXPECT_GE(t.summary["pushes_planned"].get<int>(), 6);  // the seed: location 4 is at the edge
@@ -36,7 +32,7 @@ TEST(LearningExperiments, OneAStoresTable27AndPlansThePushes) {
 // the seed none fails, the reach misses by a few cm (under the 12 cm threshold) and the pushes
 // follow the demonstrated ones within a few cm of DTW distance.
 TEST(LearningExperiments, OneAExecutesItsPushesAsTable15) {
-  const ExperimentReport t = experiment_1a(robot());
+  const ExperimentReport t = experiment_1a(test::isac());
   const Json& table15 = t.summary["table15"];
   ASSERT_EQ(table15["pushes"].size(), t.summary["pushes_planned"].get<std::size_t>());
   for (const Json& p : table15["pushes"]) {
@@ -53,7 +49,7 @@ TEST(LearningExperiments, OneAExecutesItsPushesAsTable15) {
 }
 
 TEST(LearningExperiments, OneBFitsTheGaussianOfSuccessfulPushPoints) {
-  const ExperimentReport t = experiment_1b(robot());
+  const ExperimentReport t = experiment_1b(test::isac());
   const Json& s = t.summary;
   EXPECT_GT(s["successes"].get<int>(), 5);
   EXPECT_GT(s["failures"].get<int>(), 5);
@@ -68,7 +64,7 @@ TEST(LearningExperiments, OneBFitsTheGaussianOfSuccessfulPushPoints) {
 }
 
 TEST(LearningExperiments, TwoFindsTheYoyoSequenceAndReproducesTheMotion) {
-  const ExperimentReport t = experiment_2(robot());
+  const ExperimentReport t = experiment_2(test::isac());
   const Json& s = t.summary;
   EXPECT_EQ(s["recognised"], 2);
   EXPECT_EQ(s["known_segments"], 2);

@@ -4,18 +4,14 @@
 
 #include "core/error.h"
 #include "rehearsal/rehearsal.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
 
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
-
 Vec3 home_tool(Arm arm) {
   KinematicsWorkspace ws;
-  forward_kinematics(robot(), arm, robot().arm(arm).home, ws);
+  forward_kinematics(test::isac(), arm, test::isac().arm(arm).home, ws);
   return ws.tool_position;
 }
 
@@ -37,7 +33,7 @@ Rehearsal rehearsed(const Case& c, const Trajectory& t) {
   m.trajectory = t;
   RehearsalOptions o;
   o.obstacle_margin = 1.0;
-  return rehearse(robot(), Arm::right, {m}, c.scene, c.target, o);
+  return rehearse(test::isac(), Arm::right, {m}, c.scene, c.target, o);
 }
 
 Trajectory straight(const Vec3& a, const Vec3& b) {
@@ -50,7 +46,7 @@ TEST(GlobalPlanning, FindsAWayAroundWhatBlocksTheStraightLine) {
   const Case c;
   const Vec3 from = home_tool(Arm::right);
   ASSERT_FALSE(rehearsed(c, straight(from, c.approach)).ok()) << "the case must block the line";
-  const auto path = plan_tool_path(robot(), Arm::right, from, c.approach, c.scene, c.target);
+  const auto path = plan_tool_path(test::isac(), Arm::right, from, c.approach, c.scene, c.target);
   ASSERT_TRUE(path) << path.error();
   const Trajectory t = timed_path(*path, {});
   EXPECT_LT((t.points.front() - from).norm(), 1e-9);
@@ -64,8 +60,8 @@ TEST(GlobalPlanning, FindsAWayAroundWhatBlocksTheStraightLine) {
 TEST(GlobalPlanning, SeededRunsRepeat) {
   const Case c;
   const Vec3 from = home_tool(Arm::right);
-  const auto a = plan_tool_path(robot(), Arm::right, from, c.approach, c.scene, c.target);
-  const auto b = plan_tool_path(robot(), Arm::right, from, c.approach, c.scene, c.target);
+  const auto a = plan_tool_path(test::isac(), Arm::right, from, c.approach, c.scene, c.target);
+  const auto b = plan_tool_path(test::isac(), Arm::right, from, c.approach, c.scene, c.target);
   ASSERT_TRUE(a) << a.error();
   ASSERT_TRUE(b);
   ASSERT_EQ(a->size(), b->size());
@@ -74,7 +70,7 @@ TEST(GlobalPlanning, SeededRunsRepeat) {
 
 TEST(GlobalPlanning, AGoalInsideAnObstacleHasNoWay) {
   Case c;
-  const auto path = plan_tool_path(robot(), Arm::right, home_tool(Arm::right),
+  const auto path = plan_tool_path(test::isac(), Arm::right, home_tool(Arm::right),
                                    c.scene.obstacles[0].centre(), c.scene, c.target);
   EXPECT_FALSE(path);
   EXPECT_NE(path.error().find("right arm"), std::string::npos);
@@ -84,9 +80,9 @@ TEST(GlobalPlanning, AZeroBudgetIsBadInput) {
   const Case c;
   GlobalPlanOptions o;
   o.time_budget = 0;
-  EXPECT_THROW(
-      plan_tool_path(robot(), Arm::right, home_tool(Arm::right), c.approach, c.scene, c.target, o),
-      InputError);
+  EXPECT_THROW(plan_tool_path(test::isac(), Arm::right, home_tool(Arm::right), c.approach, c.scene,
+                              c.target, o),
+               InputError);
 }
 
 }  // namespace

@@ -11,14 +11,14 @@ namespace {
 
 using test::HandMade;
 
-const Box kYoyo{"yo-yo", Vec3(40, -25, -18), Vec3(6, 4, 6), ""};
+const Box kHeldYoyo{"yo-yo", Vec3(40, -25, -18), Vec3(6, 4, 6), ""};
 
 TEST(Cycles, FiveThrowsMakeFiveCycles) {
-  HandMade h(kYoyo.centre(), 0.3, 4, 1);
+  HandMade h(kHeldYoyo.centre(), 0.3, 4, 1);
   h.hold(0.3);
   const double depths[] = {20, 23, 18, 21, 19}, periods[] = {0.9, 1.0, 0.85, 0.95, 0.9};
   for (int i = 0; i < 5; ++i) h.throw_down(depths[i], periods[i]).hold(0.05 * i);
-  const Demonstration d = h.hold(0.3).done(kYoyo);
+  const Demonstration d = h.hold(0.3).done(kHeldYoyo);
   const std::vector<Cycle> cycles = split_cycles(d).value();
   ASSERT_EQ(cycles.size(), 5u);
   double expected_start = 0.3;

@@ -3,14 +3,10 @@
 #include <random>
 
 #include "rehearsal/arms.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
-
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
 
 // The smallest distance between two segments by dense sampling of both.
 double sampled_distance(const LinkCapsule& x, const LinkCapsule& y) {
@@ -53,9 +49,9 @@ TEST(Arms, ViaPointTimesFollowEachBehaviorWithItsHold) {
 }
 
 TEST(Arms, BothArmsAtHomeAreClear) {
-  const TimedJointPath r{{0.0}, {robot().arm(Arm::right).home}};
-  const TimedJointPath l{{0.0}, {robot().arm(Arm::left).home}};
-  const ArmsRehearsal a = rehearse_arms(robot(), r, l);
+  const TimedJointPath r{{0.0}, {test::isac().arm(Arm::right).home}};
+  const TimedJointPath l{{0.0}, {test::isac().arm(Arm::left).home}};
+  const ArmsRehearsal a = rehearse_arms(test::isac(), r, l);
   EXPECT_TRUE(a.ok);
   EXPECT_GT(a.clearance, RehearsalOptions{}.arm_margin);
 }
@@ -64,21 +60,21 @@ TEST(Arms, BothArmsAtHomeAreClear) {
 // way, at a time inside the motion, and names the links.
 TEST(Arms, ARightHandReachingTheLeftHandCollidesWithIt) {
   KinematicsWorkspace ws;
-  const JointVector left_home = robot().arm(Arm::left).home;
-  forward_kinematics(robot(), Arm::left, left_home, ws);
+  const JointVector left_home = test::isac().arm(Arm::left).home;
+  forward_kinematics(test::isac(), Arm::left, left_home, ws);
   const Vec3 left_hand = ws.tool_position;
-  const JointVector right_home = robot().arm(Arm::right).home;
-  forward_kinematics(robot(), Arm::right, right_home, ws);
+  const JointVector right_home = test::isac().arm(Arm::right).home;
+  forward_kinematics(test::isac(), Arm::right, right_home, ws);
   const Vec3 right_hand = ws.tool_position;
   TimedJointPath right;
   JointVector q = right_home;
   for (int i = 0; i <= 20; ++i) {
     const Vec3 p = right_hand + (left_hand - right_hand) * (i / 20.0);
-    q = inverse_kinematics(robot(), Arm::right, ToolTarget{p}, q, ws).q;
+    q = inverse_kinematics(test::isac(), Arm::right, ToolTarget{p}, q, ws).q;
     right.times.push_back(0.1 * i);
     right.q.push_back(q);
   }
-  const ArmsRehearsal hit = rehearse_arms(robot(), right, {{0.0}, {left_home}});
+  const ArmsRehearsal hit = rehearse_arms(test::isac(), right, {{0.0}, {left_home}});
   ASSERT_FALSE(hit.ok);
   EXPECT_GT(hit.time, 0.0);
   EXPECT_LE(hit.time, 2.0);

@@ -11,14 +11,10 @@
 
 #include "memory/library.h"
 #include "rehearsal/rehearsal.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
-
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
 
 std::vector<Behavior> push_right() {
   std::vector<Behavior> seq;
@@ -50,7 +46,7 @@ double segment_box_distance(const Box& box, const Vec3& a, const Vec3& b) {
 // joint path, `substeps` configurations between consecutive via points.
 double least_clearance(Arm arm, const std::vector<JointVector>& path,
                        const std::vector<Box>& obstacles, int substeps) {
-  const ArmModel& a = robot().arm(arm);
+  const ArmModel& a = test::isac().arm(arm);
   KinematicsWorkspace ws;
   double least = 1e9;
   for (std::size_t k = 0; k < path.size(); ++k)
@@ -58,7 +54,7 @@ double least_clearance(Arm arm, const std::vector<JointVector>& path,
       const JointVector q =
           k == 0 ? path[0]
                  : JointVector(path[k - 1] + (path[k] - path[k - 1]) * (1.0 * s / substeps));
-      forward_kinematics(robot(), arm, q, ws);
+      forward_kinematics(test::isac(), arm, q, ws);
       const auto& p = ws.joint_positions;
       const struct {
         Vec3 a, b;
@@ -90,7 +86,7 @@ Outcome sweep(double margin, unsigned seed, int scenes, bool hand_clearance = tr
   RehearsalOptions options;
   options.obstacle_margin = margin;
   KinematicsWorkspace ws;
-  forward_kinematics(robot(), Arm::right, robot().arm(Arm::right).home, ws);
+  forward_kinematics(test::isac(), Arm::right, test::isac().arm(Arm::right).home, ws);
   const Vec3 home = ws.tool_position;
   Outcome out;
   while (out.scenes < scenes) {
@@ -120,15 +116,15 @@ Outcome sweep(double margin, unsigned seed, int scenes, bool hand_clearance = tr
     task.obstacles = scene.obstacles;
     task.avoid_obstacles = true;
     // As the executive generates it: the field keeps the hand's radius and the margin.
-    if (hand_clearance) task.hand_clearance = robot().arm(Arm::right).hand_radius + margin;
+    if (hand_clearance) task.hand_clearance = test::isac().arm(Arm::right).hand_radius + margin;
     const auto motion = generate_motion(push_right(), task, home);
-    const Rehearsal r = rehearse(robot(), Arm::right, motion, scene, box, options);
+    const Rehearsal r = rehearse(test::isac(), Arm::right, motion, scene, box, options);
     out.hit += r.verdict == Verdict::collision_obstacle;
     if (!r.ok()) continue;
     ++out.approved;
     task.avoid_obstacles = false;
-    out.rescued += !rehearse(robot(), Arm::right, generate_motion(push_right(), task, home), scene,
-                             box, options)
+    out.rescued += !rehearse(test::isac(), Arm::right, generate_motion(push_right(), task, home),
+                             scene, box, options)
                         .ok();
     out.least = std::min(out.least, least_clearance(Arm::right, r.joint_path, scene.obstacles, 40));
   }
@@ -142,7 +138,7 @@ Outcome sweep(double margin, unsigned seed, int scenes, bool hand_clearance = tr
 // and the field's does not.
 TEST(AvoidanceMargin, ApprovedAvoidingMotionsKeepTheMarginAlongTheWholeArm) {
   const double step = RehearsalOptions{}.swept_step;
-  const ArmModel& arm = robot().arm(Arm::right);
+  const ArmModel& arm = test::isac().arm(Arm::right);
   const double thinnest = std::min({arm.upper_arm_radius, arm.forearm_radius, arm.hand_radius});
   for (const double margin : {0.0, 1.0, 2.0}) {
     const Outcome o = sweep(margin, 2013, 40);

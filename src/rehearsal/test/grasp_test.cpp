@@ -4,14 +4,10 @@
 
 #include "motion/task.h"
 #include "rehearsal/rehearsal.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
-
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
 
 BehaviorMotion straight(const std::string& name, const Vec3& a, const Vec3& b, int points) {
   BehaviorMotion m;
@@ -37,17 +33,17 @@ const Box kToy{"yo-yo", Vec3(45, -30, -46), Vec3(6, 6, 6), "red"};
 TEST(RehearsalGrasp, OnlyTheHandMayCloseOnTheTargetItGrasps) {
   BehaviorMotion reach = straight("reaching", Vec3(45, -30, -20), Vec3(45, -30, -42), 8);
   const Scene scene = scene_with(kToy);
-  const Rehearsal plain = rehearse(robot(), Arm::right, {reach}, scene, kToy);
+  const Rehearsal plain = rehearse(test::isac(), Arm::right, {reach}, scene, kToy);
   EXPECT_EQ(plain.verdict, Verdict::collision_object);
   EXPECT_EQ(plain.link, "end-effector");
   reach.touches_target = true;
-  const Rehearsal grasp = rehearse(robot(), Arm::right, {reach}, scene, kToy);
+  const Rehearsal grasp = rehearse(test::isac(), Arm::right, {reach}, scene, kToy);
   EXPECT_TRUE(grasp.ok()) << to_string(grasp.verdict) << " " << grasp.link;
   // Going 24 cm down into a tall target, the wrist follows the hand into it: a collision.
   const Box tall{"tall", Vec3(45, -30, -46), Vec3(6, 6, 30), "red"};
   BehaviorMotion deep = straight("reaching", Vec3(45, -30, -10), Vec3(45, -30, -40), 10);
   deep.touches_target = true;
-  const Rehearsal wrist = rehearse(robot(), Arm::right, {deep}, scene_with(tall), tall);
+  const Rehearsal wrist = rehearse(test::isac(), Arm::right, {deep}, scene_with(tall), tall);
   EXPECT_EQ(wrist.verdict, Verdict::collision_object);
   EXPECT_NE(wrist.link, "end-effector");
 }
@@ -56,10 +52,10 @@ TEST(RehearsalGrasp, ATargetInHandIsNoObstacleButTheTableStillIs) {
   BehaviorMotion held = straight("yo-yo motion", Vec3(45, -30, -40), Vec3(45, -30, -25), 8);
   held.holds_target = true;
   held.touches_target = true;
-  EXPECT_TRUE(rehearse(robot(), Arm::right, {held}, scene_with(kToy), kToy).ok());
+  EXPECT_TRUE(rehearse(test::isac(), Arm::right, {held}, scene_with(kToy), kToy).ok());
   BehaviorMotion down = straight("yo-yo motion", Vec3(45, -30, -40), Vec3(45, -30, -60), 8);
   down.holds_target = true;
-  const Rehearsal r = rehearse(robot(), Arm::right, {down}, scene_with(kToy), kToy);
+  const Rehearsal r = rehearse(test::isac(), Arm::right, {down}, scene_with(kToy), kToy);
   EXPECT_FALSE(r.ok());
 }
 
@@ -78,7 +74,7 @@ TEST(RehearsalGrasp, GenerationMarksTheGraspingBehaviors) {
   EXPECT_FALSE(motion[1].holds_target);
   EXPECT_TRUE(motion[2].holds_target);
   const Scene scene = scene_with(kToy);
-  EXPECT_TRUE(rehearse(robot(), Arm::right, motion, scene, kToy).ok());
+  EXPECT_TRUE(rehearse(test::isac(), Arm::right, motion, scene, kToy).ok());
 }
 
 }  // namespace

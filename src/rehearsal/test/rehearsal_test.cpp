@@ -1,14 +1,10 @@
 #include <gtest/gtest.h>
 
 #include "rehearsal/rehearsal.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
-
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
 
 BehaviorMotion straight(const Vec3& a, const Vec3& b, int points) {
   BehaviorMotion m;
@@ -30,7 +26,8 @@ const Box kFarBox{"box", Vec3(200, 0, -46), Vec3(18, 18, 12), "yellow"};
 
 TEST(Rehearsal, ApprovesAClearMotion) {
   const Vec3 a(45, -35, -25), b(50, -20, -25);
-  const Rehearsal r = rehearse(robot(), Arm::right, {straight(a, b, 10)}, empty_scene(), kFarBox);
+  const Rehearsal r =
+      rehearse(test::isac(), Arm::right, {straight(a, b, 10)}, empty_scene(), kFarBox);
   EXPECT_TRUE(r.ok()) << to_string(r.verdict) << " at " << r.via_point;
   EXPECT_EQ(r.joint_path.size(), 10u);
 }
@@ -41,22 +38,23 @@ TEST(Rehearsal, RejectsAThinObstacleBetweenTwoViaPoints) {
   const Vec3 a(45, -40, -28), b(45, -10, -28);
   Scene scene = empty_scene();
   scene.obstacles.push_back({"wall", Vec3(45, -25, -46), Vec3(30, 1, 40), "blue"});
-  const Rehearsal r = rehearse(robot(), Arm::right, {straight(a, b, 2)}, scene, kFarBox);
+  const Rehearsal r = rehearse(test::isac(), Arm::right, {straight(a, b, 2)}, scene, kFarBox);
   EXPECT_EQ(r.verdict, Verdict::collision_obstacle);
   EXPECT_EQ(r.via_point, 1);
   EXPECT_EQ(r.obstacle, "wall");
   // Without the wall the same motion passes.
-  EXPECT_TRUE(rehearse(robot(), Arm::right, {straight(a, b, 2)}, empty_scene(), kFarBox).ok());
+  EXPECT_TRUE(rehearse(test::isac(), Arm::right, {straight(a, b, 2)}, empty_scene(), kFarBox).ok());
 }
 
 TEST(Rehearsal, FarPointIsOutOfTheWorkingSpace) {
   const Vec3 a(45, -35, -25), far(150, -35, -25);
-  const Rehearsal r = rehearse(robot(), Arm::right, {straight(a, far, 2)}, empty_scene(), kFarBox);
+  const Rehearsal r =
+      rehearse(test::isac(), Arm::right, {straight(a, far, 2)}, empty_scene(), kFarBox);
   EXPECT_EQ(r.verdict, Verdict::out_of_workspace);
   EXPECT_EQ(r.via_point, 1);
   // On the way there, the first via points are reachable; the arm gives out before eq 74 does.
   const Rehearsal gradual =
-      rehearse(robot(), Arm::right, {straight(a, far, 40)}, empty_scene(), kFarBox);
+      rehearse(test::isac(), Arm::right, {straight(a, far, 40)}, empty_scene(), kFarBox);
   EXPECT_FALSE(gradual.ok());
   EXPECT_GT(gradual.via_point, 0);
 }
@@ -64,7 +62,8 @@ TEST(Rehearsal, FarPointIsOutOfTheWorkingSpace) {
 TEST(Rehearsal, HandTouchingTheTargetBeforeThePushIsACollision) {
   const Box box{"box", Vec3(45, -25, -46), Vec3(18, 18, 12), "yellow"};
   const Vec3 a(45, -25, -10), into(45, -25, -38);  // straight down into the box top
-  const Rehearsal r = rehearse(robot(), Arm::right, {straight(a, into, 15)}, empty_scene(), box);
+  const Rehearsal r =
+      rehearse(test::isac(), Arm::right, {straight(a, into, 15)}, empty_scene(), box);
   EXPECT_EQ(r.verdict, Verdict::collision_object);
 }
 
@@ -74,13 +73,13 @@ TEST(Rehearsal, PushingMovesTheTargetInsteadOfColliding) {
   push.behavior = "pushing right";
   push.pushes_target = true;
   push.push_direction = -Vec3::UnitY();
-  const Rehearsal r = rehearse(robot(), Arm::right, {push}, empty_scene(), box);
+  const Rehearsal r = rehearse(test::isac(), Arm::right, {push}, empty_scene(), box);
   EXPECT_TRUE(r.ok()) << to_string(r.verdict) << " " << r.link << " at " << r.via_point;
   EXPECT_GT(-r.target_displacement.y(), 5.0);
   // An obstacle in the way of the pushed box is a collision with the obstacle.
   Scene blocked = empty_scene();
   blocked.obstacles.push_back({"obstacle", Vec3(50, -60, -46), Vec3(5, 5, 20), "blue"});
-  EXPECT_EQ(rehearse(robot(), Arm::right, {push}, blocked, box).verdict,
+  EXPECT_EQ(rehearse(test::isac(), Arm::right, {push}, blocked, box).verdict,
             Verdict::collision_obstacle);
 }
 
@@ -96,8 +95,8 @@ BehaviorMotion push_right(const Vec3& from, double distance) {
 // middle of its face (along x).
 Rehearsal push_off_centre(double across) {
   const Box box{"box", Vec3(50, -45, -46), Vec3(18, 18, 12), "yellow"};
-  return rehearse(robot(), Arm::right, {push_right(Vec3(50 + across, -30, -40), 15)}, empty_scene(),
-                  box);
+  return rehearse(test::isac(), Arm::right, {push_right(Vec3(50 + across, -30, -40), 15)},
+                  empty_scene(), box);
 }
 
 // Only the middle of the face carries the box straight; a hand beside the box passes it by.
@@ -117,23 +116,24 @@ TEST(Rehearsal, APushMovesTheTargetOnlyFromTheMiddleOfTheFace) {
 TEST(Rehearsal, AMissedViaPointIsJudgedByWhatTheClosestPoseDoes) {
   const Vec3 a(45, -35, -25), across_the_body(40, 45, -40);  // past the right arm's adduction
   const BehaviorMotion reach = straight(a, across_the_body, 20);
-  const Rehearsal strict = rehearse(robot(), Arm::right, {reach}, empty_scene(), kFarBox);
+  const Rehearsal strict = rehearse(test::isac(), Arm::right, {reach}, empty_scene(), kFarBox);
   EXPECT_EQ(strict.verdict, Verdict::unreachable);
   EXPECT_GT(strict.largest_miss, RehearsalOptions{}.reach_tolerance);
   EXPECT_EQ(strict.joint_path.size(), static_cast<std::size_t>(strict.via_point));
   RehearsalOptions lenient;
   lenient.reach_tolerance = 1e3;
-  const Rehearsal closest = rehearse(robot(), Arm::right, {reach}, empty_scene(), kFarBox, lenient);
+  const Rehearsal closest =
+      rehearse(test::isac(), Arm::right, {reach}, empty_scene(), kFarBox, lenient);
   EXPECT_TRUE(closest.ok()) << to_string(closest.verdict);
   EXPECT_EQ(closest.joint_path.size(), reach.trajectory.size());
   EXPECT_GT(closest.largest_miss, strict.largest_miss - 1e-9);
   // A push whose start the arm misses by a little still moves the box: approved.
   KinematicsWorkspace ws;
-  const JointVector home = robot().arm(Arm::right).home;
+  const JointVector home = test::isac().arm(Arm::right).home;
   IkResult best;
   double start_y = 34;
   for (; start_y < 60; start_y += 0.5) {  // the first push start the arm cannot reach exactly
-    best = inverse_kinematics(robot(), Arm::right,
+    best = inverse_kinematics(test::isac(), Arm::right,
                               ToolTarget{Vec3(40, start_y, -40), kToolDown, true}, home, ws);
     if (!best.success) break;
   }
@@ -141,7 +141,7 @@ TEST(Rehearsal, AMissedViaPointIsJudgedByWhatTheClosestPoseDoes) {
   const Vec3 start(40, start_y, -40);
   const Box near{"box", Vec3(40, start_y - 16, -46), Vec3(18, 18, 12), "yellow"};
   const Rehearsal pushed =
-      rehearse(robot(), Arm::right,
+      rehearse(test::isac(), Arm::right,
                {straight(Vec3(45, -25, -16), start + Vec3(0, 0, 20), 10),
                 straight(start + Vec3(0, 0, 20), start, 10), push_right(start, 10)},
                empty_scene(), near);

@@ -128,8 +128,9 @@ TEST(RobotDescription, BadInputNamesFileFieldAndValue) {
   const std::string length =
       write_description("length", R"("arms": {"right": {"tool": "right_tool", "lower_rad": [0, 0]},
                             "left": {"tool": "left_tool"}})");
-  EXPECT_EQ(error_of(length),
-            length + ": arms.right.lower_rad: [0,0] is not an array of 6 or 7 numbers (one per joint)");
+  EXPECT_EQ(
+      error_of(length),
+      length + ": arms.right.lower_rad: [0,0] is not an array of 6 or 7 numbers (one per joint)");
   const std::string first = write_description(
       "first", R"("arms": {"right": {"tool": "right_tool", "first": "l_upper_arm"},
                            "left": {"tool": "left_tool"}})");
@@ -172,17 +173,11 @@ TEST(RobotDescription, Ur5ePairLoadsWithItsDhGeometry) {
   }
 }
 
-// A configuration whose tool point is in front of the body over the table, hand down.
-JointVector random_reachable(const RobotModel& m, Arm arm, std::mt19937& rng) {
-  KinematicsWorkspace ws;
-  while (true) {
-    const JointVector q = test::random_configuration(m, arm, rng, 0.05);
-    // Off the elbow's stretched and folded ends and the wrist singularity (q5 = 0 or -pi).
-    if (q[2] < 0.3 || q[2] > 2.6 || std::abs(std::sin(q[4])) < 0.2) continue;
-    forward_kinematics(m, arm, q, ws);
-    const Vec3& p = ws.tool_position;
-    if (p.x() > 25 && p.x() < 80 && p.z() > -40 && p.z() < 0 && ws.tool_axis().z() < -0.7) return q;
-  }
+// Off the elbow's stretched and folded ends and the wrist singularity (q5 = 0 or -pi).
+JointVector random_reachable_ur5e(const RobotModel& m, Arm arm, std::mt19937& rng) {
+  return test::random_reachable(m, arm, rng, 80, [](const JointVector& q) {
+    return q[2] >= 0.3 && q[2] <= 2.6 && std::abs(std::sin(q[4])) >= 0.2;
+  });
 }
 
 TEST(RobotDescription, Ur5eIkThenFkReturnsTheTarget) {
@@ -191,7 +186,7 @@ TEST(RobotDescription, Ur5eIkThenFkReturnsTheTarget) {
   for (Arm arm : kArms) {
     double worst = 0;
     for (int n = 0; n < 500; ++n) {
-      const JointVector q = random_reachable(ur5e(), arm, rng);
+      const JointVector q = random_reachable_ur5e(ur5e(), arm, rng);
       forward_kinematics(ur5e(), arm, q, ws);
       const ToolTarget target{ws.tool_position, ws.tool_axis()};
       const JointVector seed = test::random_configuration(ur5e(), arm, rng);

@@ -51,17 +51,6 @@ TEST(RedundantArm, PandaPairLoadsWithFrankasGeometry) {
   }
 }
 
-// A configuration whose tool point is in front of the body over the table, hand down.
-JointVector random_reachable(const RobotModel& m, Arm arm, std::mt19937& rng) {
-  KinematicsWorkspace ws;
-  while (true) {
-    const JointVector q = test::random_configuration(m, arm, rng, 0.05);
-    forward_kinematics(m, arm, q, ws);
-    const Vec3& p = ws.tool_position;
-    if (p.x() > 25 && p.x() < 75 && p.z() > -40 && p.z() < 0 && ws.tool_axis().z() < -0.7) return q;
-  }
-}
-
 TEST(RedundantArm, IkThenFkReturnsTheTarget) {
   std::mt19937 rng(7);
   KinematicsWorkspace ws;
@@ -69,7 +58,8 @@ TEST(RedundantArm, IkThenFkReturnsTheTarget) {
     double worst = 0;
     int solved = 0;
     for (int n = 0; n < 500; ++n) {
-      const JointVector q = random_reachable(panda(), arm, rng);
+      const JointVector q =
+          test::random_reachable(panda(), arm, rng, 75, [](const JointVector&) { return true; });
       forward_kinematics(panda(), arm, q, ws);
       const ToolTarget target{ws.tool_position, ws.tool_axis()};
       const JointVector seed = test::random_configuration(panda(), arm, rng);

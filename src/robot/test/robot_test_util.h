@@ -1,6 +1,7 @@
 // Shared fixtures of the robot tests: the ISAC model and random configurations.
 #pragma once
 
+#include <cmath>
 #include <random>
 
 #include "robot/kinematics.h"
@@ -21,6 +22,22 @@ inline JointVector random_configuration(const RobotModel& model, Arm arm, std::m
     q[i] = std::uniform_real_distribution<double>(a.lower[i] + margin, a.upper[i] - margin)(rng);
   }
   return q;
+}
+
+// A configuration whose tool point is in front of the body over the table (25 < x < x_max cm,
+// -40 < z < 0), hand down, among those `keep` accepts.
+template <class Keep>
+JointVector random_reachable(const RobotModel& m, Arm arm, std::mt19937& rng, double x_max,
+                             Keep keep) {
+  KinematicsWorkspace ws;
+  while (true) {
+    const JointVector q = random_configuration(m, arm, rng, 0.05);
+    if (!keep(q)) continue;
+    forward_kinematics(m, arm, q, ws);
+    const Vec3& p = ws.tool_position;
+    if (p.x() > 25 && p.x() < x_max && p.z() > -40 && p.z() < 0 && ws.tool_axis().z() < -0.7)
+      return q;
+  }
 }
 
 // Reflection y -> -y that maps the right arm onto the left.

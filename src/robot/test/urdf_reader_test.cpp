@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/test/paths.h"
 #include "robot/robot_model.h"
 #include "robot_test_util.h"
 
@@ -59,7 +60,7 @@ TEST(UrdfReader, DefaultPathFollowsCogilData) {
   setenv("COGIL_DATA", "/somewhere", 1);
   EXPECT_EQ(default_robot_urdf(), "/somewhere/robot/isac.urdf");
   unsetenv("COGIL_DATA");
-  EXPECT_EQ(default_robot_urdf(), std::string(COGIL_SOURCE_DIR) + "/data/robot/isac.urdf");
+  EXPECT_EQ(default_robot_urdf(), test::source_dir() + "/data/robot/isac.urdf");
   if (old) setenv("COGIL_DATA", saved.c_str(), 1);
 }
 

@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 #include <vector>
+#include "core/test/paths.h"
 
 namespace cogil::test {
 
@@ -100,7 +101,7 @@ class RosCore {
 };
 
 inline std::string cogil_ros() {
-  return std::string(COGIL_BINARY_DIR) + "/cogil-ros";
+  return test::binary_dir() + "/cogil-ros";
 }
 
 }  // namespace cogil::test

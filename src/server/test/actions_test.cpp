@@ -15,6 +15,7 @@
 #include "server/test/served.h"
 // Last: its <resolv.h> defines `_res`, a name Eigen's headers use.
 #include <httplib.h>
+#include "core/test/paths.h"
 
 namespace cogil {
 namespace {
@@ -116,8 +117,8 @@ httplib::MultipartFormDataItems reaching_upload(int files) {
     char name[16];
     std::snprintf(name, sizeof name, "%02d.json", i);
     items.push_back({"demonstrations",
-                     test::slurp(std::string(COGIL_SOURCE_DIR) + "/data/demos/reaching/" + name),
-                     name, "application/json"});
+                     test::slurp(test::source_dir() + "/data/demos/reaching/" + name), name,
+                     "application/json"});
   }
   return items;
 }
@@ -149,7 +150,7 @@ TEST(DashboardActions, TeachingFromUploadedFilesStoresTheBehavior) {
   for (int i = 1; i <= 16; ++i) {
     char name[16];
     std::snprintf(name, sizeof name, "/%02d.json", i);
-    files += " " + std::string(COGIL_SOURCE_DIR) + "/data/demos/reaching" + name;
+    files += " " + test::source_dir() + "/data/demos/reaching" + name;
   }
   const test::CliRun cli = test::run_cogil("teach --library " + (dir / "lib.db") +
                                            " --behavior reaching" + files + " --json");

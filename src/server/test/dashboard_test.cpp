@@ -130,7 +130,7 @@ TEST(Dashboard, ServesTheRobotTheModulesAndTheFigures) {
   const RobotModel model = read_robot_model(default_robot_urdf());
   for (Arm arm : kArms) {
     const Json& a = robot["arms"][to_string(arm)];
-    ASSERT_EQ(a["joints"].size(), model.arm(arm).joints.size());
+    ASSERT_EQ(a["joints"].size(), static_cast<std::size_t>(model.arm(arm).dof));
     for (std::size_t i = 0; i < a["joints"].size(); ++i) {
       EXPECT_EQ(a["joints"][i], model.arm(arm).joints[i].name);
       EXPECT_DOUBLE_EQ(a["home"][i].get<double>(), model.arm(arm).home[i]);

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/test/cli_run.h"
+#include "core/test/paths.h"
 #include "memory/library.h"
 #include "server/dashboard.h"
 
@@ -76,13 +77,13 @@ struct Served {
 // view and, with ?execute=1, the execution answered), evaluates `evaluate` there and takes a
 // screenshot to the build folder as `name`.png. Returns browser.mjs's {"result", "waited_ms"}.
 inline Json browse(const std::string& url, const std::string& evaluate, const std::string& name) {
-  const std::string base = std::string(COGIL_BINARY_DIR) + "/" + name;
+  const std::string base = test::binary_dir() + "/" + name;
   std::ofstream(base + ".wait.js") << "document.body.dataset.ready === '1'";
   std::ofstream(base + ".eval.js") << evaluate;
   const std::string out = base + ".json";
-  const std::string command = "node " + std::string(COGIL_SOURCE_DIR) +
-                              "/src/server/test/browser.mjs '" + url + "' @" + base + ".wait.js @" +
-                              base + ".eval.js " + base + ".png 90000 >" + out;
+  const std::string command = "node " + test::source_dir() + "/src/server/test/browser.mjs '" +
+                              url + "' @" + base + ".wait.js @" + base + ".eval.js " + base +
+                              ".png 90000 >" + out;
   const int status = std::system(command.c_str());
   EXPECT_EQ(status, 0) << command;
   const std::string text = slurp(out);

@@ -11,6 +11,7 @@
 #include <regex>
 #include <set>
 
+#include "core/test/paths.h"
 #include "server/test/served.h"
 
 namespace cogil {
@@ -75,7 +76,7 @@ TEST(Dashboard3D, TheRobotTheSceneAndEachArmsRehearsal) {
                               "dashboard_isac");
   ASSERT_TRUE(r.contains("result")) << r;
   const Json& state = r["result"]["state"];
-  const auto links = urdf_links(std::string(COGIL_SOURCE_DIR) + "/data/robot/isac.urdf");
+  const auto links = urdf_links(test::source_dir() + "/data/robot/isac.urdf");
   std::set<std::string> drawn(state["links"].begin(), state["links"].end());
   EXPECT_EQ(drawn, links);
   const Json scene = Json::parse(test::slurp(s.files.options.scene));
@@ -96,12 +97,12 @@ TEST(Dashboard3D, TheRobotTheSceneAndEachArmsRehearsal) {
 
 // Another robot's URDF, drawn the same way (links without a <visual> are drawn as bones).
 TEST(Dashboard3D, AnyUrdfIsDrawn) {
-  const std::string robot = std::string(COGIL_SOURCE_DIR) + "/data/robot/dual_ur5e.json";
+  const std::string robot = test::source_dir() + "/data/robot/dual_ur5e.json";
   const test::Served s(test::Served::Library::reaching_and_pushing, robot);
   const Json r = test::browse(s.url("/"), "({state: cogilView.state(), ends: " + kClipEnds + "})",
                               "dashboard_ur5e");
   ASSERT_TRUE(r.contains("result")) << r;
-  const auto links = urdf_links(std::string(COGIL_SOURCE_DIR) + "/data/robot/dual_ur5e.urdf");
+  const auto links = urdf_links(test::source_dir() + "/data/robot/dual_ur5e.urdf");
   const Json& drawn = r["result"]["state"]["links"];
   EXPECT_EQ(std::set<std::string>(drawn.begin(), drawn.end()), links);
   expect_rehearsals_drawn(r["result"]["ends"], links);

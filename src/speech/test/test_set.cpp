@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include "core/test/paths.h"
 
 namespace cogil::speech_test {
 namespace {
@@ -59,7 +60,7 @@ const std::string& room_noise() {  // 30 s of pink noise, made once
 }  // namespace
 
 std::string scratch_dir() {
-  const std::string dir = std::string(COGIL_BINARY_DIR) + "/speech_test_audio";
+  const std::string dir = test::binary_dir() + "/speech_test_audio";
   fs::create_directories(dir);
   return dir;
 }

@@ -11,28 +11,25 @@
 #include "core/files.h"
 #include "core/test/cli_run.h"
 #include "robot/robot_model.h"
+#include "robot/test/robot_test_util.h"
 #include "tools/demos/generator.h"
 #include "tools/demos/skeleton_streams.h"
 
 namespace cogil {
 namespace {
 
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
-
-const Box kBox{"box", Vec3(40, -40, -46), Vec3(18, 18, 12), "yellow"};
+const Box kRecordedBox{"box", Vec3(40, -40, -46), Vec3(18, 18, 12), "yellow"};
 
 Demonstration reach(std::uint64_t seed) {
   DemoGenerator g(seed, SensorModel{"observation", 30, 0, 0, 0, 0});
   return g.reaching({"t1", 1.0, 8, Vec3(0, 0, 1), 0.3}, Arm::right,
-                    Vec3(15 + double(seed % 3) * 4, -30, -25), kBox);
+                    Vec3(15 + double(seed % 3) * 4, -30, -25), kRecordedBox);
 }
 
 std::vector<SkeletonPose> poses_of(const Demonstration& d, double t0 = 0) {
   return drive_skeleton(
-      d, {robot().arm(Arm::right).shoulder, robot().workspace(Arm::right).length_arm}, {}, t0);
+      d, {test::isac().arm(Arm::right).shoulder, test::isac().workspace(Arm::right).length_arm}, {},
+      t0);
 }
 
 double rms(const Demonstration& got, const Demonstration& path) {
@@ -43,7 +40,7 @@ double rms(const Demonstration& got, const Demonstration& path) {
 }
 
 std::string scene_file(const test::TempDir& dir) {
-  std::ofstream(dir / "scene.json") << to_json(Scene{-46, {kBox}, {}}).dump();
+  std::ofstream(dir / "scene.json") << to_json(Scene{-46, {kRecordedBox}, {}}).dump();
   return dir / "scene.json";
 }
 
@@ -64,7 +61,7 @@ TEST(AcquireCli, WritesADemonstrationWithItsOrientation) {
   ASSERT_EQ(d.samples.size(), path.samples.size());
   EXPECT_LT(rms(d, path), 1.0);
   for (const Sample& s : d.samples) ASSERT_TRUE(s.orientation.has_value());
-  EXPECT_EQ(d.target.start, kBox.position);
+  EXPECT_EQ(d.target.start, kRecordedBox.position);
 }
 
 // A stream of three reaches with pauses between; the cues cut each one out.

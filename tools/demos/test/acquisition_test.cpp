@@ -14,6 +14,7 @@
 #include "learning/demo_sets.h"
 #include "learning/features.h"
 #include "perception/render.h"
+#include "robot/test/robot_test_util.h"
 #include "teaching/acquire.h"
 #include "tools/demos/generator.h"
 #include "tools/demos/skeleton_streams.h"
@@ -23,13 +24,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-const RobotModel& robot() {
-  static const RobotModel model = read_robot_model(default_robot_urdf());
-  return model;
-}
-
 RobotArmFrame robot_frame(Arm arm) {
-  return {robot().arm(arm).shoulder, robot().workspace(arm).length_arm};
+  return {test::isac().arm(arm).shoulder, test::isac().workspace(arm).length_arm};
 }
 
 const Box kBox{"box", Vec3(40, -40, -46), Vec3(18, 18, 12), "yellow"};
@@ -101,8 +97,8 @@ std::string write_stream(Layout layout, const std::vector<SkeletonPose>& poses,
 
 Acquisition acquire(const std::string& path, Arm arm, double bvh_unit = 0) {
   AcquisitionOptions o;
-  o.robot_shoulder = robot().arm(arm).shoulder;
-  o.robot_arm_length = robot().workspace(arm).length_arm;
+  o.robot_shoulder = test::isac().arm(arm).shoulder;
+  o.robot_arm_length = test::isac().workspace(arm).length_arm;
   return acquire_arm(read_skeleton(path, {arm, bvh_unit}), o);
 }
 
@@ -246,7 +242,7 @@ TEST(Acquisition, TeachingFromAcquiredStreamsGivesTheSameFeatures) {
           d.behavior,
           d.teacher,
           0.3};
-      acquired.push_back(acquire_demonstration(in, robot()).demonstration);
+      acquired.push_back(acquire_demonstration(in, test::isac()).demonstration);
       EXPECT_LT((acquired.back().target.start - d.target.start).norm(), 1.5) << stem;
       EXPECT_LT((acquired.back().target.end - d.target.end).norm(), 1.5) << stem;
     }

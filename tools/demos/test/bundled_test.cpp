@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "core/test/paths.h"
 #include "learning/cycles.h"
 #include "learning/segmentation.h"
 #include "tools/demos/bundled_sets.h"
@@ -14,7 +15,7 @@ namespace {
 
 std::string demos_dir() {
   const char* data = std::getenv("COGIL_DATA");
-  return std::string(data ? data : COGIL_SOURCE_DIR "/data") + "/demos";
+  return std::string(data ? data : test::source_dir() + "/data") + "/demos";
 }
 
 class Bundled : public ::testing::Test {

@@ -1,0 +1,1 @@
+// The translation unit that builds the precompiled headers of CMakeLists.txt (COGIL_PCH).
