@@ -113,12 +113,15 @@ endfunction()
 # cogil_benchmark(NAME SOURCES... DEPS ...): a Google Benchmark program (not run by ctest; make
 # bench runs every one listed in build/benchmarks.txt).
 set_property(GLOBAL PROPERTY COGIL_BENCHMARK_PROGRAMS "")
+# Built by `make bench` (the target `benchmarks`), not by `make build` or `make test`.
+add_custom_target(benchmarks)
 function(cogil_benchmark name)
   if(NOT COGIL_BENCHMARKS)
     return()
   endif()
   cmake_parse_arguments(B "" "" "SOURCES;DEPS" ${ARGN})
-  add_executable(${name} ${B_SOURCES})
+  add_executable(${name} EXCLUDE_FROM_ALL ${B_SOURCES})
+  add_dependencies(benchmarks ${name})
   target_link_libraries(${name} PRIVATE ${B_DEPS} cogil_test_paths benchmark::benchmark_main)
   cogil_use_pch(${name} cogil_pch)
   target_compile_definitions(${name} PRIVATE COGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

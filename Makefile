@@ -63,6 +63,7 @@ demo-ros: build
 	./tools/demo_ros.sh
 
 bench: build
+	cmake --build build -j $(JOBS) --target benchmarks
 	@set -e; while read -r program; do echo "== $$program"; "$$program" $(BENCH_ARGS); done < build/benchmarks.txt
 	./build/cogil bench
 
