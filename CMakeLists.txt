@@ -13,8 +13,11 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 # Line tables only (-g1): backtraces and profiles keep file and line, and a file compiles 16-34 %
-# faster than with CMake's -g (measured on 5 files, README "Build").
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "RelWithDebInfo flags")
+# faster than with CMake's -g (measured on 5 files, README "Build"). Only CMake's own default is
+# replaced: -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=... still wins.
+if(CMAKE_CXX_FLAGS_RELWITHDEBINFO STREQUAL "-O2 -g -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "RelWithDebInfo flags" FORCE)
+endif()
 # Unity builds: the files of a target are compiled 8 at a time as one, so the templates of json,
 # Eigen and GoogleTest are instantiated once per batch; 17-40 % less compile time again.
 option(COGIL_UNITY "Compile each target's files in batches of 8 (CMake's unity build)" ON)
