@@ -35,15 +35,23 @@ enum class OpCode : std::int16_t { hold = 0, move_right = 1, move_left = 2 };
 const char* to_string(OpCode op);
 OpCode op_code_of(Arm arm);
 
+// kPoints zero points. `std::array<Vec3, N> a{}` leaves Eigen's vectors uninitialized: a default
+// packet held NaNs in the sanitizer build.
+inline std::array<Vec3, kPoints> zero_points() {
+  std::array<Vec3, kPoints> points;
+  points.fill(Vec3::Zero());
+  return points;
+}
+
 struct ViaPointPacket {
   OpCode op = OpCode::hold;
-  std::array<Vec3, kPoints> points{};  // cm, base frame
+  std::array<Vec3, kPoints> points = zero_points();  // cm, base frame
 };
 
 struct DemonstrationPacket {
-  std::array<Vec3, kPoints> hand{};  // cm, base frame
-  Vec3 object_start = Vec3::Zero();  // cm
-  Vec3 object_end = Vec3::Zero();    // cm
+  std::array<Vec3, kPoints> hand = zero_points();  // cm, base frame
+  Vec3 object_start = Vec3::Zero();                // cm
+  Vec3 object_end = Vec3::Zero();                  // cm
 };
 
 using Bytes = std::vector<std::uint8_t>;
