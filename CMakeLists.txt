@@ -127,7 +127,6 @@ function(cogil_benchmark name)
   add_dependencies(benchmarks ${name})
   target_link_libraries(${name} PRIVATE ${B_DEPS} cogil_test_paths benchmark::benchmark_main)
   cogil_use_pch(${name} cogil_pch)
-  target_compile_definitions(${name} PRIVATE COGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_property(GLOBAL APPEND PROPERTY COGIL_BENCHMARK_PROGRAMS $<TARGET_FILE:${name}>)
 endfunction()
 

@@ -46,6 +46,3 @@ cogil_test(server_browser_test SOURCES test/view3d_test.cpp DEPS cogil::server L
 cogil_test(server_limits_test SOURCES test/limits_test.cpp DEPS cogil::server PkgConfig::HTTPLIB)
 cogil_test(server_load_test SOURCES test/load_test.cpp DEPS cogil::server PkgConfig::HTTPLIB)
 cogil_benchmark(server_load_bench SOURCES bench/load_bench.cpp DEPS cogil::server PkgConfig::HTTPLIB)
-if(TARGET server_load_bench)
-  target_compile_definitions(server_load_bench PRIVATE COGIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
-endif()

@@ -4,15 +4,12 @@
 #include <random>
 
 #include "robot/kinematics.h"
+#include "robot/test/robot_test_util.h"
 
 namespace cogil {
 namespace {
 
-const RobotModel& isac() {
-  static const RobotModel model =
-      read_robot_model(std::string(COGIL_SOURCE_DIR) + "/data/robot/isac.urdf");
-  return model;
-}
+using test::isac;  // the bundled ISAC model, read once
 
 std::vector<JointVector> configurations(Arm arm, int n) {
   std::mt19937 rng(1);
