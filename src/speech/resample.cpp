@@ -49,20 +49,28 @@ std::vector<std::int16_t> resample(const std::vector<std::int16_t>& in, int from
   const double scale = 2.0 * cutoff;  // zero crossings per input sample
   const int half = static_cast<int>(std::ceil(kZeroCrossings / scale));
   const int taps = 2 * half;  // input samples floor(t) - half + 1 ... floor(t) + half
-  std::vector<float> bank(static_cast<std::size_t>(phases * taps));
-  for (long p = 0; p < phases; ++p) {
-    const double frac = static_cast<double>(p) / phases;
-    for (int k = 0; k < taps; ++k)
-      bank[static_cast<std::size_t>(p * taps + k)] =
-          static_cast<float>(scale * kernel((frac + half - 1 - k) * scale));
-  }
+  // Each phase's filter is computed when an output sample first needs it: a short input at a rate
+  // pair of many phases costs only the phases it uses (up to 4096 x 810 taps otherwise).
+  std::vector<long> row_of(static_cast<std::size_t>(phases), -1);
+  std::vector<float> bank;
+  auto filter = [&](long p) -> const float* {
+    long& row = row_of[static_cast<std::size_t>(p)];
+    if (row < 0) {
+      row = static_cast<long>(bank.size()) / taps;
+      const double frac = static_cast<double>(p) / phases;
+      for (int k = 0; k < taps; ++k)
+        bank.push_back(static_cast<float>(scale * kernel((frac + half - 1 - k) * scale)));
+    }
+    return &bank[static_cast<std::size_t>(row * taps)];
+  };
   const auto n_in = static_cast<long>(in.size());
   const auto n_out = static_cast<std::size_t>(n_in * phases / step_num);
+  bank.reserve(std::min(n_out, static_cast<std::size_t>(phases)) * static_cast<std::size_t>(taps));
   std::vector<std::int16_t> out(n_out);
   for (std::size_t n = 0; n < n_out; ++n) {
     const long position = static_cast<long>(n) * step_num;
     const long base = position / phases - half + 1;
-    const float* h = &bank[static_cast<std::size_t>((position % phases) * taps)];
+    const float* h = filter(position % phases);
     float sum = 0;
     if (base >= 0 && base + taps <= n_in) {
       for (int k = 0; k < taps; ++k) sum += h[k] * in[static_cast<std::size_t>(base + k)];

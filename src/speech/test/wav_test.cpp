@@ -112,6 +112,23 @@ TEST(Wav, ResamplesCommonRatesTo16kKeepingSpeechBandAndRemovingAliases) {
   EXPECT_NEAR(rms(resample(tone(7000, 22050, 1.0), 22050, 16000)), 10000 / std::sqrt(2.0), 70);
 }
 
+// Rate pairs of many phases (7919 and 44111 Hz are prime: 16000 and 4096 phases) fill the filter
+// bank as output samples need it, so a short piece must give the samples the whole signal gives
+// wherever its filter lies inside the piece.
+TEST(Wav, ResamplesRatesOfManyPhasesAlikeInShortAndLongInputs) {
+  for (int rate : {7919, 44111}) {
+    const auto whole = tone(1000, rate, 1.0);
+    const auto out = resample(whole, rate, 16000);
+    EXPECT_NEAR(static_cast<double>(out.size()), 16000.0, 2.0) << rate;
+    EXPECT_NEAR(rms(out), 10000 / std::sqrt(2.0), 70) << rate;
+    const std::vector<std::int16_t> piece(whole.begin(), whole.begin() + rate / 20);  // 50 ms
+    const auto short_out = resample(piece, rate, 16000);
+    ASSERT_GT(short_out.size(), 400u) << rate;
+    for (std::size_t n = 0; n < 400; ++n)
+      ASSERT_EQ(short_out[n], out[n]) << rate << " Hz, sample " << n;
+  }
+}
+
 TEST(Wav, BadFilesAreInputErrorsNamingTheFile) {
   expect_input_error(file("missing.wav"), "cannot be opened");
   write_bytes(file("empty.wav"), "");
