@@ -28,6 +28,7 @@ endif()
 
 option(COGIL_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(COGIL_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(COGIL_SLOW_TESTS "Build the test programs labelled slow (make test-sanitize leaves them out)" ON)
 option(COGIL_FUZZ "Add the libFuzzer harnesses of fuzz/ (configure with clang++; make fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -100,11 +101,18 @@ endfunction()
 
 # cogil_test(NAME SOURCES... DEPS ... [LABELS ...]): a GoogleTest program registered with ctest.
 # LABELS: `slow` for the speech and experiment sweeps (make test-fast leaves them out).
+# PROGRAMS: targets the test runs (built before it), e.g. the `cogil` program.
 function(cogil_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS;PROGRAMS" ${ARGN})
+  if("slow" IN_LIST T_LABELS AND NOT COGIL_SLOW_TESTS)
+    return()
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPS} cogil_test_paths GTest::gtest_main)
   cogil_use_pch(${name} cogil_test_pch)
+  if(T_PROGRAMS)
+    add_dependencies(${name} ${T_PROGRAMS})
+  endif()
   set(labels ${T_LABELS})
   if(NOT labels)
     set(labels fast)

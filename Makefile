@@ -88,7 +88,7 @@ export ASAN_OPTIONS ?= detect_leaks=0:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS ?= print_stacktrace=1:halt_on_error=1
 test-sanitize: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-	  -DCOGIL_SANITIZE=ON -DCOGIL_BENCHMARKS=OFF >/dev/null
+	  -DCOGIL_SANITIZE=ON -DCOGIL_BENCHMARKS=OFF -DCOGIL_SLOW_TESTS=OFF >/dev/null
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ctest --output-on-failure -j $(JOBS) --timeout 900 -LE slow
 

@@ -13,12 +13,10 @@ foreach(t cli_test plan_cli_test teach_cli_test vision_cli_test calibrate_cli_te
   cogil_test(${t} SOURCES test/${t}.cpp DEPS cogil::core cogil::primitives)
   add_dependencies(${t} cogil)
 endforeach()
-cogil_test(voice_cli_test SOURCES test/voice_cli_test.cpp DEPS cogil::speech LABELS slow)
-add_dependencies(voice_cli_test cogil)
+cogil_test(voice_cli_test SOURCES test/voice_cli_test.cpp DEPS cogil::speech LABELS slow PROGRAMS cogil)
 # Hardening (issue 17): the execution guard; the library under SIGKILL and concurrent programs.
 cogil_test(execute_guard_cli_test SOURCES test/execute_guard_cli_test.cpp DEPS cogil::core)
 add_dependencies(execute_guard_cli_test cogil)
 # About a minute or two (200 teach runs killed): labelled slow.
 cogil_test(library_crash_cli_test SOURCES test/library_crash_cli_test.cpp DEPS cogil::memory
-           LABELS slow)
-add_dependencies(library_crash_cli_test cogil)
+           LABELS slow PROGRAMS cogil)

@@ -8,6 +8,5 @@ cogil_module(experiments
 cogil_test(experiments_test
            SOURCES test/learning_experiments_test.cpp test/body_experiments_test.cpp
                    test/experiment_1c_test.cpp test/experiment_3a_robots_test.cpp
-           DEPS cogil::experiments LABELS slow)
-add_dependencies(experiments_test cogil)
+           DEPS cogil::experiments LABELS slow PROGRAMS cogil)
 cogil_test(experiments_table_test SOURCES test/table_test.cpp DEPS cogil::experiments)

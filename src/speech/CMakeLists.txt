@@ -13,9 +13,10 @@ set_source_files_properties(recognizer.cpp PROPERTIES
   COMPILE_DEFINITIONS "COGIL_SPHINX_MODELDIR=\"${SPHINX_MODELDIR}\"")
 target_link_libraries(cogil_speech PRIVATE ${SPHINX_LINK_LIBRARIES} Threads::Threads)
 
-cogil_test(speech_test
-           SOURCES test/jsgf_test.cpp test/wav_test.cpp test/speaker_test.cpp test/listen_test.cpp
-                   test/test_set.cpp
+# The grammar and the WAV reader (fast); the recogniser and the speaker on synthesized voices (slow).
+cogil_test(speech_grammar_wav_test SOURCES test/jsgf_test.cpp test/wav_test.cpp test/test_set.cpp
+           DEPS cogil::speech Threads::Threads)
+cogil_test(speech_test SOURCES test/speaker_test.cpp test/listen_test.cpp test/test_set.cpp
            DEPS cogil::speech Threads::Threads LABELS slow)
 cogil_benchmark(speech_bench SOURCES bench/speech_bench.cpp DEPS cogil::speech)
 

@@ -11,6 +11,14 @@
 #include <thread>
 #include <vector>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define COGIL_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define COGIL_ASAN 1
+#endif
+#endif
+
 namespace cogil {
 namespace {
 
@@ -75,8 +83,13 @@ TEST(DashboardLoad, EightClientsTwoThousandPlansEveryAnswerCorrect) {
     EXPECT_EQ(wrong[c], 0) << "client " << c;
     EXPECT_EQ(failed[c], 0) << "client " << c;
   }
-  // Flat: 2000 plans may not leave more than 16 MiB behind.
+  // Flat: 2000 plans may not leave more than 16 MiB behind. Not under AddressSanitizer, whose
+  // quarantine keeps freed memory (256 MiB by default; it grew 131 MiB here) to catch late uses.
+#ifndef COGIL_ASAN
   EXPECT_LT(after - before, 16 * 1024) << before << " KiB -> " << after << " KiB";
+#else
+  (void)before, (void)after;
+#endif
 }
 
 }  // namespace
