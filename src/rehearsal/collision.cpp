@@ -40,6 +40,17 @@ bool capsule_hits(const BoxObstacle& box, double radius, const Vec3& a, const Ve
   return std::min({f1, f2, box_distance(box, a), box_distance(box, b)}) <= radius;
 }
 
+// The capsules' bounding boxes are farther apart than their radii and `margin` along some axis,
+// so their gap is larger than `margin` (the broad phase before capsule_gap).
+bool apart(const LinkCapsule& x, const LinkCapsule& y, double margin) {
+  const double reach = x.radius + y.radius + margin;
+  for (int i = 0; i < 3; ++i) {
+    if (std::min(x.a[i], x.b[i]) - std::max(y.a[i], y.b[i]) > reach) return true;
+    if (std::min(y.a[i], y.b[i]) - std::max(x.a[i], x.b[i]) > reach) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene& scene,
@@ -75,6 +86,11 @@ bool CollisionChecker::advance_target(const Vec3& d, double hand_radius) {
 Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& d,
                                 CollisionReport& report, bool hand_touches, bool in_hand) {
   forward_kinematics(model_, arm_, q, ws_);  // eq 77
+  return check_current(pushing, d, report, hand_touches, in_hand);
+}
+
+Verdict CollisionChecker::check_current(bool pushing, const Vec3& d, CollisionReport& report,
+                                        bool hand_touches, bool in_hand) {
   const ArmModel& a = model_.arm(arm_);
   const ArmCapsules segments = link_capsules(a, ws_);
   // A pushing hand off the middle of the face glances along the target: a contact, not a press.
@@ -95,7 +111,8 @@ Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& 
     if (std::min(s.a.z(), s.b.z()) - s.radius < scene_.table_z && s.a.x() > 0)
       return hit(Verdict::collision_obstacle, s.link, "table");
     for (std::size_t i = 0; check_idle_ && !idle_hit_.link[0] && i < idle_.size(); ++i)
-      if (capsule_gap(s, idle_[i]) < options_.arm_margin)
+      if (!apart(s, idle_[i], options_.arm_margin) &&
+          capsule_gap(s, idle_[i]) < options_.arm_margin)
         idle_hit_ = {s.link, idle_names_[i].c_str()};
     if (in_hand || (is_hand && (hand_touches || glancing))) continue;
     const double margin = is_hand && pushing ? s.radius - options_.contact_tolerance : s.radius;

@@ -29,6 +29,9 @@ class CollisionChecker {
   // links at its home pose (collision_arm).
   Verdict check(const JointVector& q, bool pushing, const Vec3& direction, CollisionReport& report,
                 bool hand_touches = false, bool in_hand = false);
+  // The same at the configuration whose forward kinematics workspace() holds.
+  Verdict check_current(bool pushing, const Vec3& direction, CollisionReport& report,
+                        bool hand_touches = false, bool in_hand = false);
 
   const Vec3& displacement() const { return displacement_; }
   // The first contact with the idle arm (RehearsalOptions::check_idle_arm), empty link when none.
@@ -46,7 +49,7 @@ class CollisionChecker {
   const RehearsalOptions& options_;
   std::vector<BoxObstacle> obstacles_;
   bool check_idle_ = false;
-  ArmCapsules idle_{};                     // the other arm at home
+  ArmCapsules idle_{};                                // the other arm at home
   std::array<std::string, kMaxArmLinks> idle_names_;  // "the left arm's link 3" ...
   CollisionReport idle_hit_;
   KinematicsWorkspace ws_;

@@ -1,5 +1,7 @@
 #include "rehearsal/rehearsal.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "rehearsal/arms.h"
@@ -75,6 +77,22 @@ ArmReach arm_reach(const RobotModel& model, Arm arm) {
   return reach;
 }
 
+// The joints' and the tool point's positions that `ws` holds (after forward_kinematics).
+using ArmPoints = std::array<Vec3, kMaxArmDof + 1>;
+ArmPoints arm_points(const KinematicsWorkspace& ws, int dof) {
+  ArmPoints points;
+  for (int i = 0; i < dof; ++i) points[i] = ws.joint_positions[i];
+  points[dof] = ws.tool_position;
+  return points;
+}
+
+// largest_motion between two configurations whose points are known.
+double largest_motion(const ArmPoints& from, const ArmPoints& to, int dof) {
+  double most = (to[dof] - from[dof]).norm();
+  for (int i = 0; i < dof; ++i) most = std::max(most, (to[i] - from[i]).norm());
+  return most;
+}
+
 bool reachable_region(const ArmReach& r, const WorkspaceParameters& w, const Vec3& p) {
   const Vec3 wrist = p - kToolDown * r.hand;
   return (wrist - r.shoulder).norm() < r.arm &&
@@ -95,6 +113,9 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
   for (const BehaviorMotion& m : motion)
     if (m.pushes_target && !push) push = &m;
   JointVector q = a.home;
+  ArmPoints previous{};  // of q, once a via point is passed
+  bool ws_at_q = false;  // the workspace holds q's forward kinematics
+  IkOptions ik_options = options.ik;
   int k = 0, worst = -1;
   std::string worst_behavior;
   bool first = true;
@@ -113,8 +134,9 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
       // Eqs 74-75, about this arm's shoulder.
       if (!reachable_region(reach, workspace, p))
         return failed(Verdict::out_of_workspace, k, m.behavior);
+      ik_options.seed_in_workspace = ws_at_q;
       const IkResult ik = inverse_kinematics(model, arm, ToolTarget{p, kToolDown, true}, q, ws,
-                                             options.ik);  // eq 76
+                                             ik_options);  // eq 76
       if (!ik.success && ik.position_error > out.largest_miss) {
         out.largest_miss = ik.position_error;
         worst = k;
@@ -122,18 +144,25 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
       }
       if (!push && out.largest_miss > options.reach_tolerance)
         return failed(Verdict::unreachable, k, m.behavior);
-      // Eqs 77-80 at the via point and along the joint-space motion from the previous one.
+      // Eqs 77-80 at the via point and along the joint-space motion from the previous one. The
+      // workspace holds the forward kinematics of ik.q (inverse_kinematics leaves it there).
       const JointVector from = first ? ik.q : q;
+      const ArmPoints at_ik = arm_points(ws, a.dof);
       const int steps =
-          first
-              ? 1
-              : std::max(1, static_cast<int>(std::ceil(largest_motion(model, arm, from, ik.q, ws) /
-                                                       options.swept_step)));
+          first ? 1
+                : std::max(1, static_cast<int>(std::ceil(largest_motion(previous, at_ik, a.dof) /
+                                                         options.swept_step)));
+      previous = at_ik;
+      JointVector last_checked;
       for (int s = 1; s <= steps; ++s) {
         const JointVector qs = from + (ik.q - from) * (static_cast<double>(s) / steps);
+        last_checked = qs;
         CollisionReport report;
-        const Verdict v = checker.check(qs, m.pushes_target, m.push_direction, report,
-                                        m.touches_target, m.holds_target);
+        const Verdict v = steps == 1 && qs == ik.q
+                              ? checker.check_current(m.pushes_target, m.push_direction, report,
+                                                      m.touches_target, m.holds_target)
+                              : checker.check(qs, m.pushes_target, m.push_direction, report,
+                                              m.touches_target, m.holds_target);
         if (v != Verdict::ok) {
           out.link = report.link;
           out.obstacle = report.box;
@@ -144,6 +173,7 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
           idle_behavior = &m.behavior;
         }
       }
+      ws_at_q = last_checked == ik.q;
       q = ik.q;
       first = false;
       out.joint_path.push_back(q);

@@ -58,11 +58,21 @@ bool converged(const Residual& res, const IkOptions& options) {
 }
 
 // The Jacobian of the residual: tool point rows, then w (axis_k x a) rows (d a / d q_k).
+// The tool Jacobian at the configuration whose forward kinematics `ws` holds.
+void fill_jacobian(int dof, KinematicsWorkspace& ws) {
+  for (int k = dof; k < kMaxArmDof; ++k) ws.jacobian.col(k).setZero();
+  for (int k = 0; k < dof; ++k) {
+    ws.jacobian.block<3, 1>(0, k) =
+        ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
+    ws.jacobian.block<3, 1>(3, k) = ws.joint_axes[k];
+  }
+}
+
+// The residual's Jacobian at the configuration whose forward kinematics `ws` holds.
 template <int N>
-Eigen::Matrix<double, 6, N> residual_jacobian(const RobotModel& model, Arm arm,
-                                              const JointVector& q, const ToolTarget& target,
-                                              double w, KinematicsWorkspace& ws) {
-  tool_jacobian(model, arm, q, ws);
+Eigen::Matrix<double, 6, N> residual_jacobian(const ToolTarget& target, double w,
+                                              KinematicsWorkspace& ws) {
+  fill_jacobian(N, ws);
   Eigen::Matrix<double, 6, N> j;
   j.template topRows<3>() = ws.jacobian.template topLeftCorner<3, N>();
   if (target.constrain_axis) {
@@ -82,15 +92,19 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
   using Vector = Eigen::Matrix<double, N, 1>;
   const ArmModel& a = model.arm(arm);
   const double w = options.axis_weight;
+  const JointVector seed = q;
   q = q.cwiseMax(a.lower).cwiseMin(a.upper);
-  forward_kinematics(model, arm, q, ws);
+  if (!options.seed_in_workspace || q != seed) forward_kinematics(model, arm, q, ws);
   Residual best = residual(ws, target, w);
   double lambda = 1e-2;
   int stalled = 0;  // consecutive iterations that cut the cost by less than 0.1%
   IkResult result;
+  bool ws_at_q = true;  // ws holds the forward kinematics of q (not of a rejected trial)
   for (; result.iterations < options.max_iterations && !converged(best, options);
        ++result.iterations) {
-    Eigen::Matrix<double, 6, N> j = residual_jacobian<N>(model, arm, q, target, w, ws);
+    if (!ws_at_q) forward_kinematics(model, arm, q, ws);
+    ws_at_q = true;
+    Eigen::Matrix<double, 6, N> j = residual_jacobian<N>(target, w, ws);
     // Joints held at a limit by the descent direction g = J^T r leave the problem (active set).
     const Vector descent = j.transpose() * best.r;
     for (int k = 0; k < N; ++k) {
@@ -111,8 +125,10 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
       trial.template head<N>() += step;
       trial = trial.cwiseMax(a.lower).cwiseMin(a.upper);
       forward_kinematics(model, arm, trial, ws);
+      ws_at_q = false;
       const Residual res = residual(ws, target, w);
       if (res.cost < best.cost) {
+        ws_at_q = true;
         stalled = res.cost > 0.999 * best.cost ? stalled + 1 : 0;
         q = trial;
         best = res;
@@ -124,6 +140,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
     }
     if (!improved || stalled == 5) break;  // a local minimum (often at a joint limit)
   }
+  if (!ws_at_q) forward_kinematics(model, arm, q, ws);  // leave the workspace at the answer
   result.success = converged(best, options);
   result.q = q;
   result.position_error = best.position_error;
@@ -149,9 +166,10 @@ IkResult prefer_home(const RobotModel& model, Arm arm, const ToolTarget& target,
   };
   IkOptions back = options;
   back.max_iterations = 20;
+  back.seed_in_workspace = false;
   for (int step = 0; step < options.null_space_steps; ++step) {
-    const Eigen::Matrix<double, 6, N> j =
-        residual_jacobian<N>(model, arm, best.q, target, options.axis_weight, ws);
+    forward_kinematics(model, arm, best.q, ws);
+    const Eigen::Matrix<double, 6, N> j = residual_jacobian<N>(target, options.axis_weight, ws);
     Eigen::Matrix<double, 6, 6> jjt = j * j.transpose();
     jjt.diagonal().array() += 1e-6;
     const Eigen::Matrix<double, N, N> projector =
@@ -173,6 +191,13 @@ IkResult prefer_home(const RobotModel& model, Arm arm, const ToolTarget& target,
 }  // namespace
 
 namespace {
+
+// Exactly the identity (Eigen's isIdentity, not inlined, was 12 % of a rehearsal).
+bool is_identity_rotation(const Eigen::Isometry3d& x) {
+  const auto& m = x.matrix();
+  return m(0, 0) == 1 && m(1, 1) == 1 && m(2, 2) == 1 && m(1, 0) == 0 && m(2, 0) == 0 &&
+         m(0, 1) == 0 && m(2, 1) == 0 && m(0, 2) == 0 && m(1, 2) == 0;
+}
 
 // r = r * R(axis, angle). About a principal axis (every joint of an arm built from URDF boxes and
 // cylinders) that is two columns turned in their plane, a sixth of the general product.
@@ -199,7 +224,7 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
   for (int k = 0; k < a.dof; ++k) {
     const JointModel& joint = a.joints[k];
     p += r * joint.origin.translation();
-    if (!joint.origin.linear().isIdentity(0)) r = r * joint.origin.linear();
+    if (!is_identity_rotation(joint.origin)) r = r * joint.origin.linear();
     ws.joint_positions[k] = p;
     ws.joint_axes[k] = r * joint.axis;
     turn(r, joint.axis, q[k]);
@@ -211,13 +236,7 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
 const ArmJacobian& tool_jacobian(const RobotModel& model, Arm arm, const JointVector& q,
                                  KinematicsWorkspace& ws) {
   forward_kinematics(model, arm, q, ws);
-  const int dof = model.arm(arm).dof;
-  for (int k = dof; k < kMaxArmDof; ++k) ws.jacobian.col(k).setZero();
-  for (int k = 0; k < dof; ++k) {
-    ws.jacobian.block<3, 1>(0, k) =
-        ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
-    ws.jacobian.block<3, 1>(3, k) = ws.joint_axes[k];
-  }
+  fill_jacobian(model.arm(arm).dof, ws);
   return ws.jacobian;
 }
 
@@ -236,6 +255,9 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
   const auto error = [](const IkResult& r) { return r.position_error + 10.0 * r.axis_error; };
   IkResult best;
   int iterations = 0;
+  bool ws_at_best = false;  // solve_from leaves the workspace at its answer
+  IkOptions later = options;
+  later.seed_in_workspace = false;
   for (int attempt = 0; attempt <= options.restarts + 1; ++attempt) {
     JointVector start = seed;
     const double roll = seed[a.dof - 1];
@@ -245,17 +267,19 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
     } else if (attempt > 1) {
       start = restart_seed(a, attempt - 2, roll);
     }
-    IkResult r = solve_from(model, arm, target, start, ws, options);
+    IkResult r = solve_from(model, arm, target, start, ws, attempt == 0 ? options : later);
     iterations += r.iterations;
-    if (attempt == 0 || (r.success && !best.success) || error(r) < error(best)) {
-      best = r;
-    }
+    ws_at_best = attempt == 0 || (r.success && !best.success) || error(r) < error(best);
+    if (ws_at_best) best = r;
     best.attempts = attempt + 1;
     if (best.success) break;
   }
   best.iterations = iterations;
-  if (best.success && a.redundant()) best = prefer_home(model, arm, target, best, ws, options);
-  forward_kinematics(model, arm, best.q, ws);  // leave the workspace at the answer
+  if (best.success && a.redundant()) {
+    best = prefer_home(model, arm, target, best, ws, options);
+    ws_at_best = false;
+  }
+  if (!ws_at_best) forward_kinematics(model, arm, best.q, ws);  // leave the workspace at the answer
   return best;
 }
 

@@ -52,6 +52,9 @@ struct IkOptions {
   // followed by a return onto the target, until one no longer brings the arm nearer home.
   int null_space_steps = 20;
   double null_space_step = 0.1;  // rad, the largest joint change of one step
+  // The workspace already holds the seed's forward kinematics (a caller walking a path): the
+  // first attempt starts without computing it again.
+  bool seed_in_workspace = false;
 };
 
 struct IkResult {

@@ -1,4 +1,4 @@
-// The central executive's planning time for a command with two goals (both arms generated,
+// The central executive's planning time for a command with one goal and for one with two goals (both arms generated,
 // rehearsed against the scene and against each other) and for the arms' rehearsal alone.
 #include <benchmark/benchmark.h>
 
@@ -23,6 +23,21 @@ Scene two_objects() {
   scene.objects.push_back({"ball", Vec3(45, 30, -46), Vec3(10, 10, 10), "red"});
   return scene;
 }
+
+// `cogil bench`'s plan_us: a push of a box in front of the robot, which the right arm passes.
+void BM_PlanOneGoal(benchmark::State& state) {
+  const auto all = table4_library();
+  Scene scene;
+  scene.objects.push_back({"box", Vec3(40, 0, -46), Vec3(18, 18, 12), "yellow"});
+  const Command command = parse_command("push the box to the right");
+  Plan plan;
+  for (auto _ : state) {
+    plan = plan_task(all, {}, {}, test::isac(), scene, "scene.json", command);
+    benchmark::DoNotOptimize(plan);
+  }
+  if (plan.decision != Decision::right) state.SkipWithError(to_string(plan.decision));
+}
+BENCHMARK(BM_PlanOneGoal)->Unit(benchmark::kMicrosecond);
 
 void BM_PlanTwoGoals(benchmark::State& state) {
   const auto all = behaviors();
