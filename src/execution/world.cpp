@@ -62,8 +62,12 @@ void warn_to_stderr(const char* message) {
   std::fprintf(stderr, "mujoco: %s\n", message);
 }
 
-// Loads MJCF text through MuJoCo's virtual file system (no file on disk).
+// Loads MJCF text through MuJoCo's virtual file system (no file on disk). One load at a time:
+// MuJoCo 2.2's parser keeps a global copy of the last model (for mj_saveLastXML), and sweeps
+// build worlds on several threads.
 mjModel* load_from_string(const std::string& xml) {
+  static std::mutex mutex;
+  const std::lock_guard lock(mutex);
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "world.xml";

@@ -95,12 +95,10 @@ Plan plan_push(const RobotModel& robot, const Scene& scene, const Json& data, bo
   return plan_task(behaviors, {}, {}, robot, scene, "experiment", parse_command(command), options);
 }
 
-PushTrial push_trial(const RobotModel& robot, const Scene& scene, const Json& data,
-                     const std::string& case_id, TrialTally& tally, bool avoiding) {
+PushTrial push_trial(const RobotModel& robot, const Scene& scene, const Json& data, bool avoiding) {
   PushTrial t;
   t.plan = plan_push(robot, scene, data, avoiding, true);
   t.trials = arm_trials(robot, scene, scene.objects.front(), t.plan);
-  tally.add(case_id, t.trials);
   return t;
 }
 

@@ -36,8 +36,9 @@ struct PushTrial {
   Plan plan;
   std::vector<ArmTrial> trials;
 };
+// Plans and executes one case (safe to run for several cases at once: experiments sweep them).
 PushTrial push_trial(const RobotModel& robot, const Scene& scene, const Json& data,
-                     const std::string& case_id, TrialTally& tally, bool avoiding = false);
+                     bool avoiding = false);
 std::string reported_decision(const Json& reported);
 
 }  // namespace cogil::experiment

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "core/files.h"
+#include "core/parallel.h"
 #include "experiments/common.h"
 #include "experiments/experiments.h"
 
@@ -17,14 +18,23 @@ ExperimentReport experiment_3a(const RobotModel& robot, bool avoiding) {
           {"location", "position", "decision", "attempts", "Table 6", "agrees", "physics"});
   int agree = 0, n = 0;
   TrialTally tally;
-  for (const Json& loc : data.at("locations")) {
+  const Json& locations = data.at("locations");
+  std::vector<Scene> scenes;
+  for (const Json& loc : locations) {
     Scene scene = table_scene(data);
-    const Box box{"box", JsonField(loc, file, "locations").at("position").vec3(), Vec3(18, 18, 12),
-                  "yellow"};
-    scene.objects.push_back(box);
+    scene.objects.push_back({"box", JsonField(loc, file, "locations").at("position").vec3(),
+                             Vec3(18, 18, 12), "yellow"});
+    scenes.push_back(std::move(scene));
+  }
+  const std::vector<PushTrial> trials = sweep(
+      scenes.size(), [&](std::size_t i) { return push_trial(robot, scenes[i], data, avoiding); },
+      default_sweep("3a locations"));
+  for (std::size_t i = 0; i < locations.size(); ++i) {
+    const Json& loc = locations[i];
+    const Box& box = scenes[i].objects.front();
     const int id = loc.at("location").get<int>();
-    const PushTrial trial =
-        push_trial(robot, scene, data, "location " + std::to_string(id), tally, avoiding);
+    const PushTrial& trial = trials[i];
+    tally.add("location " + std::to_string(id), trial.trials);
     const Plan& plan = trial.plan;
     const std::string reported = reported_decision(loc.at("reported"));
     const bool agrees = reported == decision_of(plan);

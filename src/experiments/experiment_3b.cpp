@@ -1,5 +1,6 @@
 // Experiment 3B: push the box to the right past an obstacle, the 128 cases of Tables 7-14.
 #include "core/files.h"
+#include "core/parallel.h"
 #include "experiments/common.h"
 #include "experiments/experiments.h"
 #include "experiments/tables_21_22.h"
@@ -20,15 +21,25 @@ ExperimentReport experiment_3b(const RobotModel& robot, bool avoiding) {
   int agree = 0, n = 0;
   std::vector<CaseOutcome> outcomes;
   TrialTally tally;
-  for (const Json& c : data.at("cases")) {
+  const Json& cases = data.at("cases");
+  std::vector<Scene> scenes;
+  for (const Json& c : cases) {
     Scene scene = table_scene(data);
-    const std::string id = c.at("id").get<std::string>();
-    const JsonField field(c, file, id);
+    const JsonField field(c, file, c.at("id").get<std::string>());
     scene.objects.push_back({"box", field.at("box_position").vec3(), Vec3(18, 18, 12), "yellow"});
     const JsonField obstacle = field.at("obstacle");
     scene.obstacles.push_back(
         {"obstacle", obstacle.at("position").vec3(), obstacle.at("size").vec3(), "blue"});
-    const PushTrial trial = push_trial(robot, scene, data, id, tally, avoiding);
+    scenes.push_back(std::move(scene));
+  }
+  const std::vector<PushTrial> trials = sweep(
+      scenes.size(), [&](std::size_t i) { return push_trial(robot, scenes[i], data, avoiding); },
+      default_sweep("3b cases"));
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Json& c = cases[i];
+    const std::string id = c.at("id").get<std::string>();
+    const PushTrial& trial = trials[i];
+    tally.add(id, trial.trials);
     const Plan& plan = trial.plan;
     const std::string reported = reported_decision(c.at("reported"));
     const std::string evaluation = c.at("appendix_c").value("evaluation", "");

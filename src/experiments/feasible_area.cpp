@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/files.h"
+#include "core/parallel.h"
 #include "experiments/common.h"
 #include "experiments/experiments.h"
 
@@ -57,23 +58,41 @@ ExperimentReport experiment_fig98(const RobotModel& robot, bool avoiding,
                {"obstacle", "position", "obstacle size", "cells", "right", "left", "both", "refuse",
                 "refuse %"});
   const char* kDecisions[] = {"right", "left", "both", "refuse"};
-  for (const Panel& panel : panels(data, file)) {
+  struct Cell98 {
+    const Panel* panel;
+    double x, y;
+  };
+  const std::vector<Panel> all = panels(data, file);
+  std::vector<Cell98> grid_cells;
+  for (const Panel& panel : all)
+    for (double x = grid.x_min; x <= grid.x_max + 1e-9; x += grid.step)
+      for (double y = grid.y_min; y <= grid.y_max + 1e-9; y += grid.step)
+        grid_cells.push_back({&panel, x, y});
+  const std::vector<Plan> plans = sweep(
+      grid_cells.size(),
+      [&](std::size_t i) {
+        const Cell98& c = grid_cells[i];
+        Scene scene = table_scene(data);
+        const Vec3 at(c.x, c.y, scene.table_z);
+        scene.objects.push_back({"box", at, box_size, "yellow"});
+        if (c.panel->size != "none")
+          scene.obstacles.push_back(
+              {"obstacle", at + c.panel->offset, c.panel->obstacle_size, "blue"});
+        return plan_push(robot, scene, data, avoiding, false);
+      },
+      default_sweep("fig98 cells"));
+  std::size_t next = 0;
+  for (const Panel& panel : all) {
     std::map<std::string, int> tally;
     int n = 0;
-    for (double x = grid.x_min; x <= grid.x_max + 1e-9; x += grid.step)
-      for (double y = grid.y_min; y <= grid.y_max + 1e-9; y += grid.step) {
-        Scene scene = table_scene(data);
-        const Vec3 at(x, y, scene.table_z);
-        scene.objects.push_back({"box", at, box_size, "yellow"});
-        if (panel.size != "none")
-          scene.obstacles.push_back({"obstacle", at + panel.offset, panel.obstacle_size, "blue"});
-        const Plan plan = plan_push(robot, scene, data, avoiding, false);
-        const std::string decision = decision_of(plan);
-        ++tally[decision];
-        ++n;
-        cells.add({panel.size, panel.position, size_text(panel.obstacle_size), x, y, decision,
-                   verdicts(plan)});
-      }
+    for (; next < grid_cells.size() && grid_cells[next].panel == &panel; ++next) {
+      const Plan& plan = plans[next];
+      const std::string decision = decision_of(plan);
+      ++tally[decision];
+      ++n;
+      cells.add({panel.size, panel.position, size_text(panel.obstacle_size), grid_cells[next].x,
+                 grid_cells[next].y, decision, verdicts(plan)});
+    }
     const double refuse = n ? 100.0 * tally["refuse"] / n : 0;
     counts.add({panel.size, panel.position, size_text(panel.obstacle_size), n, tally["right"],
                 tally["left"], tally["both"], tally["refuse"], Cell(refuse, 1)});

@@ -1,0 +1,38 @@
+#include "core/parallel.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace cogil {
+
+int sweep_threads() {
+  if (const char* env = std::getenv("COGIL_THREADS")) {
+    const int n = std::atoi(env);
+    if (n > 0) return n;
+  }
+  const unsigned cores = std::thread::hardware_concurrency();
+  return cores > 0 ? static_cast<int>(cores) : 1;
+}
+
+SweepOptions default_sweep(std::string label) {
+  SweepOptions options;
+  options.label = std::move(label);
+  const char* env = std::getenv("COGIL_PROGRESS");
+  options.progress = env ? std::string(env) == "1" : isatty(STDERR_FILENO) == 1;
+  return options;
+}
+
+void print_progress(const SweepOptions& options, std::size_t done, std::size_t total) {
+  std::fprintf(stderr, "\r%s: %zu/%zu", options.label.c_str(), done, total);
+  if (done == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+void end_progress_line() {
+  std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+}  // namespace cogil

@@ -1,0 +1,91 @@
+#include "core/parallel.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace cogil {
+namespace {
+
+TEST(Sweep, ResultsComeInTheCasesOrderWhateverTheThreads) {
+  for (int threads : {1, 2, 7}) {
+    SweepOptions options;
+    options.threads = threads;
+    const std::vector<long> squares = sweep(
+        1000, [](std::size_t i) { return static_cast<long>(i * i); }, options);
+    ASSERT_EQ(squares.size(), 1000u);
+    for (std::size_t i = 0; i < squares.size(); ++i)
+      ASSERT_EQ(squares[i], static_cast<long>(i * i));
+  }
+}
+
+TEST(Sweep, EveryCaseRunsOnceAndOnSeveralThreads) {
+  SweepOptions options;
+  options.threads = 4;
+  std::mutex mutex;
+  std::vector<int> runs(200, 0);
+  std::vector<std::thread::id> ids;
+  (void)sweep(
+      runs.size(),
+      [&](std::size_t i) {
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        const std::lock_guard lock(mutex);
+        ++runs[i];
+        ids.push_back(std::this_thread::get_id());
+        return 0;
+      },
+      options);
+  for (int r : runs) EXPECT_EQ(r, 1);
+  std::sort(ids.begin(), ids.end());
+  EXPECT_GT(std::unique(ids.begin(), ids.end()) - ids.begin(), 1);
+}
+
+TEST(Sweep, TheFirstExceptionIsRethrownAfterAllStop) {
+  SweepOptions options;
+  options.threads = 3;
+  EXPECT_THROW((void)sweep(
+                   100,
+                   [](std::size_t i) -> int {
+                     if (i == 17) throw std::invalid_argument("case 17");
+                     return 0;
+                   },
+                   options),
+               std::invalid_argument);
+}
+
+TEST(Sweep, ProgressGoesToStderrOnlyWhenAskedAndAfterItsDelay) {
+  SweepOptions options;
+  options.threads = 2;
+  options.label = "cases";
+  options.progress = true;
+  options.progress_after_s = 0;
+  testing::internal::CaptureStderr();
+  (void)sweep(
+      5, [](std::size_t i) { return i; }, options);
+  const std::string shown = testing::internal::GetCapturedStderr();
+  EXPECT_NE(shown.find("cases: 5/5\n"), std::string::npos) << shown;
+  options.progress_after_s = 3600;
+  testing::internal::CaptureStderr();
+  (void)sweep(
+      5, [](std::size_t i) { return i; }, options);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  options.progress = false;
+  options.progress_after_s = 0;
+  testing::internal::CaptureStderr();
+  (void)sweep(
+      5, [](std::size_t i) { return i; }, options);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
+TEST(Sweep, ThreadsComeFromTheEnvironmentWhenSet) {
+  ::setenv("COGIL_THREADS", "3", 1);
+  EXPECT_EQ(sweep_threads(), 3);
+  ::setenv("COGIL_THREADS", "none", 1);
+  EXPECT_GE(sweep_threads(), 1);
+  ::unsetenv("COGIL_THREADS");
+}
+
+}  // namespace
+}  // namespace cogil
