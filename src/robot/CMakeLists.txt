@@ -1,7 +1,12 @@
 cogil_module(robot SOURCES robot_model.cpp urdf_reader.cpp kinematics.cpp
              DEPS cogil::core Eigen3::Eigen)
 target_link_libraries(cogil_robot PRIVATE tinyxml2::tinyxml2)
-
+if(COGIL_FUZZ)
+  # The URDF fuzzer traces the readers' comparisons, not those of the IK that solves each arm's
+  # home: traced, they were 59 % of an input's time.
+  set_source_files_properties(kinematics.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp
+                                                        SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 
 cogil_test(robot_test
            SOURCES test/urdf_reader_test.cpp test/kinematics_test.cpp test/reachability_test.cpp
