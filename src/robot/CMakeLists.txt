@@ -2,10 +2,12 @@ cogil_module(robot SOURCES robot_model.cpp urdf_reader.cpp kinematics.cpp
              DEPS cogil::core Eigen3::Eigen)
 target_link_libraries(cogil_robot PRIVATE tinyxml2::tinyxml2)
 if(COGIL_FUZZ)
-  # The URDF fuzzer traces the readers' comparisons, not those of the IK that solves each arm's
-  # home: traced, they were 59 % of an input's time.
-  set_source_files_properties(kinematics.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp
-                                                        SKIP_UNITY_BUILD_INCLUSION ON)
+  # The fuzzers explore the readers, not the IK that solves each arm's home when a model is built:
+  # instrumented, its iterations on odd arms were nearly all of an input's time (URDF fuzzer:
+  # 78 exec/s). It runs under ASan and UBSan in make test-sanitize (the robot tests' IK sweeps).
+  set_source_files_properties(kinematics.cpp PROPERTIES COMPILE_OPTIONS
+                              "-fno-sanitize=fuzzer-no-link,address,undefined"
+                              SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
 cogil_test(robot_test
