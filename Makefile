@@ -6,7 +6,7 @@
 # make figures: Fig. 98's feasible area (cogil experiment fig98, drawn with matplotlib) in out/figures/.
 # make demo-ros: the pushing scenario across the ROS 1 nodes (roscore on loopback).
 # make fuzz FUZZ_SECONDS=N: every libFuzzer harness of fuzz/ for N s each (clang, in build-fuzz/).
-# make test-sanitize: the fast tests built with ASan + UBSan (g++, in build-asan/; not yet in .ci/run).
+# make test-sanitize: the fast tests built with ASan + UBSan (g++, in build-asan/; .ci/run runs it).
 PACKAGES := cmake g++ make libeigen3-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev \
             libgtest-dev libbenchmark-dev libtinyxml2-dev libmujoco-dev libqhull-dev \
             pkg-config pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev espeak-ng sox \
