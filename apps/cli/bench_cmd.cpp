@@ -27,8 +27,9 @@ double median_us(F&& f, int repeats) {
 
 }  // namespace
 
-// Medians of the pipeline stages on Experiment 3A's setting (Location 2: right arm fails, left
-// succeeds), against Table 24's BSG, BGRA, BGLA, IRSRA, IRSLA.
+// Medians of the pipeline stages for a push of a box in front of the robot (the right arm's plan
+// passes, so plan_us generates and rehearses one arm; bg/irs time each arm alone), against
+// Table 24's BSG, BGRA, BGLA, IRSRA, IRSLA.
 void add_bench_command(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("bench", "Time the pipeline stages (medians, microseconds)");
