@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/parallel.h"
 #include "executive/plan_report.h"
 #include "experiments/experiments.h"
 #include "experiments/learning_experiments.h"
@@ -100,6 +101,13 @@ PushTrial push_trial(const RobotModel& robot, const Scene& scene, const Json& da
   t.plan = plan_push(robot, scene, data, avoiding, true);
   t.trials = arm_trials(robot, scene, scene.objects.front(), t.plan);
   return t;
+}
+
+std::vector<PushTrial> push_trials(const RobotModel& robot, const std::vector<Scene>& scenes,
+                                   const Json& data, bool avoiding, const std::string& label) {
+  return sweep(
+      scenes.size(), [&](std::size_t i) { return push_trial(robot, scenes[i], data, avoiding); },
+      default_sweep(label));
 }
 
 std::string reported_decision(const Json& reported) {

@@ -39,6 +39,9 @@ struct PushTrial {
 // Plans and executes one case (safe to run for several cases at once: experiments sweep them).
 PushTrial push_trial(const RobotModel& robot, const Scene& scene, const Json& data,
                      bool avoiding = false);
+// push_trial for every scene, swept across the cores; the trials in the scenes' order.
+std::vector<PushTrial> push_trials(const RobotModel& robot, const std::vector<Scene>& scenes,
+                                   const Json& data, bool avoiding, const std::string& label);
 std::string reported_decision(const Json& reported);
 
 }  // namespace cogil::experiment

@@ -2,7 +2,6 @@
 #include <cstdio>
 
 #include "core/files.h"
-#include "core/parallel.h"
 #include "experiments/common.h"
 #include "experiments/experiments.h"
 
@@ -26,9 +25,7 @@ ExperimentReport experiment_3a(const RobotModel& robot, bool avoiding) {
                              Vec3(18, 18, 12), "yellow"});
     scenes.push_back(std::move(scene));
   }
-  const std::vector<PushTrial> trials = sweep(
-      scenes.size(), [&](std::size_t i) { return push_trial(robot, scenes[i], data, avoiding); },
-      default_sweep("3a locations"));
+  const std::vector<PushTrial> trials = push_trials(robot, scenes, data, avoiding, "3a locations");
   for (std::size_t i = 0; i < locations.size(); ++i) {
     const Json& loc = locations[i];
     const Box& box = scenes[i].objects.front();

@@ -1,6 +1,5 @@
 // Experiment 3B: push the box to the right past an obstacle, the 128 cases of Tables 7-14.
 #include "core/files.h"
-#include "core/parallel.h"
 #include "experiments/common.h"
 #include "experiments/experiments.h"
 #include "experiments/tables_21_22.h"
@@ -32,9 +31,7 @@ ExperimentReport experiment_3b(const RobotModel& robot, bool avoiding) {
         {"obstacle", obstacle.at("position").vec3(), obstacle.at("size").vec3(), "blue"});
     scenes.push_back(std::move(scene));
   }
-  const std::vector<PushTrial> trials = sweep(
-      scenes.size(), [&](std::size_t i) { return push_trial(robot, scenes[i], data, avoiding); },
-      default_sweep("3b cases"));
+  const std::vector<PushTrial> trials = push_trials(robot, scenes, data, avoiding, "3b cases");
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Json& c = cases[i];
     const std::string id = c.at("id").get<std::string>();
