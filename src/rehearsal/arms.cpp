@@ -61,17 +61,26 @@ double capsule_gap(const LinkCapsule& x, const LinkCapsule& y) {
   return segment_distance(x.a, x.b, y.a, y.b) - x.radius - y.radius;
 }
 
+ArmPoints arm_points(const KinematicsWorkspace& ws, int dof) {
+  ArmPoints points;
+  for (int i = 0; i < dof; ++i) points[i] = ws.joint_positions[i];
+  points[dof] = ws.tool_position;
+  return points;
+}
+
+double largest_motion(const ArmPoints& from, const ArmPoints& to, int dof) {
+  double most = (to[dof] - from[dof]).norm();
+  for (int i = 0; i < dof; ++i) most = std::max(most, (to[i] - from[i]).norm());
+  return most;
+}
+
 double largest_motion(const RobotModel& model, Arm arm, const JointVector& q0,
                       const JointVector& q1, KinematicsWorkspace& ws) {
   const int dof = model.arm(arm).dof;
   forward_kinematics(model, arm, q0, ws);
-  std::array<Vec3, kMaxArmDof + 1> before;
-  for (int i = 0; i < dof; ++i) before[i] = ws.joint_positions[i];
-  before[dof] = ws.tool_position;
+  const ArmPoints before = arm_points(ws, dof);
   forward_kinematics(model, arm, q1, ws);
-  double most = (ws.tool_position - before[dof]).norm();
-  for (int i = 0; i < dof; ++i) most = std::max(most, (ws.joint_positions[i] - before[i]).norm());
-  return most;
+  return largest_motion(before, arm_points(ws, dof), dof);
 }
 
 std::vector<double> via_point_times(const std::vector<BehaviorMotion>& motion, double settle_time) {

@@ -41,7 +41,12 @@ ArmCapsules link_capsules(const ArmModel& arm, const KinematicsWorkspace& ws);
 // The gap between two capsules' surfaces (cm); negative when they overlap.
 double capsule_gap(const LinkCapsule& x, const LinkCapsule& y);
 
+// The joints' and the tool point's positions that `ws` holds (after forward_kinematics).
+using ArmPoints = std::array<Vec3, kMaxArmDof + 1>;
+ArmPoints arm_points(const KinematicsWorkspace& ws, int dof);
+
 // The farthest any joint or the tool point moves between two configurations (cm).
+double largest_motion(const ArmPoints& from, const ArmPoints& to, int dof);
 double largest_motion(const RobotModel& model, Arm arm, const JointVector& q0,
                       const JointVector& q1, KinematicsWorkspace& ws);
 

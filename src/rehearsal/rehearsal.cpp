@@ -1,7 +1,5 @@
 #include "rehearsal/rehearsal.h"
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "rehearsal/arms.h"
@@ -75,22 +73,6 @@ ArmReach arm_reach(const RobotModel& model, Arm arm) {
   for (const ArmLink& l : a.links)
     if (l.to < a.dof) reach.arm += (p[l.to] - p[l.from]).norm();
   return reach;
-}
-
-// The joints' and the tool point's positions that `ws` holds (after forward_kinematics).
-using ArmPoints = std::array<Vec3, kMaxArmDof + 1>;
-ArmPoints arm_points(const KinematicsWorkspace& ws, int dof) {
-  ArmPoints points;
-  for (int i = 0; i < dof; ++i) points[i] = ws.joint_positions[i];
-  points[dof] = ws.tool_position;
-  return points;
-}
-
-// largest_motion between two configurations whose points are known.
-double largest_motion(const ArmPoints& from, const ArmPoints& to, int dof) {
-  double most = (to[dof] - from[dof]).norm();
-  for (int i = 0; i < dof; ++i) most = std::max(most, (to[i] - from[i]).norm());
-  return most;
 }
 
 bool reachable_region(const ArmReach& r, const WorkspaceParameters& w, const Vec3& p) {

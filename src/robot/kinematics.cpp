@@ -57,7 +57,6 @@ bool converged(const Residual& res, const IkOptions& options) {
          res.axis_error <= options.axis_tolerance;
 }
 
-// The Jacobian of the residual: tool point rows, then w (axis_k x a) rows (d a / d q_k).
 // The tool Jacobian at the configuration whose forward kinematics `ws` holds.
 void fill_jacobian(int dof, KinematicsWorkspace& ws) {
   for (int k = dof; k < kMaxArmDof; ++k) ws.jacobian.col(k).setZero();
@@ -68,7 +67,8 @@ void fill_jacobian(int dof, KinematicsWorkspace& ws) {
   }
 }
 
-// The residual's Jacobian at the configuration whose forward kinematics `ws` holds.
+// The Jacobian of the residual: tool point rows, then w (axis_k x a) rows (d a / d q_k), at the
+// configuration whose forward kinematics `ws` holds.
 template <int N>
 Eigen::Matrix<double, 6, N> residual_jacobian(const ToolTarget& target, double w,
                                               KinematicsWorkspace& ws) {
