@@ -39,7 +39,7 @@ TEST(Jsgf, EveryLexiconPhraseIsInTheGrammarInDictionarySpelling) {
       EXPECT_NE(jsgf.find(spelled), std::string::npos) << p.spoken;
     }
   EXPECT_EQ(jsgf.find("yo-yo"), std::string::npos);
-  EXPECT_NE(jsgf.find("public <utterance> = <command> | <cue>;"), std::string::npos);
+  EXPECT_NE(jsgf.find("public <utterance> = <command> | <cue> | <answer>;"), std::string::npos);
   for (const Form& f : forms()) EXPECT_NE(jsgf.find("<form" + f.equation + ">"), std::string::npos);
 }
 
