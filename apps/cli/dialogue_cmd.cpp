@@ -8,13 +8,15 @@
 // the dialogue as the demonstration.
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include "apps/cli/common.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "robot/robot_model.h"
-#include "speech/listen.h"
+#include "speech/live.h"
 #include "speech/speaker.h"
+#include "speech/speaker_profile.h"
 #include "teaching/acquire.h"
 #include "teaching/dialogue_lines.h"
 
@@ -26,6 +28,11 @@ const RobotModel& stream_robot() {
   return robot;
 }
 
+std::string lowercase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
 bool is_wav(const std::string& line) {
   return line.size() > 4 && line.compare(line.size() - 4, 4, ".wav") == 0;
 }
@@ -34,7 +41,8 @@ bool is_wav(const std::string& line) {
 
 void add_dialogue_command(CLI::App& app) {
   struct Options {
-    std::string library, scene, speak, skeleton, frames, cues, arm = "right";
+    std::string library, scene, speak, skeleton, frames, cues, arm = "right", speaker, audio;
+    int rate = kRecognizerRate;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -48,6 +56,10 @@ void add_dialogue_command(CLI::App& app) {
   cmd->add_option("--arm", options->arm, "The teacher's arm")
       ->check(CLI::IsMember({"right", "left"}));
   cmd->add_option("--cues", options->cues, "Timed lines (TIME SENTENCE) instead of stdin");
+  cmd->add_option("--speaker", options->speaker, "A speaker profile (cogil listen --calibrate)");
+  cmd->add_option("--audio", options->audio,
+                  "Turns spoken on an audio stream: - for stdin (WAV or raw, as cogil listen -)");
+  cmd->add_option("--rate", options->rate, "Sample rate of a raw --audio stream, Hz");
   cmd->add_flag("--json", options->json, "Print one JSON document at the end");
   cmd->callback([options] {
     if (options->skeleton.empty() != options->cues.empty())
@@ -61,6 +73,10 @@ void add_dialogue_command(CLI::App& app) {
       if (!options->scene.empty()) stream->scene = read_scene(options->scene);
       cues = read_timed_lines(options->cues);
     }
+    if (!options->audio.empty() && stream)
+      throw CLI::ValidationError("--audio", "--audio and --cues do not go together");
+    const ListenOptions listen_options =
+        options->speaker.empty() ? ListenOptions{} : read_speaker_options(options->speaker);
     std::optional<DialogueWorld> world;
     if (!options->scene.empty())  // a bad scene is bad input at once
       world = DialogueWorld{read_scene(options->scene), options->scene,
@@ -90,33 +106,28 @@ void add_dialogue_command(CLI::App& app) {
       if (cue && cue->kind == CueKind::ready && dialogue.recording()) ready_at = t;
       return said;
     };
-    std::size_t next_cue = 0;
-    for (std::string raw; stream ? next_cue < cues.size() : bool(std::getline(std::cin, raw));) {
-      std::optional<double> at;
-      if (stream) {
-        at = cues[next_cue].t;
-        raw = cues[next_cue++].text;
+    std::string pending;  // the sentence asked back, waiting for "yes" or "no"
+    const auto answer = [&](bool yes, std::optional<double> at, Json& turn) -> std::string {
+      if (pending.empty()) return "I did not ask anything.";
+      const std::string sentence = std::exchange(pending, "");
+      return yes ? say(sentence, at, turn) : "Then please say it again.";
+    };
+    // A hearing whose runner-up came close is asked back ("Did you say ...?"); "yes" then acts on
+    // it, "no" asks for the command again.
+    const auto hear = [&](const ListenResult& heard, std::optional<double> at,
+                          Json& turn) -> std::string {
+      turn["heard"] = heard.understood() ? Json(heard.text) : Json();
+      if (!heard.understood()) return "I did not understand: " + heard.reason + ".";
+      if (heard.answer) return answer(*heard.answer, at, turn);
+      pending.clear();
+      if (heard.confirm) {
+        pending = heard.text;
+        turn["runner_up"] = heard.runner_up;
+        return "Did you say \"" + heard.text + "\"?";
       }
-      const std::string line = trimmed(raw);
-      if (line.empty() || line[0] == '#') continue;
-      Json turn = {{"human", line}};
-      if (at) turn["t"] = *at;
-      std::string said;
-      if (is_wav(line)) {
-        ListenResult heard;
-        try {
-          heard = listen(line);
-        } catch (const InputError& e) {
-          heard.reason = e.what();
-        }
-        turn["heard"] = heard.understood() ? Json(heard.text) : Json();
-        said = heard.understood() ? say(heard.text, at, turn)
-                                  : "I did not understand: " + heard.reason + ".";
-      } else if (stream) {
-        said = say(line, at, turn);
-      } else {
-        said = dialogue_turn(dialogue, line);
-      }
+      return say(heard.text, at, turn);
+    };
+    const auto finish_turn = [&](Json& turn, const std::string& said) {
       turn["robot"] = said;
       if (!options->speak.empty()) {
         char name[16];
@@ -135,6 +146,53 @@ void add_dialogue_command(CLI::App& app) {
         if (turn.contains("seen")) std::cout << turn["seen"].get<std::string>() << "\n";
         std::cout << said << "\n" << std::flush;
       }
+    };
+    if (!options->audio.empty()) {  // every utterance of the stream is a turn
+      std::ifstream file;
+      if (options->audio != "-") {
+        file.open(options->audio, std::ios::binary);
+        if (!file) throw_input_error(options->audio, "", "", "cannot be opened");
+      }
+      AudioStream audio(options->audio == "-" ? std::cin : file,
+                        options->audio == "-" ? "stdin" : options->audio, options->rate);
+      Recognizer recognizer;
+      listen_live(audio, recognizer, listen_options, {}, [&](const LiveResult& live) {
+        Json turn = {{"human", "(speech " + std::to_string(live.start_s) + "-" +
+                                   std::to_string(live.end_s) + " s)"}};
+        finish_turn(turn, hear(live.result, std::nullopt, turn));
+      });
+    }
+    std::size_t next_cue = 0;
+    for (std::string raw; options->audio.empty() &&
+                          (stream ? next_cue < cues.size() : bool(std::getline(std::cin, raw)));) {
+      std::optional<double> at;
+      if (stream) {
+        at = cues[next_cue].t;
+        raw = cues[next_cue++].text;
+      }
+      const std::string line = trimmed(raw);
+      if (line.empty() || line[0] == '#') continue;
+      Json turn = {{"human", line}};
+      if (at) turn["t"] = *at;
+      std::string said;
+      if (is_wav(line)) {
+        ListenResult heard;
+        try {
+          heard = listen(line, listen_options);
+        } catch (const InputError& e) {
+          heard.reason = e.what();
+        }
+        said = hear(heard, at, turn);
+      } else if (const auto yes = parse_answer(lowercase(line)); yes && !pending.empty()) {
+        said = answer(*yes, at, turn);
+      } else if (stream) {
+        pending.clear();
+        said = say(line, at, turn);
+      } else {
+        pending.clear();
+        said = dialogue_turn(dialogue, line);
+      }
+      finish_turn(turn, said);
     }
     if (options->json) print_json({{"turns", turns}, {"learned", dialogue.learned()}});
   });

@@ -1,34 +1,99 @@
-// `cogil listen FILE.wav`: a recorded utterance to a parsed command (speech/listen.h). What was
-// not a sentence of the grammar is reported as not understood (exit status 0, "parsed": null);
-// a file that is not a readable WAV is bad input (exit status 2).
+// `cogil listen FILE.wav | -`: a recorded utterance, or a live stream on stdin cut into
+// utterances, to parsed commands (speech/listen.h, speech/live.h). What was not a sentence of the
+// grammar is reported as not understood (exit status 0, "parsed": null); audio that cannot be
+// read is bad input (exit status 2). `cogil listen --calibrate DIR` adapts the thresholds to one
+// speaker and writes them to a profile file that --speaker reads.
+#include <cstdio>
+#include <filesystem>
+
 #include "apps/cli/common.h"
-#include "speech/listen.h"
+#include "speech/live.h"
+#include "speech/speaker_profile.h"
 
 namespace cogil::cli {
+namespace {
+
+void print_text(const ListenResult& result) {
+  if (!result.understood()) {
+    std::cout << "I did not understand: " << result.reason << "\n";
+    return;
+  }
+  std::cout << "heard: \"" << result.text << "\"";
+  if (result.cue) std::cout << " (dialogue cue " << to_string(result.cue->kind) << ")";
+  if (!result.runner_up.empty()) {
+    char margin[32];
+    std::snprintf(margin, sizeof margin, "%.1f", result.runner_up_margin);
+    std::cout << (result.confirm ? "; did you say it, or " : "; runner-up ") << "\""
+              << result.runner_up << "\" (" << margin << " nats behind)"
+              << (result.confirm ? "?" : "");
+  }
+  std::cout << "\n";
+  if (result.command) std::cout << "  parsed: " << to_json(*result.command).dump() << "\n";
+}
+
+}  // namespace
 
 void add_listen_command(CLI::App& app) {
   struct Options {
-    std::string wav;
+    std::string wav, calibrate, out, speaker;
+    int rate = kRecognizerRate;
+    double end_ms = VadOptions{}.end_ms;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "listen", "Recognise a spoken command in a WAV file (PocketSphinx, the command grammar)");
-  cmd->add_option("wav", options->wav, "16-bit PCM WAV, mono or stereo, any common rate")
-      ->required();
-  cmd->add_flag("--json", options->json, "Print one JSON document");
+      "listen", "Recognise spoken commands in a WAV file or a stream on stdin (PocketSphinx)");
+  cmd->add_option("wav", options->wav,
+                  "16-bit PCM WAV (mono or stereo, any common rate), or - for a stream on stdin");
+  cmd->add_option("--rate", options->rate,
+                  "Sample rate of a raw stream on stdin (16-bit little-endian mono), Hz");
+  cmd->add_option("--end-ms", options->end_ms, "Silence that ends an utterance in a stream, ms")
+      ->check(CLI::Range(50.0, 5000.0));
+  cmd->add_option("--speaker", options->speaker, "A speaker profile written by --calibrate");
+  cmd->add_option("--calibrate", options->calibrate,
+                  "Calibrate to the speaker of DIR's recordings (DIR/key.txt or file names)");
+  cmd->add_option("--out", options->out, "Where --calibrate writes the profile (DIR/speaker.json)");
+  cmd->add_flag("--json", options->json, "Print JSON (one document; one line per utterance for -)");
   cmd->callback([options] {
-    const ListenResult result = listen(options->wav);
-    if (options->json) return print_json(to_json(result));
-    if (!result.understood()) {
-      std::cout << "I did not understand: " << result.reason << "\n";
-    } else if (result.cue) {
-      std::cout << "heard: \"" << result.text << "\" (dialogue cue " << to_string(result.cue->kind)
-                << ")\n";
-    } else {
-      std::cout << "heard: \"" << result.text << "\"\n  parsed: " << to_json(*result.command).dump()
-                << "\n";
+    if (options->wav.empty() == options->calibrate.empty())
+      throw CLI::ValidationError("listen", "give a WAV file, - or --calibrate DIR");
+    const ListenOptions listen_options =
+        options->speaker.empty() ? ListenOptions{} : read_speaker_options(options->speaker);
+    if (!options->calibrate.empty()) {
+      const auto recordings = read_calibration_set(options->calibrate);
+      const std::string out =
+          options->out.empty()
+              ? (std::filesystem::path(options->calibrate) / "speaker.json").string()
+              : options->out;
+      Recognizer recognizer;
+      const SpeakerProfile profile = calibrate_speaker(recognizer, recordings, listen_options);
+      write_speaker_profile(out, profile);
+      if (options->json) return print_json(to_json(profile));
+      std::cout << "calibrated on " << recordings.size() << " recordings: max_normalized_gap "
+                << profile.options.max_normalized_gap << " (was "
+                << listen_options.max_normalized_gap << "), written to " << out << "\n";
+      return;
     }
+    if (options->wav != "-") {
+      const ListenResult result = listen(options->wav, listen_options);
+      if (options->json) return print_json(to_json(result));
+      return print_text(result);
+    }
+    AudioStream stream(std::cin, "stdin", options->rate);
+    Recognizer recognizer;
+    VadOptions vad;
+    vad.end_ms = options->end_ms;
+    listen_live(stream, recognizer, listen_options, vad, [&](const LiveResult& live) {
+      if (options->json) {
+        std::cout << to_json(live).dump() << std::endl;
+        return;
+      }
+      char when[64];
+      std::snprintf(when, sizeof when, "[%.2f-%.2f s] ", live.start_s, live.end_s);
+      std::cout << when;
+      print_text(live.result);
+      std::cout << std::flush;
+    });
   });
 }
 

@@ -129,7 +129,9 @@ std::string command_jsgf() {
   g << ";\n<this_is> = that's | that is | this is;\n"
        "<cue> = <this_is> the <ordinal> demonstration | i am ready | stop recording"
        " | <this_is> the end of the demonstrations;\n";
-  g << "public <utterance> = <command> | <cue>;\n";
+  // The answer to the dialogue's "did you say ...?" (README "Speech").
+  g << "<answer> = yes | no;\n";
+  g << "public <utterance> = <command> | <cue> | <answer>;\n";
   return g.str();
 }
 
@@ -143,7 +145,7 @@ std::vector<std::string> grammar_words() {
         if (seen.insert(w).second) words.push_back(w);
   }
   for (const std::string& sentence : cue_sentences())
-    for (const std::string& w : split(sentence + " that is this"))
+    for (const std::string& w : split(sentence + " that is this yes no"))
       if (seen.insert(w).second) words.push_back(w);
   return words;
 }

@@ -28,6 +28,21 @@ Levels measure_levels(const Audio& audio) {
   return levels;
 }
 
+namespace {
+
+// Whether `text` means what `heard` understood (same goal, object and direction, or the same
+// cue); nullopt when it is no whole sentence of the grammar (an n-best path cut short).
+std::optional<bool> same_meaning(const ListenResult& heard, const std::string& text) {
+  if (const auto cue = parse_dialogue_cue(text))
+    return heard.cue && heard.cue->kind == cue->kind && heard.cue->ordinal == cue->ordinal;
+  const Expected<Command> c = try_parse_command(text);
+  if (!c) return std::nullopt;
+  return heard.command && heard.command->goal == c->goal && heard.command->object == c->object &&
+         heard.command->direction == c->direction;
+}
+
+}  // namespace
+
 const char* to_string(Rejection rejection) {
   switch (rejection) {
     case Rejection::none:
@@ -51,8 +66,21 @@ ListenResult understand(Recognizer& recognizer, const Audio& input, const Listen
   if (input.sample_rate != kRecognizerRate)
     resampled = {resample(input.samples, input.sample_rate, kRecognizerRate), kRecognizerRate};
   const Audio& audio = input.sample_rate == kRecognizerRate ? input : resampled;
+  const Levels levels = measure_levels(audio);
+  if (is_speech_level(levels, options))
+    return judge(recognizer.decode(audio.samples), levels, options);
+  return judge({}, levels, options);
+}
+
+bool is_speech_level(const Levels& levels, const ListenOptions& options) {
+  return levels.loudest_dbfs >= options.min_loudest_dbfs &&
+         levels.loudest_dbfs - levels.floor_dbfs >= options.min_contrast_db;
+}
+
+ListenResult judge(Decoding decoding, const Levels& levels, const ListenOptions& options) {
   ListenResult r;
-  r.levels = measure_levels(audio);
+  r.levels = levels;
+  r.decoding = std::move(decoding);
   auto reject = [&r](Rejection why, std::string reason) {
     r.rejection = why;
     r.reason = std::move(reason);
@@ -62,19 +90,33 @@ ListenResult understand(Recognizer& recognizer, const Audio& input, const Listen
     return reject(Rejection::silence, "nothing was said (the recording is silent)");
   if (r.levels.loudest_dbfs - r.levels.floor_dbfs < options.min_contrast_db)
     return reject(Rejection::steady_noise, "nothing was said (only steady background noise)");
-  r.decoding = recognizer.decode(audio.samples);
   r.text = written_text(r.decoding.hypothesis);
   if (r.text.empty())
     return reject(Rejection::no_sentence, "no command of the grammar fits what was said");
-  if (r.decoding.gap_per_frame() > options.max_gap_per_frame)
+  if (r.decoding.normalized_gap() > options.max_normalized_gap)
     return reject(Rejection::off_grammar, "what was said does not sound like \"" + r.text + "\"");
-  if ((r.cue = parse_dialogue_cue(r.text))) return r;
-  try {
-    r.command = parse_command(r.text);
-  } catch (const InputError& e) {
-    return reject(Rejection::unparsable, e.what());
+  if ((r.answer = parse_answer(r.text))) return r;
+  if (!(r.cue = parse_dialogue_cue(r.text))) {
+    const Expected<Command> command = try_parse_command(r.text);
+    if (!command) return reject(Rejection::unparsable, command.error());
+    r.command = *command;
+  }
+  for (const Alternative& a : r.decoding.alternatives) {
+    const std::string text = written_text(a.sentence);
+    if (!same_meaning(r, text).value_or(true)) {
+      r.runner_up = text;
+      r.runner_up_margin = a.margin;
+      r.confirm = a.margin < options.confirm_margin;
+      break;
+    }
   }
   return r;
+}
+
+std::optional<bool> parse_answer(const std::string& text) {
+  if (text == "yes") return true;
+  if (text == "no") return false;
+  return std::nullopt;
 }
 
 ListenResult listen(const std::string& wav_path, const ListenOptions& options) {
@@ -91,11 +133,17 @@ Json to_json(const ListenResult& r) {
       {"text", r.text},
       {"understood", r.understood()},
       {"parsed", r.command ? to_json(*r.command) : Json()},
+      {"answer", r.answer ? Json(*r.answer ? "yes" : "no") : Json()},
       {"cue", r.cue ? Json{{"kind", to_string(r.cue->kind)}, {"ordinal", r.cue->ordinal}} : Json()},
       {"rejection", to_string(r.rejection)},
       {"reason", r.reason},
+      {"runner_up", r.runner_up.empty() ? Json() : Json(r.runner_up)},
+      {"runner_up_margin", r.runner_up_margin},
+      {"confirm", r.confirm},
       {"scores",
-       {{"gap_per_frame", d.gap_per_frame()},
+       {{"normalized_gap", d.normalized_gap()},
+        {"phone_loop_per_frame", d.phone_loop_per_frame()},
+        {"gap_per_frame", d.gap_per_frame()},
         {"grammar", d.grammar_score},
         {"phone_loop", d.phone_loop_score},
         {"frames", d.frames},

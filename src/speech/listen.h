@@ -20,14 +20,16 @@ struct Levels {
 };
 Levels measure_levels(const Audio& audio);
 
-// Thresholds. The gap's 2.5 nats per frame lies above every command of the espeak-ng test set
-// (largest 2.39, median 0.61) and below all but 6 of its 160 off-task utterances (median 3.8); on
-// eight voices the test set does not use, commands reach 2.4-3.0 while off-task speech starts at
-// 2.34 (1 of 96 accepted): a compromise for voices it was not calibrated on.
+// Thresholds. max_normalized_gap is set on the calibration voices (test_set.h: four espeak-ng
+// Klatt voices and flite's kal16, clean and in 15 dB noise): above all but 0.5 % of their
+// commands, below all but 2 of their 156 off-task sentences that the grammar could fit. A
+// speaker's calibration (speaker.h) moves it and confirm_margin.
 struct ListenOptions {
-  double min_loudest_dbfs = -50;   // quieter than this is silence
-  double min_contrast_db = 10;     // loudest minus floor: less is steady noise, not speech
-  double max_gap_per_frame = 2.5;  // Decoding::gap_per_frame above this: not a grammar sentence
+  double min_loudest_dbfs = -50;    // quieter than this is silence
+  double min_contrast_db = 10;      // loudest minus floor: less is steady noise, not speech
+  double max_normalized_gap = 0.9;  // Decoding::normalized_gap above this: not a grammar sentence
+  // A runner-up sentence with another meaning within this many nats of the best: ask.
+  double confirm_margin = 8;
 };
 
 enum class Rejection { none, silence, steady_noise, no_sentence, off_grammar, unparsable };
@@ -36,12 +38,18 @@ const char* to_string(Rejection rejection);
 struct ListenResult {
   std::string text;                // the decoded sentence in written spelling ("yo-yo")
   std::optional<Command> command;  // a command of eqs 52-53, or ...
-  std::optional<DialogueCue> cue;  // ... a cue of the learning dialogue (Appendix E)
+  std::optional<DialogueCue> cue;  // ... a cue of the learning dialogue (Appendix E), or ...
+  std::optional<bool> answer;      // ... "yes" or "no", the answer to "did you say ...?"
   Rejection rejection = Rejection::none;
   std::string reason;  // why not understood, one sentence
+  // The best other sentence of the n-best list that parses to another command or cue (written
+  // spelling; "" if none), and its distance in nats below the best.
+  std::string runner_up;
+  double runner_up_margin = 0;
+  bool confirm = false;  // understood, but the runner-up is within confirm_margin: ask first
   Decoding decoding;
   Levels levels;
-  bool understood() const { return command.has_value() || cue.has_value(); }
+  bool understood() const { return command || cue || answer; }
 };
 
 // Decodes the audio (resampled to 16 kHz if need be) with `recognizer` and decides whether it
@@ -49,13 +57,23 @@ struct ListenResult {
 ListenResult understand(Recognizer& recognizer, const Audio& audio,
                         const ListenOptions& options = {});
 
+// The decision alone, on a decoding made already: understand() is decode() then judge().
+bool is_speech_level(const Levels& levels, const ListenOptions& options);
+ListenResult judge(Decoding decoding, const Levels& levels, const ListenOptions& options);
+
+// "yes" -> true, "no" -> false, else nullopt.
+std::optional<bool> parse_answer(const std::string& text);
+
 // Reads the WAV (read_utterance: throws InputError for bad files) and understands it with a
 // recogniser built on first use and shared by later calls, one call at a time.
 ListenResult listen(const std::string& wav_path, const ListenOptions& options = {});
 
-// {"text", "understood", "parsed" (to_json(Command) or null), "cue" ({"kind", "ordinal"} or
+// {"text", "understood", "parsed" (to_json(Command) or null), "answer" ("yes", "no" or null), "cue"
+// ({"kind", "ordinal"} or
 //  null), "rejection", "reason",
-//  "scores": {"gap_per_frame", "grammar", "phone_loop", "frames", "word_frames", "decode_ms",
+//  "runner_up" (text or null), "runner_up_margin", "confirm",
+//  "scores": {"normalized_gap", "phone_loop_per_frame", "gap_per_frame", "grammar", "phone_loop",
+//  "frames", "word_frames", "decode_ms",
 //             "loudest_dbfs", "floor_dbfs"}}
 Json to_json(const ListenResult& result);
 

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "speech/jsgf.h"
@@ -25,11 +26,13 @@ namespace fs = std::filesystem;
 
 constexpr const char* kGrammarSearch = "commands";
 constexpr const char* kPhoneSearch = "phones";
+constexpr const char* kSentenceSearch = "sentence";
 // PocketSphinx keeps path scores shifted right by SENSCR_SHIFT (10 bits, its hmm.h).
 constexpr double kScoreScale = 1 << 10;
 
 struct Segment {
-  std::string word;
+  std::string word;   // base word: "the"
+  std::string entry;  // the dictionary entry of the pronunciation taken: "the(2)"
   int first = 0, last = 0;
   double score = 0;  // nats
 };
@@ -77,9 +80,19 @@ struct TemporaryFile {
   }
 };
 
+int phone_count(std::string_view line) {  // "the(2) DH IY" -> 2
+  std::istringstream in{std::string(line)};
+  std::string token;
+  int n = -1;
+  while (in >> token) ++n;
+  return std::max(n, 1);
+}
+
 // The grammar's words (every pronunciation) in a temporary dictionary: PocketSphinx then loads
-// 60 entries instead of 135 000. Throws naming the first word the full dictionary lacks.
-fs::path small_dictionary(const fs::path& full_dict, const std::vector<std::string>& words) {
+// 60 entries instead of 135 000. Throws naming the first word the full dictionary lacks. Fills
+// `phones` with the number of phones of each entry.
+fs::path small_dictionary(const fs::path& full_dict, const std::vector<std::string>& words,
+                          std::unordered_map<std::string, int>& phones) {
   const std::unordered_set<std::string_view> wanted(words.begin(), words.end());
   std::unordered_set<std::string_view> found;
   std::string text;
@@ -88,6 +101,7 @@ fs::path small_dictionary(const fs::path& full_dict, const std::vector<std::stri
     if (wanted.count(word)) {
       found.insert(word);
       (text += line) += '\n';
+      phones[std::string(line.substr(0, line.find_first_of(" \t")))] = phone_count(line);
     }
   });
   for (const std::string& w : words)
@@ -146,7 +160,8 @@ std::string run_pass(ps_decoder_t* ps, const char* search, std::span<const std::
   segments.clear();
   for (ps_seg_t* seg = ps_seg_iter(ps); seg; seg = ps_seg_next(seg)) {
     Segment s;
-    s.word = base_word(ps_seg_word(seg));
+    s.entry = ps_seg_word(seg);
+    s.word = base_word(s.entry);
     ps_seg_frames(seg, &s.first, &s.last);
     std::int32_t ascr = 0, lscr = 0, lback = 0;
     ps_seg_prob(seg, &ascr, &lscr, &lback);
@@ -156,6 +171,28 @@ std::string run_pass(ps_decoder_t* ps, const char* search, std::span<const std::
   std::int32_t best = 0;
   const char* hyp = ps_get_hyp(ps, &best);
   return hyp ? hyp : "";
+}
+
+// The sentences of the n-best list other than `best`, each once, with their path scores'
+// distance below the best path's in nats.
+std::vector<Alternative> alternatives(ps_decoder_t* ps, const std::string& best) {
+  constexpr int kLongest = 60;  // n-best entries looked at (many differ only in timing)
+  constexpr std::size_t kKept = 5;
+  std::vector<Alternative> found;
+  std::optional<std::int32_t> top;
+  int seen = 0;
+  ps_nbest_t* nb = ps_nbest(ps);
+  for (; nb && seen < kLongest && found.size() < kKept; nb = ps_nbest_next(nb), ++seen) {
+    std::int32_t score = 0;
+    const char* hyp = ps_nbest_hyp(nb, &score);
+    if (!top) top = score;
+    if (!hyp || best == hyp) continue;
+    if (std::none_of(found.begin(), found.end(),
+                     [&](const Alternative& a) { return a.sentence == hyp; }))
+      found.push_back({hyp, logmath_log_to_ln(ps_get_logmath(ps), *top - score) * kScoreScale});
+  }
+  if (nb) ps_nbest_free(nb);
+  return found;
 }
 
 }  // namespace
@@ -186,9 +223,12 @@ double Decoding::worst_word_gap() const {
 struct Recognizer::Decoder {
   ps_decoder_t* grammar = nullptr;
   ps_decoder_t* phones = nullptr;
+  ps_decoder_t* wide = nullptr;  // the grammar with beams 1e20 wider, for when `grammar` fails
+  std::unordered_map<std::string, int> phone_counts;  // dictionary entry -> its phones
   ~Decoder() {
     if (grammar) ps_free(grammar);
     if (phones) ps_free(phones);
+    if (wide) ps_free(wide);
   }
 };
 
@@ -201,7 +241,7 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
   std::optional<TemporaryFile> dict;
   if (options.jsgf.empty()) {
     options.jsgf = command_jsgf();
-    dict.emplace(small_dictionary(full_dict, grammar_words()));
+    dict.emplace(small_dictionary(full_dict, grammar_words(), decoder_->phone_counts));
   }
   const std::string dict_path = dict ? dict->path.string() : full_dict.string();
   // Beams wider than PocketSphinx's defaults (1e-48, 7e-29, 1e-48): with those, a long sentence
@@ -210,9 +250,27 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
   std::vector<std::string> args = {"-hmm",   hmm.string(), "-dict",  dict_path,
                                    "-logfn", "/dev/null",  "-beam",  "1e-60",
                                    "-wbeam", "1e-40",      "-pbeam", "1e-60"};
-  args.insert(args.end(), options.extra_args.begin(), options.extra_args.end());
+  for (std::size_t i = 0; i + 1 < options.extra_args.size(); i += 2) {  // replace or add
+    const auto it = std::find(args.begin(), args.end(), options.extra_args[i]);
+    if (it != args.end()) {
+      *(it + 1) = options.extra_args[i + 1];
+    } else {
+      args.insert(args.end(), {options.extra_args[i], options.extra_args[i + 1]});
+    }
+  }
   decoder_->grammar = make_decoder(args);
   if (ps_set_jsgf_string(decoder_->grammar, kGrammarSearch, options.jsgf.c_str()) < 0)
+    throw std::runtime_error("PocketSphinx rejected the command grammar");
+  // A long sentence in an unfamiliar voice can still lose its path ("can you push the ball while
+  // avoiding the obstacle or keep similar dynamics", espeak-ng's en-us at 175 words a minute):
+  // a second pass with beams 1e20 wider finds it, at twice the time, only when the first fails.
+  std::vector<std::string> wide_args = args;
+  for (const char* beam : {"-beam", "-pbeam", "-wbeam"}) {
+    auto it = std::find(wide_args.begin(), wide_args.end(), beam) + 1;
+    *it = std::to_string(std::stod(*it) * 1e-20);
+  }
+  decoder_->wide = make_decoder(wide_args);
+  if (ps_set_jsgf_string(decoder_->wide, kGrammarSearch, options.jsgf.c_str()) < 0)
     throw std::runtime_error("PocketSphinx rejected the command grammar");
   // Context-independent phones, no phone language model: every phone may follow every other.
   args.insert(args.end(), {"-allphone_ci", "yes"});
@@ -225,7 +283,7 @@ Recognizer::~Recognizer() = default;
 Recognizer::Recognizer(Recognizer&&) noexcept = default;
 Recognizer& Recognizer::operator=(Recognizer&&) noexcept = default;
 
-Decoding Recognizer::decode(std::span<const std::int16_t> samples) {
+Decoding Recognizer::decode(std::span<const std::int16_t> samples, const std::string& sentence) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::int16_t> audio = dithered(samples);
   Decoding d;
@@ -234,16 +292,32 @@ Decoding Recognizer::decode(std::span<const std::int16_t> samples) {
   // normalise the cepstra alike.
   auto phone_pass = std::async(std::launch::async,
                                [&] { run_pass(decoder_->phones, kPhoneSearch, audio, phones); });
-  d.hypothesis = run_pass(decoder_->grammar, kGrammarSearch, audio, words);
-  d.frames = ps_get_n_frames(decoder_->grammar);
+  const char* search = kGrammarSearch;
+  if (!sentence.empty()) {
+    const std::string jsgf = "#JSGF V1.0;\ngrammar known;\npublic <s> = " + sentence + ";\n";
+    if (ps_set_jsgf_string(decoder_->grammar, kSentenceSearch, jsgf.c_str()) < 0)
+      throw std::runtime_error("PocketSphinx rejected the sentence \"" + sentence + "\"");
+    search = kSentenceSearch;
+  }
+  ps_decoder_t* grammar = decoder_->grammar;
+  d.hypothesis = run_pass(grammar, search, audio, words);
+  if (d.hypothesis.empty() && sentence.empty())
+    d.hypothesis = run_pass(grammar = decoder_->wide, kGrammarSearch, audio, words);
+  d.frames = ps_get_n_frames(grammar);
+  if (!d.hypothesis.empty() && sentence.empty())
+    d.alternatives = alternatives(grammar, d.hypothesis);
   phone_pass.get();
+  const auto phone_count_of = [this](const std::string& entry) {
+    const auto it = decoder_->phone_counts.find(entry);
+    return it == decoder_->phone_counts.end() ? 1 : it->second;
+  };
   if (!d.hypothesis.empty()) {  // else no sentence fits: nothing to compare
     for (const Segment& s : words) d.grammar_score += s.score;
     for (const Segment& p : phones) d.phone_loop_score += p.score;
     for (const Segment& s : words)
       if (is_word(s.word))
-        d.words.push_back(
-            {s.word, s.first, s.last, s.score, score_within(phones, s.first, s.last)});
+        d.words.push_back({s.word, s.first, s.last, s.score, score_within(phones, s.first, s.last),
+                           phone_count_of(s.entry)});
   }
   d.decode_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -27,8 +27,14 @@ struct WordScore {
   int first_frame = 0, last_frame = 0;  // 10 ms frames, inclusive
   double grammar_score = 0;             // of the word's phones on the grammar's path
   double phone_loop_score = 0;          // of the phone loop's best phones over the same frames
+  int phones = 1;                       // in the pronunciation the grammar's path took
   int frames() const { return last_frame - first_frame + 1; }
   double gap_per_frame() const { return (phone_loop_score - grammar_score) / frames(); }
+};
+
+struct Alternative {
+  std::string sentence;
+  double margin = 0;
 };
 
 struct Decoding {
@@ -38,6 +44,10 @@ struct Decoding {
   double grammar_score = 0;     // the grammar's whole best path (silences included)
   double phone_loop_score = 0;  // the best phone sequence, any phones, same frames
   double decode_ms = 0;         // wall time of both passes
+  // The other word sequences of the grammar's n-best list, best first (dictionary spelling; a
+  // sequence may stop short of a whole sentence), each with how much worse its path scores than
+  // the best one's, in nats (>= 0).
+  std::vector<Alternative> alternatives;
 
   int word_frames() const;
   // How much worse than free phones the grammar explains the frames of its words, per frame:
@@ -45,6 +55,13 @@ struct Decoding {
   double gap_per_frame() const;
   // The same for the word that fits worst (one wrong word in an otherwise fitting sentence).
   double worst_word_gap() const;
+  // How well the acoustic model fits this voice at all: the phone loop's score per frame
+  // (nats, <= 0; lower for a voice, speed or room the model knows less).
+  double phone_loop_per_frame() const { return frames ? phone_loop_score / frames : 0.0; }
+  // The acceptance score: gap_per_frame() less the voice's misfit -phone_loop_per_frame(). A
+  // voice the model fits badly widens the gap of every sentence it says, grammatical or not;
+  // the misfit takes most of that widening out (README "Speech").
+  double normalized_gap() const { return gap_per_frame() + phone_loop_per_frame(); }
 };
 
 // Owns one decoder; not thread-safe (use one per thread). Movable, not copyable.
@@ -59,7 +76,9 @@ class Recognizer {
   Recognizer(const Recognizer&) = delete;
   Recognizer& operator=(const Recognizer&) = delete;
 
-  Decoding decode(std::span<const std::int16_t> samples_16k);
+  // With `sentence` (dictionary spelling, words of the grammar) the grammar pass is held to that
+  // one sentence: its fit to audio of known text.
+  Decoding decode(std::span<const std::int16_t> samples_16k, const std::string& sentence = "");
 
  private:
   struct Decoder;

@@ -42,7 +42,7 @@ Format parse_format(const std::string& b, std::size_t at, std::uint32_t size,
   if (f.channels < 1 || f.channels > 2)
     throw_input_error(path, "channels", std::to_string(f.channels),
                       "is not supported; expected 1 or 2");
-  if (f.rate < 4000 || f.rate > 192000)
+  if (f.rate < kMinSampleRate || f.rate > kMaxSampleRate)
     throw_input_error(path, "sample rate", std::to_string(f.rate) + " Hz",
                       "is not supported; expected 4000 to 192000 Hz");
   return f;
@@ -55,6 +55,11 @@ std::string seconds_text(double s) {
 }
 
 }  // namespace
+
+PcmFormat parse_pcm_format(const std::string& fmt_chunk, const std::string& where) {
+  const Format f = parse_format(fmt_chunk, 0, static_cast<std::uint32_t>(fmt_chunk.size()), where);
+  return {f.channels, static_cast<int>(f.rate)};
+}
 
 Audio read_wav(const std::string& path, double max_seconds) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);

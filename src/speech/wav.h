@@ -26,6 +26,17 @@ Audio read_wav(const std::string& path, double max_seconds = 3600.0);
 // read_wav limited to kMaxUtteranceSeconds, resampled to 16 kHz.
 Audio read_utterance(const std::string& path);
 
+// The lowest and highest sample rates accepted anywhere (WAV headers, --rate).
+inline constexpr int kMinSampleRate = 4000, kMaxSampleRate = 192000;
+
+// A WAV file's "fmt " chunk, checked as read_wav checks it: 16-bit PCM, 1 or 2 channels, a rate
+// from kMinSampleRate to kMaxSampleRate. Throws InputError naming `where`.
+struct PcmFormat {
+  int channels = 1;
+  int sample_rate = kRecognizerRate;
+};
+PcmFormat parse_pcm_format(const std::string& fmt_chunk, const std::string& where);
+
 // Writes mono 16-bit PCM. Throws InputError when the file cannot be written.
 void write_wav(const std::string& path, const Audio& audio);
 

@@ -2,11 +2,14 @@
 // listens, a real SQLite library learns.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/test/cli_run.h"
+#include "speech/resample.h"
 #include "speech/speaker.h"
 #include "speech/wav.h"
 
@@ -56,6 +59,111 @@ TEST(ListenCli, BadFilesExitWithStatusTwoAndOneLineNamingTheFile) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
   }
+}
+
+// Three commands on stdin as one raw 16 kHz stream with silence between: three JSON lines, in
+// order. The same stream behind a WAV header (its data size unknown, as arecord writes it).
+TEST(ListenCli, AStreamOnStdinGivesOneLinePerCommandInOrder) {
+  TempDir dir("listen_stream");
+  const char* said[] = {"push the box to the right", "release the toy", "reach the ball"};
+  std::vector<std::int16_t> stream(8000, 0);
+  for (const char* text : said) {
+    speak(text, dir / "s.wav", {"en-us+klatt", 150, 35});
+    Audio a = read_wav(dir / "s.wav");
+    a.samples = resample(a.samples, a.sample_rate, 16000);
+    stream.insert(stream.end(), a.samples.begin(), a.samples.end());
+    stream.resize(stream.size() + 16000, 0);
+  }
+  std::string raw;
+  for (std::int16_t v : stream) raw += {static_cast<char>(v & 0xFF), static_cast<char>(v >> 8)};
+  write_file(dir / "stream.raw", raw);
+  write_wav(dir / "stream.wav", {stream, 16000});
+  for (const char* input : {"stream.raw", "stream.wav"}) {
+    const CliRun r = run_with_input("listen - --json", dir / input);
+    ASSERT_EQ(r.status, 0) << input << ": " << r.err;
+    std::istringstream lines(r.out);
+    std::vector<json> results;
+    for (std::string line; std::getline(lines, line);) results.push_back(json::parse(line));
+    ASSERT_EQ(results.size(), std::size(said)) << input << ": " << r.out;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      EXPECT_EQ(results[i]["text"], said[i]) << input;
+      EXPECT_EQ(results[i]["understood"], true) << input;
+      EXPECT_LT(results[i]["start"].get<double>(), results[i]["end"].get<double>());
+      if (i) {
+        EXPECT_GT(results[i]["start"].get<double>(), results[i - 1]["end"].get<double>());
+      }
+    }
+  }
+}
+
+TEST(ListenCli, BadStreamsAndCalibrationSetsExitWithStatusTwoAndOneLine) {
+  TempDir dir("listen_stream_bad");
+  write_file(dir / "text.txt", "push the box to the right\n");
+  std::string noise;
+  for (int i = 0; i < 16000; ++i) noise += {static_cast<char>(i * 37), static_cast<char>(i % 7)};
+  write_file(dir / "noise.raw", noise);
+  std::filesystem::create_directories(dir / "nokey");
+  write_wav(dir / "nokey/take1.wav", {std::vector<std::int16_t>(16000, 0), 16000});
+  std::filesystem::create_directories(dir / "empty");
+  const std::pair<std::string, std::string> cases[] = {
+      {"listen -", dir / "text.txt"},
+      {"listen - --rate 1000", dir / "noise.raw"},
+      {"listen - --rate 400000", dir / "noise.raw"},
+      {"listen --calibrate " + (dir / "nokey"), dir / "text.txt"},
+      {"listen --calibrate " + (dir / "empty"), dir / "text.txt"}};
+  for (const auto& [args, input] : cases) {
+    const CliRun r = run_with_input(args, input);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << args << ": " << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "nokey/speaker.json"));
+}
+
+// Calibration from file names writes a profile that listen then reads; a profile whose
+// confirm_margin is wide makes the dialogue ask back before it acts, and "yes" acts.
+TEST(ListenCli, CalibrationWritesAProfileThatListenAndTheDialogueUse) {
+  TempDir dir("listen_calibrate");
+  std::filesystem::create_directories(dir / "me");
+  const Voice me{"en-us+f3", 150, 60};
+  for (const char* text : {"push the box to the right", "grasp the toy", "reach the ball",
+                           "release the box", "i am ready"}) {
+    std::string name = text;
+    std::replace(name.begin(), name.end(), ' ', '_');
+    speak(text, dir / ("me/" + name + ".wav"), me);
+  }
+  const CliRun cal = run_cogil("listen --calibrate " + (dir / "me") + " --json");
+  ASSERT_EQ(cal.status, 0) << cal.err;
+  const json profile = json::parse(cal.out);
+  EXPECT_EQ(profile["sentences"].size(), 5u);
+  EXPECT_GE(profile["max_normalized_gap"].get<double>(), 0.9);
+  ASSERT_TRUE(std::filesystem::exists(dir / "me/speaker.json"));
+  speak("push the box to the left", dir / "left.wav", me);
+  const CliRun heard = run_cogil("listen " + (dir / "left.wav") + " --speaker " +
+                                 (dir / "me/speaker.json") + " --json");
+  ASSERT_EQ(heard.status, 0) << heard.err;
+  EXPECT_EQ(json::parse(heard.out)["parsed"]["goal"], "pushing left") << heard.out;
+
+  json wide = profile;
+  wide["confirm_margin"] = 1e6;
+  write_file(dir / "ask.json", wide.dump());
+  const std::string db = table4_library(dir);
+  speak("push the box to the right", dir / "right.wav", {"en-us+klatt", 150, 35});
+  write_file(dir / "script.txt", dir / "right.wav" + "\nyes\n");
+  const CliRun talk =
+      run_with_input("dialogue --library " + db + " --speaker " + (dir / "ask.json") + " --json",
+                     dir / "script.txt");
+  ASSERT_EQ(talk.status, 0) << talk.err;
+  const json turns = json::parse(talk.out)["turns"];
+  ASSERT_EQ(turns.size(), 2u) << talk.out;
+  EXPECT_EQ(turns[0]["robot"], "Did you say \"push the box to the right\"?") << turns[0];
+  EXPECT_FALSE(turns[0]["runner_up"].get<std::string>().empty());
+  EXPECT_NE(turns[1]["robot"].get<std::string>().find("pushing right"), std::string::npos)
+      << turns[1];
+  EXPECT_NE(turns[1]["robot"], "I did not ask anything.");
+  const CliRun bad =
+      run_cogil("listen " + (dir / "left.wav") + " --speaker " + (dir / "script.txt"));
+  EXPECT_EQ(bad.status, 2) << bad.err;
 }
 
 // Appendix E by voice: the teacher's sentences are WAV files, the demonstrations are files, the

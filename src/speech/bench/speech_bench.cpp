@@ -2,9 +2,11 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "speech/listen.h"
+#include "speech/live.h"
 #include "speech/resample.h"
 #include "speech/speaker.h"
 #include "speech/wav.h"
@@ -42,6 +44,53 @@ void BM_UnderstandLongCommand(benchmark::State& state) {
                      "keeping similar dynamics");
 }
 BENCHMARK(BM_UnderstandLongCommand)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+std::string stream_of(const Audio& command, double silence_s) {
+  std::vector<std::int16_t> s(static_cast<std::size_t>(0.5 * kRecognizerRate), 0);
+  s.insert(s.end(), command.samples.begin(), command.samples.end());
+  s.resize(s.size() + static_cast<std::size_t>(silence_s * kRecognizerRate), 0);
+  std::string bytes;
+  for (std::int16_t v : s) bytes += {static_cast<char>(v & 0xFF), static_cast<char>(v >> 8)};
+  return bytes;
+}
+
+// The delay from a command's end on a live stream to its result: the silence the detector
+// waits for (VadOptions::end_ms, in stream time) plus the wall time of understanding it once
+// the end is detected. The iteration time reported is that delay (goal: under 300 ms).
+void BM_LiveResultDelay(benchmark::State& state) {
+  Recognizer recognizer;
+  const std::string bytes = stream_of(spoken("push the box to the right"), 1.0);
+  double waited_ms = 0, understand_ms = 0;
+  for (auto _ : state) {
+    std::istringstream in(bytes);
+    AudioStream stream(in, "bench");
+    double delay_s = 0;
+    listen_live(stream, recognizer, {}, {}, [&](const LiveResult& r) {
+      if (!r.result.understood())
+        state.SkipWithError(("not understood: " + r.result.reason).c_str());
+      waited_ms = 1000 * (r.closed_s - r.end_s);
+      understand_ms = r.understand_ms;
+      delay_s = r.closed_s - r.end_s + r.understand_ms / 1000;
+    });
+    state.SetIterationTime(delay_s);
+  }
+  state.counters["end_wait_ms"] = waited_ms;
+  state.counters["understand_ms"] = understand_ms;
+}
+BENCHMARK(BM_LiveResultDelay)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(10);
+
+// The detector alone over a minute of audio (an hour is 60 times this).
+void BM_SegmenterMinute(benchmark::State& state) {
+  std::vector<std::int16_t> minute(60 * kRecognizerRate);
+  for (std::size_t i = 0; i < minute.size(); ++i)
+    minute[i] = static_cast<std::int16_t>((i / 16000) % 6 < 1 ? (i * 7919) % 8000 - 4000
+                                                              : (i * 31) % 41 - 20);
+  for (auto _ : state) {
+    Segmenter segmenter(kRecognizerRate);
+    benchmark::DoNotOptimize(segmenter.feed(minute));
+  }
+}
+BENCHMARK(BM_SegmenterMinute)->Unit(benchmark::kMillisecond);
 
 void BM_Resample22050To16000(benchmark::State& state) {  // 3 s of audio
   std::vector<std::int16_t> in(22050 * 3);

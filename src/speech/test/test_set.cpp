@@ -1,6 +1,8 @@
 #include "test_set.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -10,6 +12,8 @@
 #include <stdexcept>
 #include <thread>
 #include "core/test/paths.h"
+
+#include "speech/wav.h"
 
 namespace cogil::speech_test {
 namespace {
@@ -57,7 +61,106 @@ const std::string& room_noise() {  // 30 s of pink noise, made once
   return path;
 }
 
+// Mean power of the frames within 30 dB of the loudest ones: the active speech level.
+double speech_power(const std::vector<std::int16_t>& samples, std::size_t frame) {
+  std::vector<double> power;
+  for (std::size_t at = 0; at + frame <= samples.size(); at += frame) {
+    double e = 0;
+    for (std::size_t i = at; i < at + frame; ++i) e += double(samples[i]) * samples[i];
+    power.push_back(e / static_cast<double>(frame));
+  }
+  if (power.empty()) return 0;
+  std::vector<double> sorted = power;
+  std::sort(sorted.begin(), sorted.end());
+  const double loud = sorted[sorted.size() * 98 / 100];
+  double sum = 0;
+  int n = 0;
+  for (double p : power)
+    if (p >= loud * 1e-3) sum += p, ++n;
+  return n ? sum / n : 0;
+}
+
+// `speech` plus pink noise scaled to `snr_db` below the speech's active level.
+void add_noise(const std::string& speech_wav, double snr_db, const std::string& out) {
+  Audio speech = read_wav(speech_wav);
+  const Audio noise = read_wav(room_noise());
+  const double ps = speech_power(speech.samples, 220);
+  double pn = 0;
+  for (std::int16_t v : noise.samples) pn += double(v) * v;
+  pn /= static_cast<double>(noise.samples.size());
+  const double gain = std::sqrt(ps / pn / std::pow(10.0, snr_db / 10));
+  for (std::size_t i = 0; i < speech.samples.size(); ++i) {
+    const double v = speech.samples[i] + gain * noise.samples[i % noise.samples.size()];
+    speech.samples[i] = static_cast<std::int16_t>(std::clamp(std::lround(v), -32768L, 32767L));
+  }
+  write_wav(out, speech);
+}
+
+void synthesize(const std::string& text, const SynthVoice& voice, const std::string& out) {
+  if (voice.synthesizer == SynthVoice::Synthesizer::espeak)
+    return speak(text, out, {voice.name, voice.speed, voice.pitch});
+  const std::string raw = out + ".flite.wav";
+  char stretch[16];
+  std::snprintf(stretch, sizeof stretch, "%.2f", voice.speed / 100.0);
+  run({"flite", "-voice", voice.name, "--setf", std::string("duration_stretch=") + stretch, "-t",
+       text, "-o", raw});
+  run({"sox", "-R", "-V1", raw, "-r", "22050", "-b", "16", out});
+  fs::remove(raw);
+}
+
 }  // namespace
+
+std::string SynthVoice::label() const {
+  return std::string(synthesizer == Synthesizer::espeak ? "espeak:" : "flite:") + name + "@" +
+         std::to_string(speed);
+}
+
+// Calibration: the four Klatt voices of the first test set and flite's kal16. Held out: other
+// espeak-ng voices (formant variants, British, faster and slower) and flite's other voices,
+// slowed and sped up, and its 8 kHz kal (telephone band).
+const std::vector<SynthVoice>& calibration_voices() {
+  using S = SynthVoice::Synthesizer;
+  static const std::vector<SynthVoice> voices = {{S::espeak, "en-us+klatt", 150, 35},
+                                                 {S::espeak, "en-us+klatt3", 135, 80},
+                                                 {S::espeak, "en-us+klatt4", 170, 55},
+                                                 {S::espeak, "en-us+klatt5", 190, 70},
+                                                 {S::flite, "kal16", 100, 50}};
+  return voices;
+}
+
+const std::vector<SynthVoice>& held_out_voices() {
+  using S = SynthVoice::Synthesizer;
+  static const std::vector<SynthVoice> voices = {{S::espeak, "en-us", 175, 50},
+                                                 {S::espeak, "en-gb", 130, 50},
+                                                 {S::espeak, "en-us+f3", 150, 60},
+                                                 {S::espeak, "en-us+m3", 200, 45},
+                                                 {S::espeak, "en-us+klatt2", 115, 40},
+                                                 {S::flite, "slt", 100, 50},
+                                                 {S::flite, "awb", 130, 50},
+                                                 {S::flite, "rms", 85, 50},
+                                                 {S::flite, "kal", 120, 50}};
+  return voices;
+}
+
+std::string spoken_wav(const std::string& text, const SynthVoice& voice, bool noisy) {
+  const std::string key = voice.label() + "|" + std::to_string(voice.pitch) + "|" + text;
+  const std::string clean = scratch_dir() + "/" + fnv1a(key) + ".wav";
+  if (!fs::exists(clean)) {
+    const std::string tmp = unique_name(clean);
+    synthesize(text, voice, tmp);
+    fs::rename(tmp, clean);
+  }
+  if (!noisy) return clean;
+  const std::string out = scratch_dir() + "/" + fnv1a(key) + "-snr15.wav";
+  if (!fs::exists(out)) {
+    const std::string echo = unique_name(out) + ".echo.wav", tmp = unique_name(out);
+    run({"sox", "-R", "-V1", "-v", "0.8", clean, "-b", "16", echo, "reverb", "40", "50", "60"});
+    add_noise(echo, 15, tmp);
+    fs::remove(echo);
+    fs::rename(tmp, out);
+  }
+  return out;
+}
 
 std::string scratch_dir() {
   const std::string dir = test::binary_dir() + "/speech_test_audio";

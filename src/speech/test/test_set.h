@@ -25,6 +25,24 @@ const std::vector<std::string>& off_task_sentences();
 // SNR), synthesized on first use.
 std::string spoken_wav(const std::string& text, const Voice& voice, bool noisy);
 
+// A voice of either synthesizer: espeak-ng (name, words per minute, pitch) or flite (name,
+// duration stretch in percent: 130 is slower, pitch unused).
+struct SynthVoice {
+  enum class Synthesizer { espeak, flite } synthesizer = Synthesizer::espeak;
+  std::string name;
+  int speed = 160;  // espeak-ng: words per minute; flite: duration stretch in percent
+  int pitch = 50;
+  std::string label() const;  // "espeak:en-us@175" or "flite:slt@130"
+};
+
+// The voices the acceptance thresholds are calibrated on, and voices and speeds they never see.
+const std::vector<SynthVoice>& calibration_voices();
+const std::vector<SynthVoice>& held_out_voices();
+
+// The WAV of `text` in `voice` at 22050 Hz, clean or with a small room's echo and pink noise at
+// 15 dB SNR (measured over the speech's loud frames), synthesized on first use.
+std::string spoken_wav(const std::string& text, const SynthVoice& voice, bool noisy);
+
 // Recordings with no speech: digital silence, faint and loud noise, a hum, a fan, knocks.
 std::vector<std::string> silence_wavs();
 

@@ -1,0 +1,188 @@
+// Acceptance that generalizes (issue 15): thresholds set on the calibration voices, measured on
+// voices and speeds they never saw (two synthesizers, clean and at 15 dB SNR), per voice;
+// calibration to one speaker on five sentences; the runner-up of confusable commands.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+#include "speech/live.h"
+#include "speech/speaker_profile.h"
+#include "test_set.h"
+
+namespace cogil {
+namespace {
+
+using namespace speech_test;
+
+struct Heard {
+  std::string text;
+  std::optional<Command> expected;  // none: off-task, must not be accepted
+  std::string path;
+  Decoding decoding;
+  Levels levels;
+};
+
+bool right(const ListenResult& r, const Command& want) {
+  return r.command && r.command->goal == want.goal && r.command->object == want.object &&
+         r.command->direction == want.direction;
+}
+
+// Decodes every recording once (two threads, a recogniser each); the decisions are taken later.
+void decode_all(std::vector<Heard>& all) {
+  std::vector<Recognizer> recognizers(2);
+  parallel_for(all.size(), 2, [&](std::size_t i, int t) {
+    const Audio a = read_utterance(all[i].path);
+    all[i].levels = measure_levels(a);
+    if (is_speech_level(all[i].levels, {})) all[i].decoding = recognizers[t].decode(a.samples);
+  });
+}
+
+std::vector<Heard> recordings(const SynthVoice& v, const std::vector<Sentence>& commands,
+                              std::size_t off_task) {
+  std::vector<Heard> all;
+  for (bool noisy : {false, true}) {
+    for (const Sentence& s : commands) all.push_back({s.text, s.parts, "", {}, {}});
+    for (std::size_t k = 0; k < off_task; ++k)
+      all.push_back(
+          {off_task_sentences()[k * 3 % off_task_sentences().size()], std::nullopt, "", {}, {}});
+    for (std::size_t i = all.size() - commands.size() - off_task; i < all.size(); ++i)
+      all[i].path = spoken_wav(all[i].text, v, noisy);
+  }
+  return all;
+}
+
+struct Tally {
+  int commands = 0, understood = 0, asked = 0, off_task = 0, accepted = 0;
+};
+
+Tally tally(const std::vector<Heard>& all, const ListenOptions& options) {
+  Tally t;
+  for (const Heard& h : all) {
+    const ListenResult r = judge(h.decoding, h.levels, options);
+    if (h.expected) {
+      ++t.commands;
+      t.understood += right(r, *h.expected);
+      t.asked += r.confirm;
+    } else {
+      ++t.off_task;
+      t.accepted += r.understood();
+    }
+  }
+  return t;
+}
+
+std::vector<Sentence> every_fourth_command() {
+  std::vector<Sentence> chosen;
+  const std::vector<Sentence> all = covering_sentences();
+  for (std::size_t i = 0; i < all.size(); i += 4) chosen.push_back(all[i]);
+  return chosen;
+}
+
+TEST(Generalize, CalibrationAndHeldOutVoicesPerVoice) {
+  const std::vector<Sentence> commands = every_fourth_command();
+  std::map<std::string, Tally> per_voice;
+  Tally sets[2];
+  int set = 0;
+  for (const auto* voices : {&calibration_voices(), &held_out_voices()}) {
+    for (const SynthVoice& v : *voices) {
+      std::vector<Heard> all = recordings(v, commands, 5);
+      decode_all(all);
+      const Tally t = tally(all, {});
+      per_voice[v.label()] = t;
+      std::printf(
+          "%-9s %-24s commands %3d/%3d understood (%d asked back), off-task %d/%d accepted\n",
+          set ? "held-out" : "calib.", v.label().c_str(), t.understood, t.commands, t.asked,
+          t.accepted, t.off_task);
+      Tally& s = sets[set];
+      s.commands += t.commands, s.understood += t.understood, s.asked += t.asked;
+      s.off_task += t.off_task, s.accepted += t.accepted;
+    }
+    ++set;
+  }
+  std::vector<Heard> quiet;
+  for (const std::string& p : silence_wavs()) quiet.push_back({"", std::nullopt, p, {}, {}});
+  decode_all(quiet);
+  const Tally q = tally(quiet, {});
+  for (int i = 0; i < 2; ++i)
+    std::printf("%s: commands %.1f %% understood, off-task %.1f %% accepted\n",
+                i ? "held-out" : "calibration", 100.0 * sets[i].understood / sets[i].commands,
+                100.0 * sets[i].accepted / sets[i].off_task);
+  std::printf("silence and noise: %d/%d accepted\n", q.accepted, q.off_task);
+  EXPECT_GE(sets[0].understood, sets[0].commands * 98 / 100);
+  EXPECT_LE(sets[0].accepted, sets[0].off_task * 2 / 100 + 1);
+  // The held-out voices: negatives as for the calibration voices; commands as far as the
+  // recogniser hears them (README "Speech": most misses are the grammar's own wrong sentence).
+  EXPECT_LE(sets[1].accepted, sets[1].off_task * 2 / 100 + 1);
+  EXPECT_GE(sets[1].understood, sets[1].commands * 88 / 100);
+  EXPECT_EQ(q.accepted, 0);
+}
+
+// A voice whose sentences all sit high: five known sentences move its threshold up, and more of
+// the rest of its commands pass, while its off-task speech stays out.
+TEST(Generalize, CalibrationOnFiveSentencesRaisesAccuracyOnTheRestOfThatVoice) {
+  const SynthVoice voice = held_out_voices()[2];  // espeak-ng en-us+f3 at 150 words a minute
+  std::vector<Sentence> commands = covering_sentences();
+  std::vector<CalibrationRecording> five;
+  for (std::size_t i = 0; i < 5; ++i) {
+    const Sentence s = commands[i * 7];
+    five.push_back({spoken_wav(s.text, voice, false), s.text});
+  }
+  std::vector<Sentence> rest;
+  for (std::size_t i = 0; i < commands.size(); ++i)
+    if (i % 7 != 0 || i >= 35) rest.push_back(commands[i]);
+  std::vector<Heard> all = recordings(voice, rest, 20);
+  decode_all(all);
+  Recognizer recognizer;
+  const SpeakerProfile profile = calibrate_speaker(recognizer, five);
+  const Tally before = tally(all, {}), after = tally(all, profile.options);
+  std::printf(
+      "%s: max_normalized_gap %.2f -> %.2f; commands %d -> %d of %d, off-task %d -> %d of %d\n",
+      voice.label().c_str(), ListenOptions{}.max_normalized_gap, profile.options.max_normalized_gap,
+      before.understood, after.understood, before.commands, before.accepted, after.accepted,
+      before.off_task);
+  EXPECT_GT(profile.options.max_normalized_gap, ListenOptions{}.max_normalized_gap);
+  EXPECT_GT(after.understood, before.understood);
+  // A higher threshold lets some off-task speech of this voice through too (README "Speech").
+  EXPECT_LE(after.accepted, after.off_task / 10);
+  for (const CalibratedSentence& s : profile.sentences) EXPECT_FALSE(s.text.empty());
+}
+
+// Sentences that differ in one short word: the runner-up reported is a sentence of another
+// meaning, its margin is what decides whether to ask, and the partner is usually it.
+TEST(Generalize, ConfusableCommandsReportTheirRunnerUp) {
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"grasp the toy", "drop the toy"},
+      {"lift the box", "drop the box"},
+      {"push the box to the left", "push the box to the right"},
+      {"reach the ball", "reach the box"}};
+  std::vector<Heard> all;
+  for (const SynthVoice& v : calibration_voices())
+    for (const auto& [a, b] : pairs)
+      for (const std::string& s : {a, b})
+        all.push_back({s, parse_command(s), spoken_wav(s, v, false), {}, {}});
+  decode_all(all);
+  int partner = 0, with_runner_up = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const ListenResult r = judge(all[i].decoding, all[i].levels, {});
+    const auto& [a, b] = pairs[(i / 2) % pairs.size()];
+    const std::string& other = all[i].text == a ? b : a;
+    if (r.runner_up.empty()) continue;
+    ++with_runner_up;
+    EXPECT_GE(r.runner_up_margin, 0);
+    EXPECT_EQ(r.confirm, r.runner_up_margin < ListenOptions{}.confirm_margin);
+    const Command c = parse_command(r.runner_up);
+    EXPECT_FALSE(r.command && c.goal == r.command->goal && c.object == r.command->object &&
+                 c.direction == r.command->direction)
+        << r.text << " / " << r.runner_up;
+    partner += r.runner_up == other || (r.text == other && r.runner_up == all[i].text);
+    std::printf("\"%s\" heard \"%s\", runner-up \"%s\" %.1f nats behind%s\n", all[i].text.c_str(),
+                r.text.c_str(), r.runner_up.c_str(), r.runner_up_margin, r.confirm ? " (ask)" : "");
+  }
+  std::printf("runner-up is the one-word partner in %d of %d\n", partner, with_runner_up);
+  EXPECT_GE(with_runner_up, static_cast<int>(all.size()) * 8 / 10);
+  EXPECT_GE(partner, with_runner_up * 6 / 10);
+}
+
+}  // namespace
+}  // namespace cogil
