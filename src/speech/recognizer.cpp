@@ -225,6 +225,7 @@ struct Recognizer::Decoder {
   ps_decoder_t* phones = nullptr;
   ps_decoder_t* wide = nullptr;  // the grammar with beams 1e20 wider, for when `grammar` fails
   std::unordered_map<std::string, int> phone_counts;  // dictionary entry -> its phones
+  double alternatives_below_gap = 0;
   ~Decoder() {
     if (grammar) ps_free(grammar);
     if (phones) ps_free(phones);
@@ -233,6 +234,7 @@ struct Recognizer::Decoder {
 };
 
 Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<Decoder>()) {
+  decoder_->alternatives_below_gap = options.alternatives_below_gap;
   const fs::path dir = options.model_dir;
   const fs::path hmm = dir / "en-us", full_dict = dir / "cmudict-en-us.dict";
   if (!fs::exists(hmm / "mdef"))
@@ -263,15 +265,19 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
     throw std::runtime_error("PocketSphinx rejected the command grammar");
   // A long sentence in an unfamiliar voice can still lose its path ("can you push the ball while
   // avoiding the obstacle or keep similar dynamics", espeak-ng's en-us at 175 words a minute):
-  // a second pass with beams 1e20 wider finds it, at twice the time, only when the first fails.
-  std::vector<std::string> wide_args = args;
-  for (const char* beam : {"-beam", "-pbeam", "-wbeam"}) {
-    auto it = std::find(wide_args.begin(), wide_args.end(), beam) + 1;
-    *it = std::to_string(std::stod(*it) * 1e-20);
+  // a second pass with wider beams (RecognizerOptions::retry_widening) finds it.
+  if (options.retry_widening > 1) {
+    std::vector<std::string> wide_args = args;
+    for (const char* beam : {"-beam", "-pbeam", "-wbeam"}) {
+      auto it = std::find(wide_args.begin(), wide_args.end(), beam) + 1;
+      std::ostringstream beam_value;  // not std::to_string: its %f writes 1e-80 as 0, no beam
+      beam_value << std::stod(*it) / options.retry_widening;
+      *it = beam_value.str();
+    }
+    decoder_->wide = make_decoder(wide_args);
+    if (ps_set_jsgf_string(decoder_->wide, kGrammarSearch, options.jsgf.c_str()) < 0)
+      throw std::runtime_error("PocketSphinx rejected the command grammar");
   }
-  decoder_->wide = make_decoder(wide_args);
-  if (ps_set_jsgf_string(decoder_->wide, kGrammarSearch, options.jsgf.c_str()) < 0)
-    throw std::runtime_error("PocketSphinx rejected the command grammar");
   // Context-independent phones, no phone language model: every phone may follow every other.
   args.insert(args.end(), {"-allphone_ci", "yes"});
   decoder_->phones = make_decoder(args);
@@ -301,11 +307,9 @@ Decoding Recognizer::decode(std::span<const std::int16_t> samples, const std::st
   }
   ps_decoder_t* grammar = decoder_->grammar;
   d.hypothesis = run_pass(grammar, search, audio, words);
-  if (d.hypothesis.empty() && sentence.empty())
+  if (d.hypothesis.empty() && sentence.empty() && decoder_->wide)
     d.hypothesis = run_pass(grammar = decoder_->wide, kGrammarSearch, audio, words);
   d.frames = ps_get_n_frames(grammar);
-  if (!d.hypothesis.empty() && sentence.empty())
-    d.alternatives = alternatives(grammar, d.hypothesis);
   phone_pass.get();
   const auto phone_count_of = [this](const std::string& entry) {
     const auto it = decoder_->phone_counts.find(entry);
@@ -319,6 +323,12 @@ Decoding Recognizer::decode(std::span<const std::int16_t> samples, const std::st
         d.words.push_back({s.word, s.first, s.last, s.score, score_within(phones, s.first, s.last),
                            phone_count_of(s.entry)});
   }
+  // The n-best list of a lattice the grammar fits badly costs up to seconds to read (off-task
+  // speech, or the wide retry's lattice), and its runner-up is asked about only for accepted
+  // speech: it is read for a decoding that some threshold could accept.
+  if (!d.hypothesis.empty() && sentence.empty() && grammar == decoder_->grammar &&
+      d.normalized_gap() <= decoder_->alternatives_below_gap)
+    d.alternatives = alternatives(grammar, d.hypothesis);
   d.decode_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return d;

@@ -19,6 +19,12 @@ struct RecognizerOptions {
   std::string model_dir = default_model_dir();
   std::string jsgf;                     // empty: command_jsgf()
   std::vector<std::string> extra_args;  // more PocketSphinx options: {"-beam", "1e-40"}
+  // When the grammar pass finds no sentence, it is decoded again with its beams this many times
+  // wider (1: no retry).
+  double retry_widening = 1e20;
+  // Decoding::alternatives is read only for a decoding of the first pass with a normalized_gap
+  // at most this: the highest threshold a speaker's calibration sets (speaker_profile.h).
+  double alternatives_below_gap = 1.9;
 };
 
 // One word of the grammar's best sentence. Scores are acoustic log-likelihoods in nats.
@@ -44,7 +50,8 @@ struct Decoding {
   double grammar_score = 0;     // the grammar's whole best path (silences included)
   double phone_loop_score = 0;  // the best phone sequence, any phones, same frames
   double decode_ms = 0;         // wall time of both passes
-  // The other word sequences of the grammar's n-best list, best first (dictionary spelling; a
+  // The other word sequences of the grammar's n-best list (RecognizerOptions::
+  // alternatives_below_gap says when it is read), best first (dictionary spelling; a
   // sequence may stop short of a whole sentence), each with how much worse its path scores than
   // the best one's, in nats (>= 0).
   std::vector<Alternative> alternatives;

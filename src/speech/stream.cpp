@@ -9,12 +9,6 @@ namespace {
 
 constexpr std::size_t kSniffBytes = 4096;
 
-std::uint32_t u32(const std::string& b, std::size_t at) {
-  std::uint32_t v = 0;
-  for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(b[at + i]);
-  return v;
-}
-
 std::string read_bytes(std::istream& in, std::size_t n) {
   std::string bytes(n, '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(n));
@@ -45,7 +39,7 @@ AudioStream::AudioStream(std::istream& in, std::string name, int raw_rate)
       if (chunk.size() < 8)
         throw_input_error(name_, have_format ? "data chunk" : "fmt chunk", "", "is missing");
       const std::string id = chunk.substr(0, 4);
-      const std::uint32_t size = u32(chunk, 4);
+      const std::uint32_t size = little_endian_u32(chunk, 4);
       if (id == "data") {
         if (!have_format) throw_input_error(name_, "data chunk", "", "comes before the fmt chunk");
         return;

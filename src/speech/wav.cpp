@@ -13,9 +13,7 @@ constexpr std::uint16_t kFormatPcm = 1;
 constexpr std::uint16_t kFormatExtensible = 0xFFFE;
 
 std::uint32_t u32(const std::string& b, std::size_t at) {
-  std::uint32_t v = 0;
-  for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(b[at + i]);
-  return v;
+  return little_endian_u32(b, at);
 }
 std::uint16_t u16(const std::string& b, std::size_t at) {
   return static_cast<std::uint16_t>(static_cast<unsigned char>(b[at]) |
@@ -55,6 +53,12 @@ std::string seconds_text(double s) {
 }
 
 }  // namespace
+
+std::uint32_t little_endian_u32(const std::string& b, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(b[at + i]);
+  return v;
+}
 
 PcmFormat parse_pcm_format(const std::string& fmt_chunk, const std::string& where) {
   const Format f = parse_format(fmt_chunk, 0, static_cast<std::uint32_t>(fmt_chunk.size()), where);

@@ -37,6 +37,9 @@ struct PcmFormat {
 };
 PcmFormat parse_pcm_format(const std::string& fmt_chunk, const std::string& where);
 
+// The unsigned 32-bit little-endian number at byte `at` of `bytes` (at + 4 <= bytes.size()).
+std::uint32_t little_endian_u32(const std::string& bytes, std::size_t at);
+
 // Writes mono 16-bit PCM. Throws InputError when the file cannot be written.
 void write_wav(const std::string& path, const Audio& audio);
 

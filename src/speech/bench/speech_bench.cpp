@@ -45,6 +45,20 @@ void BM_UnderstandLongCommand(benchmark::State& state) {
 }
 BENCHMARK(BM_UnderstandLongCommand)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Off-task speech that no sentence of the grammar survives: the grammar pass, the wide-beam retry
+// and the phone loop all run.
+void BM_RejectOffTaskSpeech(benchmark::State& state) {
+  Recognizer recognizer;
+  const Audio audio = spoken("turn on the lights in the kitchen");
+  for (auto _ : state) {
+    ListenResult r = understand(recognizer, audio);
+    if (r.understood()) state.SkipWithError(("understood as " + r.text).c_str());
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["audio_s"] = audio.seconds();
+}
+BENCHMARK(BM_RejectOffTaskSpeech)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 std::string stream_of(const Audio& command, double silence_s) {
   std::vector<std::int16_t> s(static_cast<std::size_t>(0.5 * kRecognizerRate), 0);
   s.insert(s.end(), command.samples.begin(), command.samples.end());

@@ -210,6 +210,22 @@ TEST(Listen, RejectsSilenceAndNoise) {
   std::printf("silence and noise rejected %d/%zu\n", rejected, paths.size());
 }
 
+// A long sentence in a voice unlike the model's loses its only path through the grammar at the
+// usual beams; the retry with wider beams finds it, and without the retry it is lost.
+TEST(Listen, TheWideBeamRetryFindsALongSentenceTheFirstPassLost) {
+  const std::string text =
+      "can you push the ball while avoiding the obstacle or keep similar dynamics";
+  const Audio audio = read_utterance(spoken_wav(text, {"en-us", 175, 50}, false));
+  Recognizer no_retry({.retry_widening = 1});
+  ASSERT_TRUE(no_retry.decode(audio.samples).hypothesis.empty())
+      << "the first pass no longer loses this sentence: the test needs a harder one";
+  Recognizer with_retry;
+  const ListenResult r = understand(with_retry, audio);
+  ASSERT_TRUE(r.understood()) << r.reason;
+  const Command want = parse_command(text);
+  EXPECT_TRUE(same_parse(*r.command, want)) << "heard \"" << r.text << "\"";
+}
+
 TEST(Listen, ListensToAFileAndReportsJson) {
   const std::string path = spoken_wav("push the box to the right", test_voices()[0], false);
   const ListenResult r = listen(path);  // 22050 Hz: resampled on reading
