@@ -1,5 +1,6 @@
 #include "speech/jsgf.h"
 
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -148,6 +149,16 @@ std::vector<std::string> grammar_words() {
     for (const std::string& w : split(sentence + " that is this yes no"))
       if (seen.insert(w).second) words.push_back(w);
   return words;
+}
+
+std::string dictionary_text(const std::string& text) {
+  std::istringstream in(text);
+  std::string out;
+  for (std::string w; in >> w;) {
+    std::transform(w.begin(), w.end(), w.begin(), [](unsigned char c) { return std::tolower(c); });
+    out += (out.empty() ? "" : " ") + dictionary_spelling(w);
+  }
+  return out;
 }
 
 }  // namespace cogil

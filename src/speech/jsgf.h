@@ -19,5 +19,7 @@ std::string written_spelling(const std::string& word);
 
 // A decoded hypothesis in written spelling: "play the yoyo" -> "play the yo-yo".
 std::string written_text(const std::string& hypothesis);
+// And back: "Play the yo-yo" -> "play the yoyo" (lower case, dictionary spelling).
+std::string dictionary_text(const std::string& text);
 
 }  // namespace cogil

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <sstream>
 
 #include "core/error.h"
 #include "speech/jsgf.h"
@@ -41,7 +42,60 @@ std::optional<bool> same_meaning(const ListenResult& heard, const std::string& t
          heard.command->direction == c->direction;
 }
 
+// What a sentence (written spelling) asks for, as a key that two sentences of the same meaning
+// share; nullopt when it is no whole sentence of the grammar.
+std::optional<std::string> meaning_of(const std::string& text) {
+  if (const auto answer = parse_answer(text)) return *answer ? "yes" : "no";
+  if (const auto cue = parse_dialogue_cue(text))
+    return std::string("cue ") + to_string(cue->kind) + " " + std::to_string(cue->ordinal);
+  const Expected<Command> c = try_parse_command(text);
+  if (!c) return std::nullopt;
+  return "command " + c->goal + "|" + c->object + "|" +
+         std::to_string(static_cast<int>(c->direction));
+}
+
+std::vector<std::string> split_words(const std::string& text) {
+  std::vector<std::string> words;
+  std::istringstream in(text);
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
 }  // namespace
+
+std::vector<std::string> one_word_neighbours(const std::string& hypothesis) {
+  const std::optional<std::string> meaning = meaning_of(written_text(hypothesis));
+  std::vector<std::string> words = split_words(hypothesis), found;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string original = words[i];
+    for (const std::string& w : grammar_words()) {
+      if (w == original) continue;
+      words[i] = w;
+      std::string candidate;
+      for (const std::string& x : words) candidate += (candidate.empty() ? "" : " ") + x;
+      const std::optional<std::string> other = meaning_of(written_text(candidate));
+      if (other && other != meaning) found.push_back(candidate);
+    }
+    words[i] = original;
+  }
+  return found;
+}
+
+void find_runner_up(Recognizer& recognizer, std::span<const std::int16_t> samples_16k,
+                    Decoding& decoding) {
+  decoding.alternatives.clear();
+  if (decoding.hypothesis.empty()) return;
+  // The neighbour is chosen by a pass over all of them, then it and the hypothesis are each
+  // scored by a pass held to that one sentence: a path's acoustic score depends on the grammar
+  // it was found in (the alternation's was up to 70 nats lower for the same sentence).
+  const auto chosen = recognizer.choose(samples_16k, one_word_neighbours(decoding.hypothesis));
+  if (!chosen) return;
+  const auto other = recognizer.choose(samples_16k, {chosen->sentence});
+  const auto best = recognizer.choose(samples_16k, {decoding.hypothesis});
+  if (other && best)
+    decoding.alternatives.push_back(
+        {other->sentence, best->acoustic_score - other->acoustic_score});
+}
 
 const char* to_string(Rejection rejection) {
   switch (rejection) {
@@ -67,8 +121,12 @@ ListenResult understand(Recognizer& recognizer, const Audio& input, const Listen
     resampled = {resample(input.samples, input.sample_rate, kRecognizerRate), kRecognizerRate};
   const Audio& audio = input.sample_rate == kRecognizerRate ? input : resampled;
   const Levels levels = measure_levels(audio);
-  if (is_speech_level(levels, options))
-    return judge(recognizer.decode(audio.samples), levels, options);
+  if (is_speech_level(levels, options)) {
+    Decoding decoding = recognizer.decode(audio.samples);
+    if (decoding.normalized_gap() <= options.max_normalized_gap)
+      find_runner_up(recognizer, audio.samples, decoding);
+    return judge(std::move(decoding), levels, options);
+  }
   return judge({}, levels, options);
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 
 #include "core/json_field.h"
@@ -60,6 +61,18 @@ ListenResult understand(Recognizer& recognizer, const Audio& audio,
 // The decision alone, on a decoding made already: understand() is decode() then judge().
 bool is_speech_level(const Levels& levels, const ListenOptions& options);
 ListenResult judge(Decoding decoding, const Levels& levels, const ListenOptions& options);
+
+// The sentences of the grammar (dictionary spelling) that differ from `hypothesis` in one word
+// and mean something else (another goal, object, direction, cue or answer): "drop the toy" for
+// "grasp the toy".
+std::vector<std::string> one_word_neighbours(const std::string& hypothesis);
+
+// The runner-up of a decoding: the best-fitting of its one-word neighbours, by a pass held to
+// them, as decoding.alternatives (its margin: the best path's acoustic score less the
+// neighbour's). understand() calls it for speech the gap accepts; a sentence that differs in
+// more than one word is not looked for.
+void find_runner_up(Recognizer& recognizer, std::span<const std::int16_t> samples_16k,
+                    Decoding& decoding);
 
 // "yes" -> true, "no" -> false, else nullopt.
 std::optional<bool> parse_answer(const std::string& text);

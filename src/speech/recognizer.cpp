@@ -27,6 +27,7 @@ namespace fs = std::filesystem;
 constexpr const char* kGrammarSearch = "commands";
 constexpr const char* kPhoneSearch = "phones";
 constexpr const char* kSentenceSearch = "sentence";
+constexpr const char* kChoiceSearch = "choice";
 // PocketSphinx keeps path scores shifted right by SENSCR_SHIFT (10 bits, its hmm.h).
 constexpr double kScoreScale = 1 << 10;
 
@@ -173,28 +174,6 @@ std::string run_pass(ps_decoder_t* ps, const char* search, std::span<const std::
   return hyp ? hyp : "";
 }
 
-// The sentences of the n-best list other than `best`, each once, with their path scores'
-// distance below the best path's in nats.
-std::vector<Alternative> alternatives(ps_decoder_t* ps, const std::string& best) {
-  constexpr int kLongest = 60;  // n-best entries looked at (many differ only in timing)
-  constexpr std::size_t kKept = 5;
-  std::vector<Alternative> found;
-  std::optional<std::int32_t> top;
-  int seen = 0;
-  ps_nbest_t* nb = ps_nbest(ps);
-  for (; nb && seen < kLongest && found.size() < kKept; nb = ps_nbest_next(nb), ++seen) {
-    std::int32_t score = 0;
-    const char* hyp = ps_nbest_hyp(nb, &score);
-    if (!top) top = score;
-    if (!hyp || best == hyp) continue;
-    if (std::none_of(found.begin(), found.end(),
-                     [&](const Alternative& a) { return a.sentence == hyp; }))
-      found.push_back({hyp, logmath_log_to_ln(ps_get_logmath(ps), *top - score) * kScoreScale});
-  }
-  if (nb) ps_nbest_free(nb);
-  return found;
-}
-
 }  // namespace
 
 std::string default_model_dir() {
@@ -225,7 +204,6 @@ struct Recognizer::Decoder {
   ps_decoder_t* phones = nullptr;
   ps_decoder_t* wide = nullptr;  // the grammar with beams 1e20 wider, for when `grammar` fails
   std::unordered_map<std::string, int> phone_counts;  // dictionary entry -> its phones
-  double alternatives_below_gap = 0;
   ~Decoder() {
     if (grammar) ps_free(grammar);
     if (phones) ps_free(phones);
@@ -234,7 +212,6 @@ struct Recognizer::Decoder {
 };
 
 Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<Decoder>()) {
-  decoder_->alternatives_below_gap = options.alternatives_below_gap;
   const fs::path dir = options.model_dir;
   const fs::path hmm = dir / "en-us", full_dict = dir / "cmudict-en-us.dict";
   if (!fs::exists(hmm / "mdef"))
@@ -323,15 +300,25 @@ Decoding Recognizer::decode(std::span<const std::int16_t> samples, const std::st
         d.words.push_back({s.word, s.first, s.last, s.score, score_within(phones, s.first, s.last),
                            phone_count_of(s.entry)});
   }
-  // The n-best list of a lattice the grammar fits badly costs up to seconds to read (off-task
-  // speech, or the wide retry's lattice), and its runner-up is asked about only for accepted
-  // speech: it is read for a decoding that some threshold could accept.
-  if (!d.hypothesis.empty() && sentence.empty() && grammar == decoder_->grammar &&
-      d.normalized_gap() <= decoder_->alternatives_below_gap)
-    d.alternatives = alternatives(grammar, d.hypothesis);
   d.decode_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return d;
+}
+
+std::optional<Choice> Recognizer::choose(std::span<const std::int16_t> samples,
+                                         const std::vector<std::string>& sentences) {
+  if (sentences.empty()) return std::nullopt;
+  std::string rule;
+  for (const std::string& s : sentences) rule += (rule.empty() ? "" : " | ") + s;
+  const std::string jsgf = "#JSGF V1.0;\ngrammar choice;\npublic <s> = " + rule + ";\n";
+  if (ps_set_jsgf_string(decoder_->grammar, kChoiceSearch, jsgf.c_str()) < 0)
+    throw std::runtime_error("PocketSphinx rejected the sentences \"" + rule + "\"");
+  std::vector<Segment> segments;
+  Choice c;
+  c.sentence = run_pass(decoder_->grammar, kChoiceSearch, dithered(samples), segments);
+  if (c.sentence.empty()) return std::nullopt;
+  for (const Segment& s : segments) c.acoustic_score += s.score;
+  return c;
 }
 
 std::vector<std::string> missing_words(const std::string& dict_path,

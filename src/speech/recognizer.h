@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -22,9 +23,6 @@ struct RecognizerOptions {
   // When the grammar pass finds no sentence, it is decoded again with its beams this many times
   // wider (1: no retry).
   double retry_widening = 1e20;
-  // Decoding::alternatives is read only for a decoding of the first pass with a normalized_gap
-  // at most this: the highest threshold a speaker's calibration sets (speaker_profile.h).
-  double alternatives_below_gap = 1.9;
 };
 
 // One word of the grammar's best sentence. Scores are acoustic log-likelihoods in nats.
@@ -43,6 +41,11 @@ struct Alternative {
   double margin = 0;
 };
 
+struct Choice {
+  std::string sentence;       // dictionary spelling
+  double acoustic_score = 0;  // of the whole path, silences included, nats
+};
+
 struct Decoding {
   std::string hypothesis;  // the grammar's best sentence, dictionary spelling; "" if none
   std::vector<WordScore> words;
@@ -50,10 +53,9 @@ struct Decoding {
   double grammar_score = 0;     // the grammar's whole best path (silences included)
   double phone_loop_score = 0;  // the best phone sequence, any phones, same frames
   double decode_ms = 0;         // wall time of both passes
-  // The other word sequences of the grammar's n-best list (RecognizerOptions::
-  // alternatives_below_gap says when it is read), best first (dictionary spelling; a
-  // sequence may stop short of a whole sentence), each with how much worse its path scores than
-  // the best one's, in nats (>= 0).
+  // Other sentences of another meaning with how much worse their acoustic score is than the
+  // best path's, in nats (negative: the other fits the sound better); filled by
+  // find_runner_up (listen.h), not by decode().
   std::vector<Alternative> alternatives;
 
   int word_frames() const;
@@ -86,6 +88,11 @@ class Recognizer {
   // With `sentence` (dictionary spelling, words of the grammar) the grammar pass is held to that
   // one sentence: its fit to audio of known text.
   Decoding decode(std::span<const std::int16_t> samples_16k, const std::string& sentence = "");
+
+  // The one of `sentences` (dictionary spelling) that fits the audio best, by the grammar pass
+  // held to them alone (no phone loop, no retry); nullopt if none survives the beams.
+  std::optional<Choice> choose(std::span<const std::int16_t> samples_16k,
+                               const std::vector<std::string>& sentences);
 
  private:
   struct Decoder;

@@ -23,16 +23,6 @@ bool is_sentence(const std::string& text) {
   return parse_dialogue_cue(text).has_value() || try_parse_command(text).has_value();
 }
 
-std::string dictionary_text(const std::string& text) {
-  std::istringstream in(text);
-  std::string out;
-  for (std::string w; in >> w;) {
-    std::transform(w.begin(), w.end(), w.begin(), [](unsigned char c) { return std::tolower(c); });
-    out += (out.empty() ? "" : " ") + dictionary_spelling(w);
-  }
-  return out;
-}
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();

@@ -3,9 +3,11 @@
 // calibration to one speaker on five sentences; the runner-up of confusable commands.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
+#include "speech/jsgf.h"
 #include "speech/live.h"
 #include "speech/speaker_profile.h"
 #include "test_set.h"
@@ -34,7 +36,12 @@ void decode_all(std::vector<Heard>& all) {
   parallel_for(all.size(), 2, [&](std::size_t i, int t) {
     const Audio a = read_utterance(all[i].path);
     all[i].levels = measure_levels(a);
-    if (is_speech_level(all[i].levels, {})) all[i].decoding = recognizers[t].decode(a.samples);
+    if (!is_speech_level(all[i].levels, {})) return;
+    all[i].decoding = recognizers[t].decode(a.samples);
+    // The runner-up is looked for where understand() would: below the highest threshold a
+    // speaker's calibration can set.
+    if (all[i].decoding.normalized_gap() <= ListenOptions{}.max_normalized_gap + kMaxGapRaise)
+      find_runner_up(recognizers[t], a.samples, all[i].decoding);
   });
 }
 
@@ -149,7 +156,8 @@ TEST(Generalize, CalibrationOnFiveSentencesRaisesAccuracyOnTheRestOfThatVoice) {
 }
 
 // Sentences that differ in one short word: the runner-up reported is a sentence of another
-// meaning, its margin is what decides whether to ask, and the partner is usually it.
+// meaning that differs in one word, its margin decides whether to ask, and no other one-word
+// neighbour, the pair's partner among them, fits the sound better than it.
 TEST(Generalize, ConfusableCommandsReportTheirRunnerUp) {
   const std::vector<std::pair<std::string, std::string>> pairs = {
       {"grasp the toy", "drop the toy"},
@@ -162,6 +170,7 @@ TEST(Generalize, ConfusableCommandsReportTheirRunnerUp) {
       for (const std::string& s : {a, b})
         all.push_back({s, parse_command(s), spoken_wav(s, v, false), {}, {}});
   decode_all(all);
+  Recognizer recognizer;
   int partner = 0, with_runner_up = 0;
   for (std::size_t i = 0; i < all.size(); ++i) {
     const ListenResult r = judge(all[i].decoding, all[i].levels, {});
@@ -169,19 +178,32 @@ TEST(Generalize, ConfusableCommandsReportTheirRunnerUp) {
     const std::string& other = all[i].text == a ? b : a;
     if (r.runner_up.empty()) continue;
     ++with_runner_up;
-    EXPECT_GE(r.runner_up_margin, 0);
     EXPECT_EQ(r.confirm, r.runner_up_margin < ListenOptions{}.confirm_margin);
     const Command c = parse_command(r.runner_up);
     EXPECT_FALSE(r.command && c.goal == r.command->goal && c.object == r.command->object &&
                  c.direction == r.command->direction)
         << r.text << " / " << r.runner_up;
+    const std::vector<std::string> neighbours = one_word_neighbours(all[i].decoding.hypothesis);
+    EXPECT_NE(std::find(neighbours.begin(), neighbours.end(),
+                        all[i].decoding.alternatives.front().sentence),
+              neighbours.end());
+    if (r.text == all[i].text) {  // heard right: the partner is a neighbour fitting no better
+      const std::string partner_spelling = dictionary_text(other);
+      EXPECT_NE(std::find(neighbours.begin(), neighbours.end(), partner_spelling), neighbours.end())
+          << other;
+      const Audio audio = read_utterance(all[i].path);
+      const auto heard = recognizer.choose(audio.samples, {all[i].decoding.hypothesis});
+      const auto partner_fit = recognizer.choose(audio.samples, {partner_spelling});
+      ASSERT_TRUE(heard && partner_fit);
+      EXPECT_GE(heard->acoustic_score - partner_fit->acoustic_score, r.runner_up_margin - 1.0)
+          << r.text << " / " << other;
+    }
     partner += r.runner_up == other || (r.text == other && r.runner_up == all[i].text);
     std::printf("\"%s\" heard \"%s\", runner-up \"%s\" %.1f nats behind%s\n", all[i].text.c_str(),
                 r.text.c_str(), r.runner_up.c_str(), r.runner_up_margin, r.confirm ? " (ask)" : "");
   }
-  std::printf("runner-up is the one-word partner in %d of %d\n", partner, with_runner_up);
-  EXPECT_GE(with_runner_up, static_cast<int>(all.size()) * 8 / 10);
-  EXPECT_GE(partner, with_runner_up * 6 / 10);
+  std::printf("runner-up is the pair's partner in %d of %d\n", partner, with_runner_up);
+  EXPECT_GE(with_runner_up, static_cast<int>(all.size()) * 9 / 10);
 }
 
 }  // namespace
