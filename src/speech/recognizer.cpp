@@ -311,11 +311,15 @@ std::optional<Choice> Recognizer::choose(std::span<const std::int16_t> samples,
   std::string rule;
   for (const std::string& s : sentences) rule += (rule.empty() ? "" : " | ") + s;
   const std::string jsgf = "#JSGF V1.0;\ngrammar choice;\npublic <s> = " + rule + ";\n";
-  if (ps_set_jsgf_string(decoder_->grammar, kChoiceSearch, jsgf.c_str()) < 0)
+  // The retry's wide beams when there is one: the grammar is small, so they cost little, and a
+  // sentence far behind at its first word ("grasp" for a "drop the toy") survives to the words
+  // that decide.
+  ps_decoder_t* ps = decoder_->wide ? decoder_->wide : decoder_->grammar;
+  if (ps_set_jsgf_string(ps, kChoiceSearch, jsgf.c_str()) < 0)
     throw std::runtime_error("PocketSphinx rejected the sentences \"" + rule + "\"");
   std::vector<Segment> segments;
   Choice c;
-  c.sentence = run_pass(decoder_->grammar, kChoiceSearch, dithered(samples), segments);
+  c.sentence = run_pass(ps, kChoiceSearch, dithered(samples), segments);
   if (c.sentence.empty()) return std::nullopt;
   for (const Segment& s : segments) c.acoustic_score += s.score;
   return c;

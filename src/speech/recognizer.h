@@ -90,7 +90,7 @@ class Recognizer {
   Decoding decode(std::span<const std::int16_t> samples_16k, const std::string& sentence = "");
 
   // The one of `sentences` (dictionary spelling) that fits the audio best, by the grammar pass
-  // held to them alone (no phone loop, no retry); nullopt if none survives the beams.
+  // held to them alone (no phone loop; the retry's beams); nullopt if none survives them.
   std::optional<Choice> choose(std::span<const std::int16_t> samples_16k,
                                const std::vector<std::string>& sentences);
 

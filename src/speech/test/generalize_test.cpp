@@ -191,12 +191,18 @@ TEST(Generalize, ConfusableCommandsReportTheirRunnerUp) {
       const std::string partner_spelling = dictionary_text(other);
       EXPECT_NE(std::find(neighbours.begin(), neighbours.end(), partner_spelling), neighbours.end())
           << other;
+      // With one recogniser throughout: the same sentence scored by recognisers that decoded
+      // other utterances before differs by a few nats.
       const Audio audio = read_utterance(all[i].path);
+      Decoding again = all[i].decoding;
+      find_runner_up(recognizer, audio.samples, again);
       const auto heard = recognizer.choose(audio.samples, {all[i].decoding.hypothesis});
       const auto partner_fit = recognizer.choose(audio.samples, {partner_spelling});
-      ASSERT_TRUE(heard && partner_fit);
-      EXPECT_GE(heard->acoustic_score - partner_fit->acoustic_score, r.runner_up_margin - 1.0)
-          << r.text << " / " << other;
+      ASSERT_TRUE(heard && partner_fit && !again.alternatives.empty());
+      EXPECT_GE(heard->acoustic_score - partner_fit->acoustic_score,
+                again.alternatives.front().margin - 1.0)
+          << r.text << " / " << other << " (runner-up " << again.alternatives.front().sentence
+          << ")";
     }
     partner += r.runner_up == other || (r.text == other && r.runner_up == all[i].text);
     std::printf("\"%s\" heard \"%s\", runner-up \"%s\" %.1f nats behind%s\n", all[i].text.c_str(),
