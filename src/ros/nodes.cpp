@@ -204,6 +204,13 @@ void run_body(rosio::Node& node, const NodeOptions& options) {
                               });
   std::vector<std::string> names = joint_names(robot, Arm::right);
   for (const std::string& n : joint_names(robot, Arm::left)) names.push_back(n);
+  // The arms' last state (home until a trajectory has run), published at 10 Hz while idle, as a
+  // controller's /joint_states always is.
+  std::vector<double> last_q, zero_qd(names.size(), 0.0);
+  for (Arm arm : kArms) {
+    const ArmModel& a = robot.arm(arm);
+    last_q.insert(last_q.end(), a.home.data(), a.home.data() + a.dof);
+  }
   auto publish_state = [&](const World& world) {
     std::vector<double> q, qd;
     for (Arm arm : kArms) {
@@ -213,11 +220,18 @@ void run_body(rosio::Node& node, const NodeOptions& options) {
       qd.insert(qd.end(), v.data(), v.data() + n);
     }
     node.publish_joint_state(names, q, qd);
+    last_q = q;
   };
+  node.publish_joint_state(names, last_q, zero_qd);  // advertises /joint_states
   node.publish_string("/cogil/body/result", Json{{"ready", true}}.dump(), true);  // latched
   const auto wall0 = std::chrono::steady_clock::now();
+  auto idle_state = wall0;
   while (node.ok()) {
     node.spin_once(0.01);
+    if (std::chrono::steady_clock::now() - idle_state > std::chrono::milliseconds(100)) {
+      idle_state = std::chrono::steady_clock::now();
+      node.publish_joint_state(names, last_q, zero_qd);
+    }
     // Both arms of one plan share a stamp: wait 50 ms after the first for the other.
     if (pending.empty() || node.now() - first_arrival < 0.05) continue;
     const std::array<JointReference, 2> refs = pending.begin()->second;

@@ -8,7 +8,7 @@
 //  /cogil/decision                   std_msgs/String, `cogil plan --json`'s document
 //  /cogil/<arm>/joint_trajectory     trajectory_msgs/JointTrajectory, the executor's joint knots
 //  /cogil/rehearsal                  visualization_msgs/MarkerArray, the rehearsed hand paths (m)
-//  /joint_states                     sensor_msgs/JointState, the body's 12 joints
+//  /joint_states                     sensor_msgs/JointState, the body's joints (10 Hz when idle)
 //  /cogil/body/result                std_msgs/String, {"target_displacement", "sim_time", ...}
 #pragma once
 

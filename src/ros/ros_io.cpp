@@ -135,6 +135,31 @@ void Node::publish_paths(const std::string& topic, const std::vector<Path>& path
   impl_->pub<visualization_msgs::MarkerArray>(topic, true).publish(a);
 }
 
+void Node::subscribe_joint_state(
+    std::function<void(const std::vector<std::string>&, const std::vector<double>&)> f) {
+  impl_->subs.push_back(impl_->nh->subscribe<sensor_msgs::JointState>(
+      "/joint_states", 100,
+      [f](const sensor_msgs::JointState::ConstPtr& m) { f(m->name, m->position); },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+}
+
+void Node::subscribe_paths(const std::string& topic,
+                           std::function<void(const std::vector<Path>&)> f) {
+  impl_->subs.push_back(impl_->nh->subscribe<visualization_msgs::MarkerArray>(
+      topic, 10,
+      [f](const visualization_msgs::MarkerArray::ConstPtr& a) {
+        std::vector<Path> paths;
+        for (const auto& m : a->markers) {
+          if (m.type != visualization_msgs::Marker::LINE_STRIP) continue;
+          Path p{m.ns, m.id, {m.color.r, m.color.g, m.color.b}, {}};
+          for (const auto& g : m.points) p.points.push_back({g.x, g.y, g.z});
+          paths.push_back(std::move(p));
+        }
+        f(paths);
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+}
+
 int Node::subscribers(const std::string& topic) const {
   auto it = impl_->pubs.find(topic);
   return it == impl_->pubs.end() ? 0 : static_cast<int>(it->second.getNumSubscribers());

@@ -47,6 +47,11 @@ class Node {
   void publish_joint_state(const std::vector<std::string>& names, const std::vector<double>& q,
                            const std::vector<double>& qd);
   void publish_paths(const std::string& topic, const std::vector<Path>& paths);
+  // sensor_msgs/JointState on /joint_states: names and positions (rad).
+  void subscribe_joint_state(
+      std::function<void(const std::vector<std::string>&, const std::vector<double>&)> f);
+  // The LINE_STRIP markers of a visualization_msgs/MarkerArray.
+  void subscribe_paths(const std::string& topic, std::function<void(const std::vector<Path>&)> f);
   int subscribers(const std::string& topic) const;  // of a topic this node publishes
 
  private:

@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "core/files.h"
+#include "perception/objects.h"
 #include "ros/nodes.h"
 #include "ros/test/ros_fixture.h"
 #include "teaching/teach.h"
@@ -62,18 +63,29 @@ TEST(RosNodes, CommandToDecisionTrajectoryAndTheBoxMoving) {
   node.subscribe_trajectory("/cogil/right/joint_trajectory", [&](const rosio::JointTrajectory& t) {
     if (!t.times.empty()) trajectories.push_back(t);
   });
+  std::vector<std::vector<rosio::Path>> rehearsed;
+  node.subscribe_paths("/cogil/rehearsal",
+                       [&](const std::vector<rosio::Path>& p) { rehearsed.push_back(p); });
+  std::vector<std::string> state_names;
+  std::vector<std::vector<double>> states;
+  node.subscribe_joint_state([&](const std::vector<std::string>& n, const std::vector<double>& q) {
+    state_names = n;
+    states.push_back(q);
+  });
   node.publish_string("/cogil/command", "");  // advertise
   // Both nodes are up (their latched "ready") and the executive listens to the command topic.
   ASSERT_TRUE(spin_until(
       node,
       [&] {
-        return !decisions.empty() && !results.empty() && node.subscribers("/cogil/command") > 0;
+        return !decisions.empty() && !results.empty() && !states.empty() &&
+               node.subscribers("/cogil/command") > 0;
       },
       20s))
       << "the nodes did not come up";
   std::this_thread::sleep_for(300ms);  // the trajectory topic's connection
   decisions.clear();
   results.clear();
+  states.clear();
 
   node.publish_string("/cogil/command", "push the box to the right");
   ASSERT_TRUE(spin_until(
@@ -101,6 +113,43 @@ TEST(RosNodes, CommandToDecisionTrajectoryAndTheBoxMoving) {
   EXPECT_NEAR(moved.y(), direct.target_displacement.y(), 1.0);
   EXPECT_NEAR(moved.x(), direct.target_displacement.x(), 1.0);
 
+  // The rehearsed hand paths as markers: one line per behavior of the plan, in metres, the
+  // points of the plan's motion.
+  ASSERT_TRUE(spin_until(
+      node, [&] { return !rehearsed.empty(); }, 5s))
+      << "no /cogil/rehearsal markers";
+  ASSERT_EQ(rehearsed.back().size(), plan.motion.size());
+  for (std::size_t b = 0; b < plan.motion.size(); ++b) {
+    const rosio::Path& path = rehearsed.back()[b];
+    EXPECT_EQ(path.ns, plan.motion[b].behavior);
+    const std::vector<Vec3>& points = plan.motion[b].trajectory.points;
+    ASSERT_EQ(path.points.size(), points.size());
+    for (std::size_t k = 0; k < points.size(); ++k)
+      EXPECT_LT((Vec3(path.points[k][0], path.points[k][1], path.points[k][2]) * 100.0 - points[k])
+                    .norm(),
+                1e-3)
+          << path.ns << " point " << k;
+  }
+
+  // /joint_states while the body ran: both arms' joints by the URDF's names; the right arm
+  // moved, the idle left arm held its pose.
+  std::vector<std::string> names = ros_nodes::joint_names(robot, Arm::right);
+  const std::size_t n_right = names.size();
+  for (const std::string& n : ros_nodes::joint_names(robot, Arm::left)) names.push_back(n);
+  EXPECT_EQ(state_names, names);
+  ASSERT_GT(states.size(), 10u);
+  double right_travel = 0, left_travel = 0;
+  for (const std::vector<double>& q : states) {
+    ASSERT_EQ(q.size(), names.size());
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      const double d = std::abs(q[j] - states.front()[j]);
+      (j < n_right ? right_travel : left_travel) =
+          std::max(j < n_right ? right_travel : left_travel, d);
+    }
+  }
+  EXPECT_GT(right_travel, 0.1) << "rad";
+  EXPECT_LT(left_travel, 0.05) << "rad";
+
   // An object the scene lacks: bad input, answered on /cogil/decision; nothing moves and the
   // executive goes on.
   decisions.clear();
@@ -115,6 +164,59 @@ TEST(RosNodes, CommandToDecisionTrajectoryAndTheBoxMoving) {
   EXPECT_TRUE(trajectories.empty());
   EXPECT_TRUE(executive.running());
   EXPECT_TRUE(body.running());
+}
+
+// The perception node publishes the scene it sees in an RGB-D view (as `cogil render` writes
+// it); an executive started without a scene plans on that one.
+TEST(RosNodes, PerceptionPublishesTheSceneTheExecutivePlansOn) {
+  Dir dir;
+  const std::string library = (dir.path / "lib.db").string(), view = (dir.path / "view").string();
+  BehaviorLibrary(library).store_all(table4_behaviors());
+  Scene scene;
+  const Box box{"box", Vec3(40, -40, -46), Vec3(18, 18, 12), "yellow"};
+  scene.objects.push_back(box);
+  std::filesystem::create_directories(view);
+  const Camera camera = default_camera();
+  write_frame(render(scene, camera), view + "/rgb.png", view + "/depth.png");
+  std::ofstream(view + "/camera.json") << to_json(camera).dump();
+
+  test::RosCore core(dir.path);
+  test::Child perception({test::cogil_ros(), "perception", "--view", view},
+                         (dir.path / "perception.log").string());
+  test::Child executive({test::cogil_ros(), "executive", "--library", library},
+                        (dir.path / "executive.log").string());
+  int argc = 1;
+  char name[] = "ros_test";
+  char* argv[] = {name, nullptr};
+  rosio::Node node(argc, argv, "cogil_ros_perception_test");
+  std::optional<Scene> seen;
+  std::vector<Json> decisions;
+  node.subscribe_string("/cogil/scene", [&](const std::string& text) {
+    seen = parse_scene(Json::parse(text), "/cogil/scene");
+  });
+  node.subscribe_string("/cogil/decision",
+                        [&](const std::string& s) { decisions.push_back(Json::parse(s)); });
+  node.publish_string("/cogil/command", "");  // advertise
+  ASSERT_TRUE(spin_until(
+      node, [&] { return seen && !decisions.empty() && node.subscribers("/cogil/command") > 0; },
+      20s))
+      << "the nodes did not come up";
+  ASSERT_EQ(seen->objects.size(), 1u);
+  const Box& found = seen->objects[0];
+  EXPECT_EQ(found.name, "box");
+  EXPECT_EQ(found.color, box.color);
+  EXPECT_LT((found.position.head<2>() - box.position.head<2>()).norm(), 2.0)
+      << found.position.transpose() << " cm";
+
+  std::this_thread::sleep_for(300ms);
+  decisions.clear();
+  node.publish_string("/cogil/command", "push the box to the right");
+  ASSERT_TRUE(spin_until(
+      node, [&] { return !decisions.empty(); }, 20s))
+      << "no decision";
+  ASSERT_FALSE(decisions[0].contains("error")) << decisions[0].dump();
+  EXPECT_EQ(decisions[0]["decision"], "right");
+  EXPECT_TRUE(perception.running());
 }
 
 TEST(RosBag, ABagOfADemonstrationTeachesTheSameFeaturesAsItsJson) {
