@@ -3,7 +3,7 @@ cogil_module(experiments
              SOURCES table.cpp printed.cpp common.cpp experiments.cpp experiment_1a.cpp
                      experiment_1b.cpp experiment_1c.cpp experiment_2.cpp experiment_3a.cpp
                      experiment_3b.cpp tables_21_22.cpp failing_arm_reasons.cpp feasible_area.cpp
-                     body_experiments.cpp table15.cpp
+                     body_experiments.cpp table15.cpp figure_data.cpp
              DEPS cogil::teaching cogil::execution)
 cogil_test(experiments_test
            SOURCES test/learning_experiments_test.cpp test/body_experiments_test.cpp

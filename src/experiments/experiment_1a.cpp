@@ -4,6 +4,7 @@
 #include "experiments/body_experiments.h"
 #include "experiments/common.h"
 #include "experiments/experiment_1c.h"
+#include "experiments/figure_data.h"
 #include "experiments/learning_experiments.h"
 #include "experiments/printed.h"
 #include "language/command.h"
@@ -23,6 +24,14 @@ std::string list(const std::vector<double>& a) {
   return joined(each, " ");
 }
 
+// The observed sets Figs 53-56 draw; 0 for the coaching sets (Tables 25-26 only).
+int figure_of(const PrintedScores& p) {
+  if (p.set == "reaching") return p.arm == "left" ? 53 : p.arm == "right" ? 54 : 0;
+  if (p.set == "pushing_left") return 55;
+  if (p.set == "pushing_right") return 56;
+  return 0;
+}
+
 template <std::size_t N>
 void add_scores(std::vector<Cell>& row, const std::array<double, N>& scores) {
   for (double s : scores) row.emplace_back(s, 4);
@@ -38,15 +47,21 @@ ExperimentReport experiment_1a(const RobotModel& robot) {
   Table t("1a", "Generalization",
           {"set", "n", "pre1", "pre2", "pre3", "pre4", "int1", "int2", "int3", "post1", "post2",
            "post3", "post4", "features", "Table 27", "dissertation pre / internal / post"});
+  GeneralizationFigures figures;
   int agree = 0;
   const std::vector<PrintedScores>& printed_scores = printed().tables25_26;
   for (const PrintedScores& p : printed_scores) {
     const DemoSet& set = bundled_set(sets, p.set);
+    std::vector<DemonstrationFile> files;
     std::vector<Demonstration> demos;
-    for (const Demonstration& d : set.demonstrations)
-      if (p.arm.empty() || to_string(d.arm) == p.arm) demos.push_back(d);
+    for (const DemonstrationFile& d : set_files(set))
+      if (p.arm.empty() || to_string(d.demonstration.arm) == p.arm) {
+        files.push_back(d);
+        demos.push_back(d.demonstration);
+      }
     const FeatureScores s = score(demos);
     const Features f = generalize(s);
+    figures.add(figure_of(p), p, files, s, f);
     agree += f == set.expected;
     std::vector<double> internal = p.internal;  // Tables 25-26 print two internal features
     internal.resize(3, 0.0);
@@ -134,6 +149,7 @@ ExperimentReport experiment_1a(const RobotModel& robot) {
              std::to_string(printed_scores.size()) + " sets; " + std::to_string(feasible) + " of " +
              std::to_string(n) + " pushes planned with one arm."};
   r.tables = {std::move(t), std::move(g), table15("1a_table15", executed)};
+  r.figure_data = figures.tables();
   return r;
 }
 

@@ -39,6 +39,23 @@ CoachingSession coaching_session() {
   return s;
 }
 
+// Fig 64 over the pushed face (x across it, z up): the Gaussian of this run, the printed one at
+// its offset from its box's centre (as the fit's table compares them), and the coached box.
+std::vector<Table> fig64_data(const Box& box, const PushPointModel& model) {
+  Table gaussian("1b_gaussian", "", {"fit", "mean x", "mean z", "var x", "cov xz", "var z"});
+  const Eigen::Matrix3d& c = model.covariance;
+  gaussian.add({"this run", model.mean.x(), model.mean.z(), c(0, 0), c(0, 2), c(2, 2)});
+  const std::array<double, 2>& offset = printed().fig64_offset_xz;
+  const std::array<double, 3>& cov = printed().fig64_covariance;
+  gaussian.add({"Fig 64", box.centre().x() + offset[0], box.centre().z() + offset[1], cov[0],
+                cov[1], cov[2]});
+  Table face("1b_box", "",
+             {"x", "y", "z", "length x", "width y", "height z", "pushed face y", "direction"});
+  face.add({box.position.x(), box.position.y(), box.position.z(), box.size.x(), box.size.y(),
+            box.size.z(), box.min_corner().y(), "left"});
+  return {std::move(gaussian), std::move(face)};
+}
+
 }  // namespace
 
 ExperimentReport experiment_1b(const RobotModel& robot) {
@@ -110,6 +127,7 @@ ExperimentReport experiment_1b(const RobotModel& robot) {
       {"fig64",
        {{"offset_xz", {mean64[0], mean64[1]}}, {"covariance_xz", {cov64[0], cov64[1], cov64[2]}}}}};
   r.tables = {std::move(fit), std::move(coached), std::move(attempts)};
+  r.figure_data = fig64_data(session.box, model);
   return r;
 }
 

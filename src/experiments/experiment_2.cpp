@@ -5,6 +5,7 @@
 #include "core/files.h"
 #include "execution/executor.h"
 #include "experiments/common.h"
+#include "experiments/figure_data.h"
 #include "experiments/learning_experiments.h"
 #include "experiments/printed.h"
 #include "language/command.h"
@@ -36,22 +37,60 @@ struct Similarity {
   double ratio() const { return dtw / length; }
 };
 
-// The lesson's DMP from each example's start to its end, against the example: DTW distance (the
-// RMS distance of matched samples) over the generated path's length.
-std::vector<Similarity> against_dmp(const Lesson& lesson) {
+// The lesson's DMP from an example's start to its end (Fig 73), against the example.
+struct DmpRun {
+  Trajectory demonstrated, generated;
+  Similarity similarity;
+};
+
+// The similarity is the DTW distance (the RMS distance of matched samples) over the generated
+// path's length.
+std::vector<DmpRun> against_dmp(const Lesson& lesson) {
   if (!lesson.behavior.models.dmp)
     throw std::logic_error("Experiment 2: '" + lesson.behavior.name +
                            "' was learned without a DMP");
   const Dmp& dmp = *lesson.behavior.models.dmp;
-  std::vector<Similarity> out;
+  std::vector<DmpRun> out;
   for (const Demonstration& e : lesson.examples) {
-    const Trajectory demo = trajectory_of(e);
-    const Trajectory r =
+    DmpRun r{trajectory_of(e), {}, {}};
+    const Trajectory& demo = r.demonstrated;
+    r.generated =
         rollout(dmp, {demo.points.front(), demo.points.back(), demo.duration(), 0.01, 0, 0});
-    const Eigen::Matrix3Xd g = points_of(r, generalization::kShapeSamples);
-    out.push_back({dtw(g, points_of(demo, generalization::kShapeSamples)), path_length(g)});
+    const Eigen::Matrix3Xd g = points_of(r.generated, generalization::kShapeSamples);
+    r.similarity = {dtw(g, points_of(demo, generalization::kShapeSamples)), path_length(g)};
+    out.push_back(std::move(r));
   }
   return out;
+}
+
+// Fig 73: each yo-yo motion demonstrated and generated (a row per sample), and the DMP's start
+// and goal (the demonstration's first and last points).
+std::vector<Table> fig73_data(const std::vector<DmpRun>& runs) {
+  Table paths("2_yoyo_paths", "", path_columns({"yo-yo motion", "trajectory"}));
+  Table goals(
+      "2_yoyo_goals", "",
+      {"yo-yo motion", "start x", "start y", "start z", "goal x", "goal y", "goal z", "duration"});
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const DmpRun& r = runs[i];
+    add_path(paths, {i + 1, "demonstrated"}, r.demonstrated);
+    add_path(paths, {i + 1, "generated"}, r.generated);
+    const Vec3 &start = r.demonstrated.points.front(), &goal = r.demonstrated.points.back();
+    goals.add({i + 1, start.x(), start.y(), start.z(), goal.x(), goal.y(), goal.z(),
+               r.demonstrated.duration()});
+  }
+  return {std::move(paths), std::move(goals)};
+}
+
+// Fig 73's sequences: the planned motion at a location, behavior after behavior on one clock.
+void add_sequence(Table& t, std::size_t location, const Box& yoyo, const Plan& plan) {
+  const Vec3& at = yoyo.position;
+  double t0 = 0;
+  for (const BehaviorMotion& m : plan.motion) {
+    if (m.trajectory.empty()) continue;
+    add_path(t, {location, at.x(), at.y(), at.z(), m.behavior, to_string(m.method)}, m.trajectory,
+             t0 - m.trajectory.times.front());
+    t0 += m.trajectory.duration();
+  }
 }
 
 std::string percent(double ratio) {
@@ -112,9 +151,14 @@ ExperimentReport experiment_2(const RobotModel& robot) {
   const Command play = parse_command("play the yo-yo");
   Table generation("2_generation", "Generation",
                    {"yo-yo at", "sequence", "methods", "decision", "on the body"});
+  Table sequences(
+      "2_sequence_paths", "",
+      path_columns({"location", "yo-yo x", "yo-yo y", "yo-yo z", "behavior", "method"}));
+  std::size_t location = 0;
   for (const Vec3& at : {Vec3(35, -30, -46), Vec3(42, -22, -46), Vec3(48, -35, -46)}) {
     const Box box{"yo-yo", at, Vec3(6, 4, 6), "yellow"};
     const Plan plan = plan_task(library, {}, {}, robot, scene_with(box), "experiment 2", play);
+    add_sequence(sequences, ++location, box, plan);
     std::vector<std::string> methods;
     for (const BehaviorMotion& m : plan.motion) methods.push_back(to_string(m.method));
     Json row = {{"part", "generation"},
@@ -141,7 +185,9 @@ ExperimentReport experiment_2(const RobotModel& robot) {
         {vec(at, 0), joined(plan.sequence.sequence), joined(methods), decision_of(plan), body});
   }
   // Table 17: the learned DMP from each demonstration's start to its end, against it.
-  const std::vector<Similarity> generated = against_dmp(yoyo);
+  const std::vector<DmpRun> runs = against_dmp(yoyo);
+  std::vector<Similarity> generated;
+  for (const DmpRun& g : runs) generated.push_back(g.similarity);
   Table table17 = similarity_table(r, "table17", "generated trajectory", generated, "Table 17",
                                    "cm", p.table17_ratios);
   // Table 18: the cyclic demonstration's five yo-yo motions normalized as Fig 96 (start-
@@ -190,6 +236,8 @@ ExperimentReport experiment_2(const RobotModel& robot) {
       std::to_string(cyclic_similar) + " of " + std::to_string(cyclic_rows.size()) +
       " cyclic yo-yo motions within " + criterion + " of their mean."};
   r.tables = {std::move(segments), std::move(generation), std::move(table17), std::move(table18)};
+  r.figure_data = fig73_data(runs);
+  r.figure_data.push_back(std::move(sequences));
   return r;
 }
 

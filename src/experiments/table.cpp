@@ -136,6 +136,7 @@ void write_tables(const ExperimentReport& r, const std::string& dir) {
     std::ofstream(dir + "/" + t.id + ".csv") << to_csv(t);
     std::ofstream(dir + "/" + t.id + ".json") << to_json(t).dump(1) << "\n";
   }
+  for (const Table& t : r.figure_data) std::ofstream(dir + "/" + t.id + ".csv") << to_csv(t);
 }
 
 }  // namespace cogil

@@ -59,6 +59,9 @@ struct ExperimentReport {
   std::string id;
   std::string title;
   std::vector<Table> tables;
+  // What the figures of tools/figures/ are drawn from (a row per sample of a path, say): written as
+  // CSV only, not in the Markdown.
+  std::vector<Table> figure_data;
   Json rows = Json::array();
   Json summary = Json::object();
 
@@ -68,7 +71,8 @@ struct ExperimentReport {
 
 std::string to_markdown(const ExperimentReport& report);  // # title, then each table
 
-// Writes <dir>/<report id>.md, and <dir>/<table id>.csv and .json for each table.
+// Writes <dir>/<report id>.md, <dir>/<table id>.csv and .json for each table, and
+// <dir>/<table id>.csv for each table of figure data.
 void write_tables(const ExperimentReport& report, const std::string& dir);
 
 }  // namespace cogil

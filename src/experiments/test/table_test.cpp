@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -106,6 +107,19 @@ TEST(Table, AReportWritesItsMarkdownAndEachTablesCsv) {
   EXPECT_EQ(test::slurp(dir / "out/sample.csv"), to_csv(r.tables[0]));
   EXPECT_EQ(test::slurp(dir / "out/x_more.csv"), "a\n");
   EXPECT_THROW(r.table("none"), std::logic_error);
+}
+
+TEST(Table, FigureDataIsWrittenAsCsvOnlyAndLeftOutOfTheMarkdown) {
+  test::TempDir dir("table_figure_data");
+  ExperimentReport r{"x", "Experiment X"};
+  r.tables = {sample()};
+  const std::string markdown = to_markdown(r);
+  r.figure_data = {Table("x_path", "", {"t", "x"})};
+  r.figure_data[0].add({0.5, 1});
+  write_tables(r, dir / "out");
+  EXPECT_EQ(test::slurp(dir / "out/x_path.csv"), "t,x\n0.5,1\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/x_path.json"));
+  EXPECT_EQ(test::slurp(dir / "out/x.md"), markdown);
 }
 
 TEST(PrintedNumbers, TheBundledFileIsComplete) {
