@@ -3,7 +3,8 @@
 # make test-fast: the tests not labelled slow (speech, experiment sweeps).
 # make demo:  build, then walk through the guided demonstration.
 # make bench: every Google Benchmark program, then `cogil bench`.
-# make figures: Fig. 98's feasible area (cogil experiment fig98, drawn with matplotlib) in out/figures/.
+# make figures: Figs 53-56, 64, 73 and 98 (cogil experiment 1a, 1b, 2, fig98, drawn with matplotlib)
+#               in out/figures/.
 # make demo-ros: the pushing scenario across the ROS 1 nodes (roscore on loopback).
 # make fuzz FUZZ_SECONDS=N: every libFuzzer harness of fuzz/ for N s each (clang, in build-fuzz/).
 # make test-sanitize: the fast tests built with ASan + UBSan (g++, in build-asan/; .ci/run runs it).
@@ -71,6 +72,12 @@ figures: build
 	@test -n "$(PYTHON)" || { echo "no python3 with matplotlib (apt-get install python3-matplotlib)"; exit 1; }
 	./build/cogil experiment fig98 --out out/figures >/dev/null
 	$(PYTHON) tools/figures/feasible_area.py out/figures/fig98.csv --out out/figures
+	./build/cogil experiment 1a --out out/figures >/dev/null
+	./build/cogil experiment 1b --out out/figures >/dev/null
+	./build/cogil experiment 2 --out out/figures >/dev/null
+	$(PYTHON) tools/figures/generalization.py out/figures --out out/figures
+	$(PYTHON) tools/figures/push_points.py out/figures --out out/figures
+	$(PYTHON) tools/figures/yoyo.py out/figures --out out/figures
 
 format:
 	git ls-files '*.h' '*.cpp' | xargs clang-format -i
