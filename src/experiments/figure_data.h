@@ -19,8 +19,8 @@ std::vector<std::string> path_columns(std::vector<std::string> key);
 void add_path(Table& table, const std::vector<Cell>& key, const Trajectory& path, double t0 = 0);
 
 // Figs 53-56 (a figure per set, 2x2 panels): the demonstrations (a row each: the hand's start,
-// the target at its start and end, its size), their hand paths (a row per sample), and the generalization
-// scores (a row per feature of Table 1, beside Tables 25-26's).
+// the target at its start and end, its size), their hand paths (a row per sample), and the
+// generalization scores (a row per feature of Table 1, beside Tables 25-26's).
 class GeneralizationFigures {
  public:
   GeneralizationFigures();

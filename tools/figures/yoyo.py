@@ -96,8 +96,8 @@ def build_sequences(data):
         colour = COLOURS[i % len(COLOURS)]
         points = [tables.xyz(r) for r in rows]
         yoyo = tables.xyz(rows[0], "yo-yo ")
-        space.plot(*zip(*points), color=colour, linewidth=1, label=f"yo-yo at ({yoyo[0]:g}, {yoyo[1]:g})",
-                   gid=f"sequence {location}")
+        space.plot(*zip(*points), color=colour, linewidth=1, gid=f"sequence {location}",
+                   label=f"yo-yo at ({yoyo[0]:g}, {yoyo[1]:g})")
         space.plot(*[[v] for v in yoyo], "o", color=colour, markersize=7)
         names, steps = steps_of(rows)
         for ax, values in zip(axes, zip(*points)):
