@@ -274,7 +274,12 @@ void run(const RobotModel& robot, const Scene& scene, const Box& target, std::ve
       const BehaviorMotion& now = k.motion[k.active];
       const bool grasping =
           world.held_by(arm) == k.box || (now.touches_target && g1 == world.end_effector(arm));
-      if (d->time < k.push_start && !grasping) k.r.early_target_contact = true;
+      if (d->time < k.push_start && !grasping && !k.r.early_target_contact) {
+        k.r.early_target_contact = true;
+        k.r.early_contact_link = world.label(g1);
+        k.r.early_contact_behavior = now.behavior;
+        k.r.early_contact_time = d->time;
+      }
     }
   }
   for (Track& k : tracks) {
@@ -340,6 +345,11 @@ ExecutionResult execute_together(const RobotModel& robot, const Scene& scene,
     r.target = goals[g].target.name;
     all.success = all.success && r.success;
     all.obstacle_contact = all.obstacle_contact || r.obstacle_contact;
+    if (r.early_target_contact && !all.early_target_contact) {
+      all.early_contact_link = r.early_contact_link;
+      all.early_contact_behavior = r.early_contact_behavior;
+      all.early_contact_time = r.early_contact_time;
+    }
     all.early_target_contact = all.early_target_contact || r.early_target_contact;
     all.table_contact = all.table_contact || r.table_contact;
     all.target_obstacle_contact = all.target_obstacle_contact || r.target_obstacle_contact;
@@ -454,6 +464,10 @@ Json to_json(const ExecutionResult& r, bool with_trajectory) {
   j["behaviors"] = std::move(ends);
   if (r.obstacle_contact)
     j["contact"] = {{"link", r.contact_link}, {"with", r.contact_with}, {"time", r.contact_time}};
+  if (r.early_target_contact)
+    j["early_contact"] = {{"link", r.early_contact_link},
+                          {"behavior", r.early_contact_behavior},
+                          {"time", r.early_contact_time}};
   if (!r.goals.empty()) {
     j["goals"] = Json::array();
     for (const ExecutionResult& g : r.goals) j["goals"].push_back(to_json(g, false));

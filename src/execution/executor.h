@@ -95,6 +95,9 @@ struct ExecutionResult {
   // The arm touched the target before the push began, other than the hand closing on it or
   // holding it (behaviors that grasp, BehaviorMotion::touches_target).
   bool early_target_contact = false;
+  std::string early_contact_link;        // the first early target contact: "right link 5" ...
+  std::string early_contact_behavior;    // ... in this behavior ...
+  double early_contact_time = -1;        // ... at this time (s), -1 when none
   bool table_contact = false;            // reported, not part of success
   bool arm_contact = false;              // the two arms touched each other (a failure)
   double arm_contact_time = -1;          // s, -1 when none

@@ -42,7 +42,13 @@ std::string outcome(const ExecutionResult& r) {  // ArmTrial::physics_ok's view
   if (r.success && !r.target_obstacle_contact) return std::string("success, ") + moved;
   std::string why;
   if (r.obstacle_contact) why = r.contact_link + " touched " + r.contact_with;
-  if (r.early_target_contact) why += (why.empty() ? "" : ", ") + std::string("early box contact");
+  if (r.early_target_contact) {
+    char at[160];
+    std::snprintf(at, sizeof at, "early box contact: %s in %s at %.2f s",
+                  r.early_contact_link.c_str(), r.early_contact_behavior.c_str(),
+                  r.early_contact_time);
+    why += (why.empty() ? "" : ", ") + std::string(at);
+  }
   if (r.target_obstacle_contact) why += (why.empty() ? "" : ", ") + std::string("box hit obstacle");
   if (why.empty()) why = moved;
   return "failed (" + why + ")";

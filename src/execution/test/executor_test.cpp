@@ -74,6 +74,19 @@ TEST(Execute, TouchingTheTargetBeforeThePushIsEarlyContact) {
   const ExecutionResult r = execute(robot(), scene, box, Arm::right, down, {});
   EXPECT_TRUE(r.early_target_contact);
   EXPECT_FALSE(r.success);
+  // Where and when: the descending hand, in the reach, before it ends.
+  EXPECT_NE(r.early_contact_link.find("right"), std::string::npos) << r.early_contact_link;
+  EXPECT_EQ(r.early_contact_behavior, "reaching");
+  EXPECT_GT(r.early_contact_time, 0.0);
+  EXPECT_LT(r.early_contact_time, 1.5);
+  const Json j = to_json(r, false);
+  EXPECT_EQ(j.at("early_contact").at("link"), r.early_contact_link);
+  const ExecutionResult clear =
+      execute(robot(), scene, box, Arm::right,
+              {straight("reaching", Vec3(45, -25, -10), Vec3(45, -25, -20), 15, 1.5)}, {});
+  EXPECT_FALSE(clear.early_target_contact);
+  EXPECT_FALSE(to_json(clear, false).contains("early_contact"));
+  EXPECT_EQ(clear.early_contact_time, -1.0);
 }
 
 // A "both" plan: the right arm reaches, then the left; each holds still while the other moves.
