@@ -11,6 +11,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -48,7 +51,10 @@ class Child {
   explicit Child(std::vector<std::string> argv, const std::string& log = "/dev/null") {
     pid_ = ::fork();
     if (pid_ == 0) {
+      // Standard error too: a grandchild left behind (roscore's rosmaster) must not hold the
+      // test's own output open, or ctest waits for it until its timeout.
       if (std::freopen(log.c_str(), "w", stdout) == nullptr) std::_Exit(127);
+      ::dup2(::fileno(stdout), STDERR_FILENO);
       std::vector<char*> args;
       for (std::string& a : argv) args.push_back(a.data());
       args.push_back(nullptr);
@@ -64,7 +70,7 @@ class Child {
   void stop() {
     if (pid_ <= 0) return;
     ::kill(-pid_, SIGINT);
-    for (int i = 0; i < 100 && ::waitpid(pid_, nullptr, WNOHANG) == 0; ++i)
+    for (int i = 0; i < 300 && ::waitpid(pid_, nullptr, WNOHANG) == 0; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (::waitpid(pid_, nullptr, WNOHANG) == 0) {
       ::kill(-pid_, SIGKILL);
@@ -81,7 +87,7 @@ class Child {
 // ROS_LOG_DIR point at it and at `dir`.
 class RosCore {
  public:
-  explicit RosCore(const std::filesystem::path& dir) : port_(free_port()) {
+  explicit RosCore(const std::filesystem::path& dir) : port_(free_port()), dir_(dir) {
     ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(port_)).c_str(), 1);
     ::setenv("ROS_IP", "127.0.0.1", 1);
     ::setenv("ROS_HOME", dir.c_str(), 1);
@@ -93,10 +99,27 @@ class RosCore {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (!port_open(port_)) throw std::runtime_error("roscore did not start");
   }
+  // roslaunch starts rosmaster and rosout in sessions of their own: when roscore is killed
+  // before it stops them (a loaded machine), they are stopped here by their log folder.
+  ~RosCore() {
+    core_.reset();
+    const std::string pattern = "__log:=" + dir_.string() + "/";
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator("/proc", ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+      std::ifstream in(e.path() / "cmdline", std::ios::binary);
+      const std::string cmdline((std::istreambuf_iterator<char>(in)), {});
+      if (cmdline.find(pattern) != std::string::npos) ::kill(std::stoi(name), SIGKILL);
+    }
+  }
+  RosCore(const RosCore&) = delete;
+  RosCore& operator=(const RosCore&) = delete;
   int port() const { return port_; }
 
  private:
   int port_;
+  std::filesystem::path dir_;
   std::unique_ptr<Child> core_;
 };
 
