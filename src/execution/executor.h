@@ -25,6 +25,13 @@ struct ExecutionOptions {
   // reach by up to 3 cm and cut its corners, so arms the rehearsal approved touched obstacles
   // (Exp. 3B-5a-3, 6a-3, 7a-3); at 6 Hz none does.
   double control_bandwidth_hz = 6.0;
+  // The loop's output is an acceleration that the arm's mass matrix turns into torques, with the
+  // bias forces (gravity, Coriolis) added: computed-torque control, the closed loop the same at
+  // every pose. false: the plain PID of eq 81's controller, gains from the mass matrix's diagonal
+  // at the start, gravity held by the preloaded integral. The plain PID is stable for ISAC, but on
+  // a Panda reaching far it rang at about 5 Hz (joints 1 and 3, nearly parallel there, couple
+  // through the mass matrix's off-diagonal), and the hand met the box it was to push.
+  bool computed_torque = true;
   double settle_time = 0.5;  // s held at the end of each behavior
   double final_time = 0.5;   // s after the last behavior: the pushed target comes to rest
   // The body's systematic error (Experiment 1C): encoder reading minus true angle per joint, in

@@ -40,7 +40,8 @@ struct World::Impl {
   std::vector<int> arm_of_geom;  // 0 right, 1 left, -1 not the robot's
   std::vector<GeomRole> roles;
   std::vector<std::string> labels;
-  std::array<int, 2> end_effectors{-1, -1};  // geom ids, by arm
+  std::array<int, 2> end_effectors{-1, -1};         // geom ids, by arm
+  mutable std::vector<mjtNum> acceleration, force;  // nv each: inertia_times's buffers
 
   ~Impl() {
     if (d) mj_deleteData(d);
@@ -207,6 +208,18 @@ JointVector World::mass_diagonal(Arm arm) const {
   for (int i = 0; i < impl_->joints[Impl::index(arm)]; ++i)
     md[i] = impl_->d->qM[impl_->m->dof_Madr[impl_->dof[Impl::index(arm)][i]]];
   return md;
+}
+
+JointVector World::inertia_times(Arm arm, const JointVector& qdd) const {
+  Impl& w = *impl_;
+  const int a = Impl::index(arm);
+  w.acceleration.assign(w.m->nv, 0.0);  // keeps its capacity: no allocation after the first
+  w.force.resize(w.m->nv);
+  for (int i = 0; i < w.joints[a]; ++i) w.acceleration[w.dof[a][i]] = qdd[i];
+  mj_mulM(w.m, w.d, w.force.data(), w.acceleration.data());
+  JointVector tau = JointVector::Zero();
+  for (int i = 0; i < w.joints[a]; ++i) tau[i] = w.force[w.dof[a][i]];
+  return tau;
 }
 
 JointVector World::gravity_torques(Arm arm) const {

@@ -64,11 +64,13 @@ class World {
   void set_arm(Arm arm, const JointVector& q);
   // InputError when an arm now touches a box (an object, the target or an obstacle).
   void check_start_clear() const;
-  JointVector joint_angles(Arm arm) const;            // true angles, rad
-  JointVector joint_velocities(Arm arm) const;        // rad/s
-  JointVector torque_limits(Arm arm) const;           // N m, the URDF's <limit effort>
-  JointVector mass_diagonal(Arm arm) const;           // M_ii (kg m^2, with armature) now
-  JointVector gravity_torques(Arm arm) const;         // bias forces (N m) of the last forward pass
+  JointVector joint_angles(Arm arm) const;      // true angles, rad
+  JointVector joint_velocities(Arm arm) const;  // rad/s
+  JointVector torque_limits(Arm arm) const;     // N m, the URDF's <limit effort>
+  JointVector mass_diagonal(Arm arm) const;     // M_ii (kg m^2, with armature) now
+  JointVector gravity_torques(Arm arm) const;   // bias forces (N m) of the last forward pass
+  // M(q) qdd (N m) for an acceleration of this arm's joints alone: its rows of the mass matrix.
+  JointVector inertia_times(Arm arm, const JointVector& qdd) const;
   void set_torques(Arm arm, const JointVector& tau);  // motor commands, clamped by MuJoCo
 
   // The free boxes: the target (index 0), then the scene's other objects in order. -1 when no

@@ -1,9 +1,9 @@
 // Experiment 3A on robots from descriptions (data/robot/dual_ur5e.json, six joints an arm;
 // dual_panda.json, seven): not the dissertation's robot, so not its Table 6; what must hold on any
 // robot is that the decision's chosen arm moves the box at least 5 cm in physics, that no
-// approved arm touches anything there, and that a box beyond both arms is refused. The Panda pair
-// holds that on the near row (x = 40) only: on the far row its hand lags the rehearsed path in
-// physics and meets the box early (README "Another robot").
+// approved arm touches anything there (no unsafe approval), and that a box beyond both arms is
+// refused. The Panda's far row held that only once the joint loop became computed-torque
+// (ExecutionOptions::computed_torque): under the plain PID its hand rang and met the box early.
 #include <gtest/gtest.h>
 
 #include "core/files.h"
@@ -38,6 +38,7 @@ TEST_P(Experiment3aRobot, ChosenPushesMoveTheBoxInPhysics) {
     }
   }
   EXPECT_GE(pushes, static_cast<int>(GetParam().locations) - 2);
+  EXPECT_EQ(r.summary.at("unsafe_approvals").get<int>(), 0) << r.summary.dump();
   // Location 10, (70, 90): over a metre from the left shoulder, past either arm's reach hand-down.
   EXPECT_EQ(r.rows.back().at("decision").get<std::string>(), "refuse");
   RecordProperty("decisions", decisions);
@@ -45,7 +46,7 @@ TEST_P(Experiment3aRobot, ChosenPushesMoveTheBoxInPhysics) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, Experiment3aRobot,
                          ::testing::Values(Described{"robot/dual_ur5e.json", 10},
-                                           Described{"robot/dual_panda.json", 5}),
+                                           Described{"robot/dual_panda.json", 10}),
                          [](const auto& info) { return info.index == 0 ? "ur5e" : "panda"; });
 
 }  // namespace
