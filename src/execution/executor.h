@@ -27,10 +27,11 @@ struct ExecutionOptions {
   double control_bandwidth_hz = 6.0;
   // The loop's output is an acceleration that the arm's mass matrix turns into torques, with the
   // bias forces (gravity, Coriolis) added: computed-torque control, the closed loop the same at
-  // every pose. false: the plain PID of eq 81's controller, gains from the mass matrix's diagonal
-  // at the start, gravity held by the preloaded integral. The plain PID is stable for ISAC, but on
-  // a Panda reaching far it rang at about 5 Hz (joints 1 and 3, nearly parallel there, couple
-  // through the mass matrix's off-diagonal), and the hand met the box it was to push.
+  // every pose. false: the closed-loop PID of the seed's arm control module (Chapter IV) alone,
+  // gains from the mass matrix's diagonal at the start, gravity held by the preloaded integral. The
+  // plain PID is stable for ISAC, but on a Panda reaching far it rang at about 5 Hz (joints 1 and
+  // 3, nearly parallel there, couple through the mass matrix's off-diagonal), and the hand met the
+  // box it was to push.
   bool computed_torque = true;
   double settle_time = 0.5;  // s held at the end of each behavior
   double final_time = 0.5;   // s after the last behavior: the pushed target comes to rest

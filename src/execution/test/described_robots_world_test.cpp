@@ -87,6 +87,38 @@ TEST_P(DescribedWorld, RehearsedPushMovesTheBoxInPhysics) {
   RecordProperty("reach_error_cm", std::to_string(e.reach_error));
 }
 
+// The far reach of Experiment 3A's location 7 (70, 0): the hand stays within 2.5 cm of the
+// commanded path under computed-torque control, and nearer than under the plain PID, whose gains
+// from the mass matrix's diagonal at home let the Panda's coupled joints 1 and 3 ring.
+TEST_P(DescribedWorld, ComputedTorqueTracksAFarReachBetterThanThePlainPid) {
+  const Box far{"box", Vec3(70, 0, -46), Vec3(18, 18, 12), "yellow"};
+  Task task;
+  task.target = far;
+  task.direction = Direction::right;
+  KinematicsWorkspace ws;
+  forward_kinematics(robot(), Arm::right, robot().arm(Arm::right).home, ws);
+  const std::vector<BehaviorMotion> motion = generate_motion(
+      {test::table4("reaching"), test::table4("pushing right")}, task, ws.tool_position);
+  const Scene scene = scene_of(far);
+  const Rehearsal r = rehearse(robot(), Arm::right, motion, scene, far);
+  ASSERT_TRUE(r.ok()) << to_string(r.verdict) << " at " << r.behavior << " " << r.link;
+  double worst[2] = {0, 0};
+  for (int computed = 0; computed < 2; ++computed) {
+    ExecutionOptions options;
+    options.computed_torque = computed == 1;
+    options.record_dt = 0.01;
+    const ExecutionResult e =
+        execute(robot(), scene, far, Arm::right, motion, r.joint_path, options);
+    for (const ExecutionSample& s : e.samples)
+      worst[computed] = std::max(worst[computed], (s.hand - s.commanded).norm());
+    if (computed == 1) EXPECT_TRUE(e.success) << to_json(e, false).dump();
+  }
+  EXPECT_LT(worst[1], 2.5);
+  EXPECT_LT(worst[1], worst[0]);
+  RecordProperty("worst_tracking_pid_cm", std::to_string(worst[0]));
+  RecordProperty("worst_tracking_computed_torque_cm", std::to_string(worst[1]));
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, DescribedWorld, ::testing::ValuesIn(kRobots),
                          [](const auto& info) { return info.index == 0 ? "ur5e" : "panda"; });
 
