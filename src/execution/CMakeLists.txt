@@ -1,6 +1,6 @@
 find_package(mujoco REQUIRED)  # mujoco::mujoco; needs libqhull-dev (DEPENDENCIES.md)
 
-cogil_module(execution SOURCES mjcf.cpp world.cpp controller.cpp executor.cpp compensator.cpp
+cogil_module(execution SOURCES mjcf.cpp world.cpp controller.cpp arm_control.cpp executor.cpp compensator.cpp
              calibration.cpp execution_report.cpp
              DEPS cogil::executive mujoco::mujoco)
 target_link_libraries(cogil_execution PRIVATE tinyxml2::tinyxml2)

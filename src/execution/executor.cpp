@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
-#include "execution/controller.h"
+#include "execution/arm_control.h"
 #include "robot/kinematics.h"
 
 namespace cogil {
@@ -171,17 +171,7 @@ void run(const RobotModel& robot, const Scene& scene, const Box& target, std::ve
     world.set_arm(arm, q0 - offset[index(arm)]);  // the encoders read the commanded start
   }
   world.check_start_clear();
-  std::vector<JointPid> pids;
-  for (Arm arm : kArms) {
-    const JointVector limits = world.torque_limits(arm);
-    if (options.computed_torque) {  // per unit inertia; the torques are clamped below
-      const JointVector unit = (limits.array() > 0).cast<double>();
-      pids.emplace_back(pid_gains(unit, options.control_bandwidth_hz), unit * 1e6);
-      continue;
-    }
-    pids.emplace_back(pid_gains(world.mass_diagonal(arm), options.control_bandwidth_hz), limits);
-    pids.back().preload(world.gravity_torques(arm));
-  }
+  ArmControl control(world, options.control_bandwidth_hz, options.computed_torque);
   double t_end = 0;
   for (Track& k : tracks) {
     k.box0 = world.box_position(k.box);
@@ -239,15 +229,8 @@ void run(const RobotModel& robot, const Scene& scene, const Box& target, std::ve
     for (Arm arm : kArms) {
       const int a = index(arm);
       owner[a]->s.refs[a].evaluate(t, q_ref, qd_ref);
-      JointVector u = pids[a].update(q_ref, qd_ref, world.joint_angles(arm) + offset[a],
-                                     world.joint_velocities(arm), dt);
-      if (options.computed_torque) {
-        const JointVector limits = world.torque_limits(arm);
-        u = (world.inertia_times(arm, u) + world.gravity_torques(arm))
-                .cwiseMax(-limits)
-                .cwiseMin(limits);
-      }
-      world.set_torques(arm, u);
+      world.set_torques(
+          arm, control.torques(world, arm, q_ref, qd_ref, world.joint_angles(arm) + offset[a], dt));
     }
     world.step();
     if (d->warning[mjWARN_BADQACC].number > 0 || !std::isfinite(d->qpos[0]))

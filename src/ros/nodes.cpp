@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "execution/arm_control.h"
 #include "executive/plan_report.h"
 #include "language/command.h"
 #include "perception/objects.h"
@@ -85,14 +86,9 @@ BodyRun follow(const RobotModel& robot, const Scene& scene, const Box& target,
     end = std::max(end, r.end_time());
   }
   world.check_start_clear();
-  std::vector<JointPid> pids;
+  ArmControl control(world, options.control_bandwidth_hz, options.computed_torque);
   std::array<JointReference, 2> hold;
-  for (Arm arm : kArms) {
-    pids.emplace_back(pid_gains(world.mass_diagonal(arm), options.control_bandwidth_hz),
-                      world.torque_limits(arm));
-    pids.back().preload(world.gravity_torques(arm));
-    hold[index(arm)].add(0, world.joint_angles(arm));
-  }
+  for (Arm arm : kArms) hold[index(arm)].add(0, world.joint_angles(arm));
   BodyRun run;
   run.target_start = world.target_position();
   const double t_end = end + options.final_time;
@@ -107,8 +103,7 @@ BodyRun follow(const RobotModel& robot, const Scene& scene, const Box& target,
       const JointReference& r = refs[index(arm)].empty() ? hold[index(arm)] : refs[index(arm)];
       r.evaluate(t, q, qd);
       world.set_torques(
-          arm, pids[index(arm)].update(q, qd, world.joint_angles(arm), world.joint_velocities(arm),
-                                       options.world.timestep));
+          arm, control.torques(world, arm, q, qd, world.joint_angles(arm), options.world.timestep));
     }
     world.step();
   }

@@ -1,0 +1,36 @@
+#include "execution/arm_control.h"
+
+namespace cogil {
+namespace {
+
+JointPid arm_pid(const World& world, Arm arm, double bandwidth_hz, bool computed_torque) {
+  const JointVector limits = world.torque_limits(arm);
+  if (computed_torque) {  // per unit inertia; torques() clamps the torques
+    const JointVector unit = (limits.array() > 0).cast<double>();
+    return JointPid(pid_gains(unit, bandwidth_hz), unit * 1e6);
+  }
+  JointPid pid(pid_gains(world.mass_diagonal(arm), bandwidth_hz), limits);
+  pid.preload(world.gravity_torques(arm));
+  return pid;
+}
+
+}  // namespace
+
+ArmControl::ArmControl(const World& world, double bandwidth_hz, bool computed_torque)
+    : pids_{arm_pid(world, Arm::right, bandwidth_hz, computed_torque),
+            arm_pid(world, Arm::left, bandwidth_hz, computed_torque)},
+      computed_torque_(computed_torque) {}
+
+JointVector ArmControl::torques(const World& world, Arm arm, const JointVector& q_ref,
+                                const JointVector& qd_ref, const JointVector& q_measured,
+                                double dt) {
+  JointPid& pid = pids_[arm == Arm::right ? 0 : 1];
+  const JointVector u = pid.update(q_ref, qd_ref, q_measured, world.joint_velocities(arm), dt);
+  if (!computed_torque_) return u;
+  const JointVector limits = world.torque_limits(arm);
+  return (world.inertia_times(arm, u) + world.gravity_torques(arm))
+      .cwiseMax(-limits)
+      .cwiseMin(limits);
+}
+
+}  // namespace cogil
