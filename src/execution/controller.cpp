@@ -76,4 +76,23 @@ void JointReference::evaluate(double t, JointVector& q, JointVector& qd) const {
        h;
 }
 
+void GripperReference::add(double t, double closure) {
+  if (!times_.empty() && t <= times_.back()) {
+    closures_.back() = closure;
+    return;
+  }
+  times_.push_back(t);
+  closures_.push_back(closure);
+}
+
+double GripperReference::at(double t) const {
+  if (times_.empty()) return 0;
+  const auto after = std::upper_bound(times_.begin(), times_.end(), t);
+  if (after == times_.begin()) return closures_.front();
+  if (after == times_.end()) return closures_.back();
+  const auto k = static_cast<std::size_t>(after - times_.begin());
+  const double u = (t - times_[k - 1]) / (times_[k] - times_[k - 1]);
+  return closures_[k - 1] + u * (closures_[k] - closures_[k - 1]);
+}
+
 }  // namespace cogil

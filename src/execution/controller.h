@@ -57,4 +57,18 @@ class JointReference {
   std::vector<JointVector> knots_;
 };
 
+// The gripper's closure over time (0 open, 1 closed): the via points' values, linear between them
+// as Trajectory's gripper_at, held before the first and after the last; 0 when empty.
+class GripperReference {
+ public:
+  void add(double t, double closure);  // a time not after the last knot's replaces that knot
+  bool empty() const { return times_.empty(); }
+  const std::vector<double>& times() const { return times_; }
+  const std::vector<double>& closures() const { return closures_; }
+  double at(double t) const;
+
+ private:
+  std::vector<double> times_, closures_;
+};
+
 }  // namespace cogil

@@ -50,6 +50,7 @@ void validate(const std::vector<BehaviorMotion>& motion, const std::vector<Arm>&
 // times, each behavior followed by a hold; the arm without a behavior holds where it is.
 struct Schedule {
   std::array<JointReference, 2> refs;
+  std::array<GripperReference, 2> grippers;
   std::vector<double> start, end;  // per behavior: time of its first via point, end of its hold
 };
 
@@ -74,6 +75,7 @@ Schedule make_schedule(const RobotModel& robot, const std::vector<BehaviorMotion
         q[a] = inverse_kinematics(robot, arms[b], ToolTarget{tr.points[j]}, q[a], ws, options.ik).q;
       }
       s.refs[a].add(t0 + tr.times[j] - tr.times.front(), q[a]);
+      s.grippers[a].add(t0 + tr.times[j] - tr.times.front(), tr.gripper[j]);
     }
     s.start.push_back(t0);
     t0 += tr.duration() + options.settle_time;
@@ -380,28 +382,34 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
                  options);
 }
 
-std::array<JointReference, 2> joint_schedule(const RobotModel& robot, const Plan& plan,
-                                             const ExecutionOptions& options) {
+PlanSchedule plan_schedule(const RobotModel& robot, const Plan& plan,
+                           const ExecutionOptions& options) {
   if (plan.decision == Decision::learn || (plan.motion.empty() && plan.goals.empty()))
     throw_input_error("plan", "motion", "", "is empty: nothing to execute");
+  PlanSchedule out;
   if (plan.goals.empty()) {
     validate(plan.motion, plan.motion_arms, plan.joint_path);
     bool one_arm = true;
     for (Arm x : plan.motion_arms) one_arm = one_arm && x == plan.motion_arms.front();
-    return make_schedule(robot, plan.motion, plan.motion_arms,
-                         one_arm ? plan.joint_path : std::vector<JointVector>{}, options)
-        .refs;
+    Schedule s = make_schedule(robot, plan.motion, plan.motion_arms,
+                               one_arm ? plan.joint_path : std::vector<JointVector>{}, options);
+    return {s.refs, s.grippers};
   }
-  std::array<JointReference, 2> refs;
   for (const GoalPlan& g : plan.goals) {
     const std::vector<Arm> arms(g.motion.size(), g.arm);
     validate(g.motion, arms, g.joint_path);
-    refs[index(g.arm)] =
-        make_schedule(robot, g.motion, arms, g.joint_path, options).refs[index(g.arm)];
+    Schedule s = make_schedule(robot, g.motion, arms, g.joint_path, options);
+    out.joints[index(g.arm)] = s.refs[index(g.arm)];
+    out.grippers[index(g.arm)] = s.grippers[index(g.arm)];
   }
   for (Arm arm : kArms)
-    if (refs[index(arm)].empty()) refs[index(arm)].add(0, robot.arm(arm).home);
-  return refs;
+    if (out.joints[index(arm)].empty()) out.joints[index(arm)].add(0, robot.arm(arm).home);
+  return out;
+}
+
+std::array<JointReference, 2> joint_schedule(const RobotModel& robot, const Plan& plan,
+                                             const ExecutionOptions& options) {
+  return plan_schedule(robot, plan, options).joints;
 }
 
 ExecutionResult execute_plan(const RobotModel& robot, const Scene& scene, const Box& target,

@@ -170,6 +170,14 @@ ExecutionResult execute_together(const RobotModel& robot, const Scene& scene,
 // execute_plan.
 std::array<JointReference, 2> joint_schedule(const RobotModel& robot, const Plan& plan,
                                              const ExecutionOptions& options = {});
+// joint_schedule with each arm's gripper closure on the same clock (an arm without a behavior:
+// empty).
+struct PlanSchedule {
+  std::array<JointReference, 2> joints;
+  std::array<GripperReference, 2> grippers;
+};
+PlanSchedule plan_schedule(const RobotModel& robot, const Plan& plan,
+                           const ExecutionOptions& options = {});
 
 // A plan's chosen motion (plan.motion, plan.motion_arms, plan.joint_path; a two-goal plan's
 // goals together). InputError when the plan has no motion (decision learn) or the rehearsal

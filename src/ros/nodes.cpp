@@ -1,5 +1,6 @@
 #include "ros/nodes.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -74,8 +75,47 @@ std::pair<Arm, JointReference> from_message(const RobotModel& robot,
   return {*arm, ref};
 }
 
+std::string gripper_joint(Arm arm) {
+  return std::string(to_string(arm)) + "_gripper";
+}
+
+rosio::JointTrajectory to_message(Arm arm, const GripperReference& ref, double stamp) {
+  rosio::JointTrajectory m;
+  m.stamp = stamp;
+  m.frame_id = "base";
+  m.joint_names = {gripper_joint(arm)};
+  for (std::size_t k = 0; k < ref.times().size(); ++k) {
+    m.times.push_back(ref.times()[k]);
+    m.positions.push_back({ref.closures()[k]});
+  }
+  return m;
+}
+
+GripperReference gripper_from_message(Arm arm, const rosio::JointTrajectory& m) {
+  const std::string where = "JointTrajectory";
+  if (m.joint_names != std::vector<std::string>{gripper_joint(arm)})
+    throw_input_error(where, "joint_names", m.joint_names.empty() ? "" : m.joint_names.front(),
+                      "is not " + gripper_joint(arm));
+  if (m.times.empty()) throw_input_error(where, "points", "", "is empty");
+  GripperReference ref;
+  for (std::size_t k = 0; k < m.times.size(); ++k) {
+    const std::string p = "points[" + std::to_string(k) + "]";
+    if (m.positions[k].size() != 1)
+      throw_input_error(where, p + ".positions", std::to_string(m.positions[k].size()),
+                        "values for 1 gripper joint");
+    const double c = m.positions[k][0];
+    if (!(c >= 0 && c <= 1))
+      throw_input_error(where, p + ".positions[0]", std::to_string(c), "is not in [0, 1]");
+    if (!std::isfinite(m.times[k]) || (k > 0 && m.times[k] < m.times[k - 1]))
+      throw_input_error(where, p, std::to_string(m.times[k]), "is not finite or goes back in time");
+    ref.add(m.times[k], c);
+  }
+  return ref;
+}
+
 BodyRun follow(const RobotModel& robot, const Scene& scene, const Box& target,
-               const std::array<JointReference, 2>& refs, const ExecutionOptions& options,
+               const std::array<JointReference, 2>& refs,
+               const std::array<GripperReference, 2>& grippers, const ExecutionOptions& options,
                double state_dt, const std::function<void(const World&)>& on_state) {
   World world(robot, scene, target, options.world);
   JointVector q, qd;
@@ -100,12 +140,29 @@ BodyRun follow(const RobotModel& robot, const Scene& scene, const Box& target,
       next_state += state_dt;
     }
     for (Arm arm : kArms) {
+      // The executor's gripper (World::grip): closing within grip_reach of a box takes hold of the
+      // nearest, opening lets it go.
+      const GripperReference& g = grippers[index(arm)];
+      if (!g.empty() && g.at(t) > 0.5 && world.held_by(arm) < 0) {
+        int nearest = -1;
+        double best = options.grip_reach;
+        for (const Box& b : scene.objects) {
+          const int box = world.box_index(b.name);
+          const double d = box < 0 ? best + 1 : world.tool_to_box(arm, box);
+          if (d <= best) nearest = box, best = d;
+        }
+        if (nearest >= 0) world.grip(arm, nearest);
+        run.grasped[index(arm)] = run.grasped[index(arm)] || nearest >= 0;
+      } else if (!g.empty() && g.at(t) < 0.5 && world.held_by(arm) >= 0) {
+        world.release(arm);
+      }
       const JointReference& r = refs[index(arm)].empty() ? hold[index(arm)] : refs[index(arm)];
       r.evaluate(t, q, qd);
       world.set_torques(
           arm, control.torques(world, arm, q, qd, world.joint_angles(arm), options.world.timestep));
     }
     world.step();
+    run.target_rise = std::max(run.target_rise, world.target_position().z() - run.target_start.z());
   }
   if (on_state) on_state(world);
   run.target_end = world.target_position();
@@ -134,9 +191,11 @@ void run_executive(rosio::Node& node, const NodeOptions& options) {
                     options.scene.empty() ? "/cogil/scene" : options.scene, parse_command(text));
       report = plan_json(plan);
       std::vector<rosio::JointTrajectory> out;
+      std::vector<std::pair<Arm, rosio::JointTrajectory>> grips;
       std::vector<rosio::Path> paths;
       if (plan.decision != Decision::learn && plan.decision != Decision::refuse) {
-        const auto refs = joint_schedule(robot, plan);
+        const PlanSchedule schedule = plan_schedule(robot, plan);
+        const auto& refs = schedule.joints;
         const double stamp = node.now();
         Json arms = Json::array();
         for (Arm arm : kArms) {
@@ -145,6 +204,7 @@ void run_executive(rosio::Node& node, const NodeOptions& options) {
           for (const GoalPlan& g : plan.goals) moves = moves || g.arm == arm;
           if (!moves) continue;
           out.push_back(to_message(robot, arm, refs[index(arm)], stamp));
+          grips.emplace_back(arm, to_message(arm, schedule.grippers[index(arm)], stamp));
           arms.push_back(to_string(arm));
         }
         report["trajectories"] = arms;
@@ -161,6 +221,9 @@ void run_executive(rosio::Node& node, const NodeOptions& options) {
         }
       }
       node.publish_string("/cogil/decision", report.dump(), true);
+      // The grippers before the arms: the body runs a plan 50 ms after its first arm trajectory.
+      for (const auto& [arm, t] : grips)
+        node.publish_trajectory("/cogil/" + std::string(to_string(arm)) + "/gripper_trajectory", t);
       for (const rosio::JointTrajectory& t : out) {
         const bool right = t.joint_names == joint_names(robot, Arm::right);
         node.publish_trajectory(
@@ -174,8 +237,10 @@ void run_executive(rosio::Node& node, const NodeOptions& options) {
   });
   // Advertise the outputs before the first command so that subscribers are connected.
   node.publish_string("/cogil/decision", Json{{"ready", true}}.dump(), true);  // latched
-  node.publish_trajectory("/cogil/right/joint_trajectory", {});
-  node.publish_trajectory("/cogil/left/joint_trajectory", {});
+  for (Arm arm : kArms) {
+    node.publish_trajectory("/cogil/" + std::string(to_string(arm)) + "/joint_trajectory", {});
+    node.publish_trajectory("/cogil/" + std::string(to_string(arm)) + "/gripper_trajectory", {});
+  }
   while (node.ok()) node.spin_once(0.05);
 }
 
@@ -183,20 +248,37 @@ void run_body(rosio::Node& node, const NodeOptions& options) {
   const RobotModel robot = robot_of(options);
   const Scene scene = read_scene(options.scene);
   if (scene.objects.empty()) throw_input_error(options.scene, "objects", "", "is empty");
-  std::map<double, std::array<JointReference, 2>> pending;  // by header stamp
+  struct Pending {
+    std::array<JointReference, 2> joints;
+    std::array<GripperReference, 2> grippers;
+    bool arms = false;  // an arm trajectory has come (a gripper alone does not start a run)
+  };
+  std::map<double, Pending> pending;  // by header stamp
   double first_arrival = 0;
-  for (Arm side : kArms)
-    node.subscribe_trajectory(std::string("/cogil/") + to_string(side) + "/joint_trajectory",
-                              [&](const rosio::JointTrajectory& m) {
-                                if (m.times.empty()) return;  // the executive's advertisement
-                                try {
-                                  auto [arm, ref] = from_message(robot, m);
-                                  if (pending.empty()) first_arrival = node.now();
-                                  pending[m.stamp][index(arm)] = ref;
-                                } catch (const InputError& e) {
-                                  std::cerr << "body: " << e.what() << "\n";
-                                }
-                              });
+  for (Arm side : kArms) {
+    const std::string prefix = std::string("/cogil/") + to_string(side);
+    node.subscribe_trajectory(prefix + "/joint_trajectory", [&](const rosio::JointTrajectory& m) {
+      if (m.times.empty()) return;  // the executive's advertisement
+      try {
+        auto [arm, ref] = from_message(robot, m);
+        Pending& p = pending[m.stamp];
+        if (!p.arms) first_arrival = node.now();
+        p.joints[index(arm)] = ref;
+        p.arms = true;
+      } catch (const InputError& e) {
+        std::cerr << "body: " << e.what() << "\n";
+      }
+    });
+    node.subscribe_trajectory(
+        prefix + "/gripper_trajectory", [&, side](const rosio::JointTrajectory& m) {
+          if (m.times.empty()) return;
+          try {
+            pending[m.stamp].grippers[index(side)] = gripper_from_message(side, m);
+          } catch (const InputError& e) {
+            std::cerr << "body: " << e.what() << "\n";
+          }
+        });
+  }
   std::vector<std::string> names = joint_names(robot, Arm::right);
   for (const std::string& n : joint_names(robot, Arm::left)) names.push_back(n);
   // The arms' last state (home until a trajectory has run), published at 10 Hz while idle, as a
@@ -228,26 +310,33 @@ void run_body(rosio::Node& node, const NodeOptions& options) {
       node.publish_joint_state(names, last_q, zero_qd);
     }
     // Both arms of one plan share a stamp: wait 50 ms after the first for the other.
-    if (pending.empty() || node.now() - first_arrival < 0.05) continue;
-    const std::array<JointReference, 2> refs = pending.begin()->second;
+    if (pending.empty() || !pending.begin()->second.arms || node.now() - first_arrival < 0.05)
+      continue;
+    const Pending run_of = pending.begin()->second;
     pending.erase(pending.begin());
     const Box& target = scene.objects.front();
     try {
       const auto start = std::chrono::steady_clock::now();
       const BodyRun run =
-          follow(robot, scene, target, refs, ExecutionOptions{}, 0.02, [&](const World& world) {
-            publish_state(world);
-            if (options.realtime > 0)
-              std::this_thread::sleep_until(
-                  start + std::chrono::duration<double>(world.time() / options.realtime));
-          });
+          follow(robot, scene, target, run_of.joints, run_of.grippers, ExecutionOptions{}, 0.02,
+                 [&](const World& world) {
+                   publish_state(world);
+                   if (options.realtime > 0)
+                     std::this_thread::sleep_until(
+                         start + std::chrono::duration<double>(world.time() / options.realtime));
+                 });
       const Vec3 moved = run.target_end - run.target_start;
+      Json grasped = Json::array();
+      for (Arm arm : kArms)
+        if (run.grasped[index(arm)]) grasped.push_back(to_string(arm));
       node.publish_string(
           "/cogil/body/result",
           Json{{"target", target.name},
                {"target_start", to_json(run.target_start)},
                {"target_end", to_json(run.target_end)},
                {"target_displacement", to_json(moved)},
+               {"target_rise", run.target_rise},
+               {"grasped", grasped},
                {"sim_time", run.sim_time},
                {"wall_time",
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "execution/controller.h"
+#include "primitives/trajectory.h"
 
 namespace cogil {
 namespace {
@@ -43,6 +44,24 @@ TEST(JointPid, ClampsTorqueToTheLimitAndPreloads) {
   const JointVector hold = held.update(JointVector::Zero(), JointVector::Zero(),
                                        JointVector::Zero(), JointVector::Zero(), 0.002);
   EXPECT_NEAR(hold[5], 4, 1e-12);  // at rest on target: only the integral term acts
+}
+
+// The gripper's closure as Trajectory's gripper_at reads a trajectory: through the knots, linear
+// between them, held at the ends; a repeated time replaces its knot.
+TEST(GripperReference, FollowsItsKnotsAsGripperAtDoes) {
+  Trajectory t;
+  t.push_back(0.0, Vec3::Zero(), 0.0);
+  t.push_back(1.0, Vec3::Zero(), 0.0);
+  t.push_back(1.5, Vec3::Zero(), 1.0);
+  t.push_back(3.0, Vec3::Zero(), 1.0);
+  GripperReference g;
+  EXPECT_TRUE(g.empty());
+  EXPECT_EQ(g.at(1.0), 0.0);
+  for (std::size_t k = 0; k < t.size(); ++k) g.add(t.times[k], t.gripper[k]);
+  for (double s = -1; s <= 4; s += 0.05) EXPECT_NEAR(g.at(s), gripper_at(t, s), 1e-12) << s;
+  g.add(3.0, 0.5);
+  EXPECT_EQ(g.times().size(), 4u);
+  EXPECT_EQ(g.at(10), 0.5);
 }
 
 }  // namespace

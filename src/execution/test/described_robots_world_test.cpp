@@ -111,7 +111,9 @@ TEST_P(DescribedWorld, ComputedTorqueTracksAFarReachBetterThanThePlainPid) {
         execute(robot(), scene, far, Arm::right, motion, r.joint_path, options);
     for (const ExecutionSample& s : e.samples)
       worst[computed] = std::max(worst[computed], (s.hand - s.commanded).norm());
-    if (computed == 1) EXPECT_TRUE(e.success) << to_json(e, false).dump();
+    if (computed == 1) {
+      EXPECT_TRUE(e.success) << to_json(e, false).dump();
+    }
   }
   EXPECT_LT(worst[1], 2.5);
   EXPECT_LT(worst[1], worst[0]);

@@ -219,6 +219,89 @@ TEST(RosNodes, PerceptionPublishesTheSceneTheExecutivePlansOn) {
   EXPECT_TRUE(perception.running());
 }
 
+// A grasp across the nodes: with "lifting" taught to start from an object in hand, "lift the
+// yo-yo" is reaching, grasping, lifting. The executive publishes the right gripper's closure on
+// its own trajectory topic; the body closes the gripper on the toy and lifts it 15 cm, as
+// `cogil execute` does.
+TEST(RosNodes, TheGripperTrajectoryLetsTheBodyLiftWhatItGrasps) {
+  Dir dir;
+  const std::string library = (dir.path / "lib.db").string(),
+                    scene_file = (dir.path / "scene.json").string();
+  std::vector<Behavior> behaviors = table4_behaviors();
+  for (Behavior& b : behaviors)
+    if (b.name == "lifting") b.pre = Condition::object_in_hand;
+  BehaviorLibrary(library).store_all(behaviors);
+  Scene scene;
+  scene.objects.push_back({"yo-yo", Vec3(40, -30, -46), Vec3(6, 4, 6), "red"});
+  std::ofstream(scene_file) << to_json(scene).dump();
+
+  test::RosCore core(dir.path);
+  test::Child executive(
+      {test::cogil_ros(), "executive", "--library", library, "--scene", scene_file},
+      (dir.path / "executive.log").string());
+  test::Child body({test::cogil_ros(), "body", "--scene", scene_file},
+                   (dir.path / "body.log").string());
+  int argc = 1;
+  char name[] = "ros_test";
+  char* argv[] = {name, nullptr};
+  rosio::Node node(argc, argv, "cogil_ros_gripper_test");
+  std::vector<Json> decisions, results;
+  std::vector<rosio::JointTrajectory> grippers;
+  node.subscribe_string("/cogil/decision",
+                        [&](const std::string& s) { decisions.push_back(Json::parse(s)); });
+  node.subscribe_string("/cogil/body/result",
+                        [&](const std::string& s) { results.push_back(Json::parse(s)); });
+  node.subscribe_trajectory("/cogil/right/gripper_trajectory",
+                            [&](const rosio::JointTrajectory& t) {
+                              if (!t.times.empty()) grippers.push_back(t);
+                            });
+  node.publish_string("/cogil/command", "");  // advertise
+  ASSERT_TRUE(spin_until(
+      node,
+      [&] {
+        return !decisions.empty() && !results.empty() && node.subscribers("/cogil/command") > 0;
+      },
+      20s))
+      << "the nodes did not come up";
+  std::this_thread::sleep_for(300ms);
+  decisions.clear();
+  results.clear();
+
+  node.publish_string("/cogil/command", "lift the yo-yo");
+  ASSERT_TRUE(spin_until(
+      node, [&] { return !results.empty() && !grippers.empty(); }, 20s))
+      << "no body result";
+  ASSERT_EQ(decisions.size(), 1u);
+  EXPECT_EQ(decisions[0]["decision"], "right");
+  const rosio::JointTrajectory& g = grippers[0];
+  EXPECT_EQ(g.joint_names, std::vector<std::string>{"right_gripper"});
+  ASSERT_GT(g.times.size(), 2u);
+  EXPECT_EQ(g.positions.front()[0], 0.0);  // open as it reaches
+  EXPECT_EQ(g.positions.back()[0], 1.0);   // closed as it lifts
+  const GripperReference closure = ros_nodes::gripper_from_message(Arm::right, g);
+  EXPECT_EQ(closure.times().size(), g.times.size());
+
+  ASSERT_FALSE(results[0].contains("error")) << results[0].dump();
+  EXPECT_EQ(results[0]["grasped"], Json::array({"right"}));
+  const RobotModel robot = read_robot_model(default_robot_urdf());
+  const Plan plan = plan_task(BehaviorLibrary(library), robot, scene, scene_file,
+                              parse_command("lift the yo-yo"));
+  const ExecutionResult direct = execute_plan(robot, scene, scene.objects[0], plan);
+  ASSERT_TRUE(direct.grasped);
+  EXPECT_NEAR(results[0]["target_displacement"][2].get<double>(), direct.target_displacement.z(),
+              1.0);
+  EXPECT_GT(results[0]["target_rise"].get<double>(), 12.0);
+
+  // A gripper trajectory that is not a gripper's: bad input, named; the body goes on.
+  rosio::JointTrajectory bad = g;
+  bad.positions[0] = {2.0};
+  EXPECT_THROW(ros_nodes::gripper_from_message(Arm::right, bad), InputError);
+  bad = g;
+  bad.joint_names = {"left_gripper"};
+  EXPECT_THROW(ros_nodes::gripper_from_message(Arm::right, bad), InputError);
+  EXPECT_TRUE(body.running());
+}
+
 TEST(RosBag, ABagOfADemonstrationTeachesTheSameFeaturesAsItsJson) {
   Dir dir;
   std::vector<DemonstrationFile> from_json, from_bag;
