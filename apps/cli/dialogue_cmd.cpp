@@ -17,6 +17,7 @@
 #include "speech/speaker.h"
 #include "teaching/acquire.h"
 #include "teaching/dialogue_lines.h"
+#include "teaching/stream_dialogue.h"
 
 namespace cogil::cli {
 namespace {
@@ -69,26 +70,10 @@ void add_dialogue_command(CLI::App& app) {
     BehaviorLibrary library(options->library);
     Dialogue dialogue(library, std::move(world));
     Json turns = Json::array();
-    std::optional<double> ready_at;
-    // A sentence at stream time t: "Stop recording" first shows the window's demonstration.
+    std::optional<StreamDialogue> streamed;
+    if (stream) streamed.emplace(dialogue, *stream, stream_robot(), options->skeleton);
     const auto say = [&](const std::string& sentence, std::optional<double> t, Json& turn) {
-      const auto cue = parse_dialogue_cue(sentence);
-      if (stream && t && cue && cue->kind == CueKind::stop_recording && dialogue.recording() &&
-          ready_at) {
-        const std::string where =
-            options->skeleton + "@" + std::to_string(*ready_at) + "-" + std::to_string(*t);
-        try {
-          Acquired a = acquire_demonstration(*stream, stream_robot(), *ready_at, *t);
-          a.demonstration.behavior = dialogue.behavior();  // the one announced
-          turn["acquired"] = to_json(a);
-          turn["seen"] = dialogue.reply(DemonstrationFile{where, a.demonstration});
-        } catch (const InputError& e) {
-          turn["seen"] = dialogue.reply(Unexpected{e.what()});
-        }
-      }
-      const std::string said = dialogue.reply(sentence);
-      if (cue && cue->kind == CueKind::ready && dialogue.recording()) ready_at = t;
-      return said;
+      return streamed && t ? streamed->say(sentence, *t, turn) : dialogue.reply(sentence);
     };
     std::size_t next_cue = 0;
     for (std::string raw; stream ? next_cue < cues.size() : bool(std::getline(std::cin, raw));) {

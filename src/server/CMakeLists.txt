@@ -38,7 +38,7 @@ set_source_files_properties(web_modules.cpp PROPERTIES
                             COMPILE_DEFINITIONS COGIL_WEB_MODULES="${web}/node_modules")
 add_dependencies(cogil_server dashboard_modules)
 cogil_test(server_test SOURCES test/dashboard_test.cpp test/actions_test.cpp
-           DEPS cogil::server PkgConfig::HTTPLIB)
+           DEPS cogil::server PkgConfig::HTTPLIB cogil_demo_tools)
 add_dependencies(server_test cogil)
 # The 3-D view in headless Chromium (about 15 s a test on 2 shared cores).
 cogil_test(server_browser_test SOURCES test/view3d_test.cpp DEPS cogil::server LABELS slow)

@@ -13,7 +13,9 @@
 #include "execution/execution_report.h"
 #include "language/command.h"
 #include "memory/behavior_report.h"
+#include "perception/skeleton.h"
 #include "server/robot_view.h"
+#include "teaching/stream_dialogue.h"
 #include "teaching/teach.h"
 
 namespace cogil {
@@ -172,6 +174,49 @@ Reply teach_action(const DashboardOptions& o, const std::string& behavior,
   features << lesson.behavior.name << " " << lesson.features;
   tell(events, "teaching", "stored", features.str());
   return json_reply(report);
+}
+
+Reply dialogue_action(const DashboardOptions& o, const Params& params,
+                      const std::vector<Upload>& uploads, StatusEvents* events) {
+  const std::string where = "/api/dialogue";
+  const std::string& cue_text = required(params, where, "cues");
+  const std::string arm = optional(params, "arm", "right");
+  if (!arm_from_string(arm)) throw_input_error(where, "arm", arm, "is not right or left");
+  if (uploads.size() != 1)
+    throw_input_error(where, "skeleton", std::to_string(uploads.size()) + " files",
+                      "is not one skeleton stream (Kinect CSV, Azure Kinect JSON or BVH)");
+  const UploadDir dir;
+  const std::string stream_file = upload_name(uploads[0], 0);
+  AcquireInputs stream;
+  std::vector<TimedLine> cues;
+  try {  // the stream and the cues are read before the library is opened: bad input writes nothing
+    std::ofstream(dir.path + "/" + stream_file, std::ios::binary) << uploads[0].content;
+    std::ofstream(dir.path + "/cues.txt", std::ios::binary) << cue_text;
+    stream.stream = read_skeleton(dir.path + "/" + stream_file, {*arm_from_string(arm), 0});
+    cues = read_timed_lines(dir.path + "/cues.txt");
+  } catch (const InputError& e) {
+    throw InputError(without_folder(e.what(), dir.path));
+  }
+  const Scene scene = read_scene(o.scene);
+  stream.scene = scene;
+  const RobotModel robot = dashboard_robot(o);
+  tell(events, "teaching", "recording", stream_file + ": " + std::to_string(cues.size()) + " cues");
+  const std::lock_guard lock(library_writes);
+  BehaviorLibrary library(o.library);
+  Dialogue dialogue(library, DialogueWorld{scene, o.scene, robot});
+  StreamDialogue streamed(dialogue, stream, robot, stream_file);
+  Json turns = Json::array();
+  for (const TimedLine& cue : cues) {
+    Json turn = {{"t", cue.t}, {"human", cue.text}};
+    turn["robot"] = streamed.say(cue.text, cue.t, turn);
+    if (turn.contains("seen"))
+      tell(events, "teaching", "recorded", turn["seen"].get<std::string>());
+    tell(events, "teaching", "dialogue", turn["robot"].get<std::string>());
+    turns.push_back(std::move(turn));
+  }
+  for (const Json& lesson : dialogue.learned())
+    tell(events, "teaching", "stored", lesson.value("behavior", ""));
+  return json_reply({{"turns", turns}, {"learned", dialogue.learned()}});
 }
 
 Reply add_behavior_action(const DashboardOptions& o, const Params& params) {

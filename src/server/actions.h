@@ -37,6 +37,13 @@ Reply execute_action(const DashboardOptions& options, const Params& params, Stat
 Reply teach_action(const DashboardOptions& options, const std::string& behavior,
                    const std::vector<Upload>& files, StatusEvents* events);
 
+// POST /api/dialogue (multipart: cues, arm?, one skeleton stream): Appendix E's learning
+// dialogue with the teacher's side from the stream and the timed cues (teaching/stream_dialogue.h)
+// in the dashboard's scene, as `cogil dialogue --skeleton --cues --json` runs it: {"turns",
+// "learned"}. Each turn's answer goes to the live status.
+Reply dialogue_action(const DashboardOptions& options, const Params& params,
+                      const std::vector<Upload>& uploads, StatusEvents* events);
+
 // POST /api/library/add {name, pre, internal, post} and /api/library/remove {name}:
 // `cogil library --json`'s document with "added" or "removed".
 Reply add_behavior_action(const DashboardOptions& options, const Params& params);

@@ -105,6 +105,7 @@ Reply dashboard_post(const DashboardOptions& o, const std::string& path,
       const auto behavior = params.find("behavior");
       return teach_action(o, behavior == params.end() ? "" : behavior->second, uploads, events);
     }
+    if (path == "/api/dialogue") return dialogue_action(o, params, uploads, events);
     if (path == "/api/library/add") return add_behavior_action(o, params);
     if (path == "/api/library/remove") return remove_behavior_action(o, params);
     return json_reply({{"error", "no such action: " + path}}, 404);

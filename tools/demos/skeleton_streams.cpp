@@ -1,5 +1,7 @@
 #include "tools/demos/skeleton_streams.h"
 
+#include "tools/demos/generator.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -8,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
+#include <sstream>
 
 namespace cogil {
 namespace {
@@ -322,6 +325,49 @@ void write_bvh(const std::vector<SkeletonPose>& poses, const TrackerNoise& noise
     }
     out << line << "\n";
   }
+}
+
+Demonstration reaching_path(std::uint64_t seed, const Box& box) {
+  DemoGenerator g(seed, SensorModel{"observation", 30, 0, 0, 0, 0});
+  return g.reaching({"t1", 1.0, 8, Vec3(0, 0, 1), 0.3}, Arm::right,
+                    Vec3(15 + double(seed % 3) * 4, -30, -25), box);
+}
+
+RecordedSession reaching_session(int count, const Box& box, const RobotArmFrame& robot) {
+  const auto reach = [&](std::uint64_t seed) { return reaching_path(seed, box); };
+  RecordedSession out;
+  double t0 = 0.5;
+  for (int k = 1; k <= count; ++k) {
+    out.paths.push_back(reach(static_cast<std::uint64_t>(k)));
+    const auto poses = drive_skeleton(out.paths.back(), robot, {}, t0);
+    out.windows.push_back({poses.front().t, poses.back().t});
+    out.poses.insert(out.poses.end(), poses.begin(), poses.end());
+    const SkeletonPose next =
+        drive_skeleton(reach(static_cast<std::uint64_t>(k + 1)), robot).front();
+    for (int i = 1; i <= 27; ++i) {
+      SkeletonPose rest = i <= 18 ? poses.back() : next;
+      rest.t = poses.back().t + i / 30.0;
+      out.poses.push_back(rest);
+    }
+    t0 = out.poses.back().t + 1.0 / 30;
+  }
+  return out;
+}
+
+std::string session_cues(const RecordedSession& s, const std::string& behavior, bool dialogue) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "# time (s) and what the teacher said\n";
+  if (dialogue) out << "0.0 I will show you how to use the " << behavior << " behavior\n";
+  const char* ordinal[] = {"first", "second", "third", "fourth", "fifth"};
+  for (std::size_t i = 0; i < s.windows.size(); ++i) {
+    if (dialogue)
+      out << s.windows[i].first - 0.1 << " That's the " << ordinal[std::min<std::size_t>(i, 4)]
+          << " demonstration\n";
+    out << s.windows[i].first << " I am ready\n" << s.windows[i].second << " Stop recording\n";
+  }
+  if (dialogue) out << s.windows.back().second + 0.5 << " That's the end of the demonstrations\n";
+  return out.str();
 }
 
 }  // namespace cogil

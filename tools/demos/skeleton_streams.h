@@ -69,4 +69,20 @@ void write_azure_json(const std::vector<SkeletonPose>& poses, const TrackerNoise
 void write_bvh(const std::vector<SkeletonPose>& poses, const TrackerNoise& noise,
                const StreamOptions& options, const std::string& path);
 
+// A reach of the right hand toward `box` (30 samples a second), its start varying with `seed`.
+Demonstration reaching_path(std::uint64_t seed, const Box& box);
+// A recording session: `count` reaches toward `box` one after another, the hand resting 0.6 s where
+// each ended and 0.3 s where the next starts; each reach's window (stream seconds) and hand path.
+struct RecordedSession {
+  std::vector<Demonstration> paths;
+  std::vector<SkeletonPose> poses;
+  std::vector<std::pair<double, double>> windows;
+};
+RecordedSession reaching_session(int count, const Box& box, const RobotArmFrame& robot);
+// The teacher's timed cues ("TIME SENTENCE" lines) for it: "I am ready" and "Stop recording" around
+// each window; with `dialogue` also Appendix E's announcement of `behavior`, the ordinals and the
+// end of the demonstrations.
+std::string session_cues(const RecordedSession& session, const std::string& behavior,
+                         bool dialogue);
+
 }  // namespace cogil

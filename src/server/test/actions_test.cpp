@@ -9,10 +9,13 @@
 #include <mutex>
 #include <thread>
 
+#include "core/files.h"
 #include "core/test/cli_run.h"
 #include "memory/library.h"
+#include "robot/test/robot_test_util.h"
 #include "server/dashboard.h"
 #include "server/test/served.h"
+#include "tools/demos/skeleton_streams.h"
 // Last: its <resolv.h> defines `_res`, a name Eigen's headers use.
 #include <httplib.h>
 #include "core/test/paths.h"
@@ -161,6 +164,62 @@ TEST(DashboardActions, TeachingFromUploadedFilesStoresTheBehavior) {
   bool stored = false;
   for (const Behavior& b : BehaviorLibrary(s.files.options.library).behaviors())
     stored = stored || (b.name == "reaching" && to_int(b.pre) == 0 && to_int(b.post) == 1);
+  EXPECT_TRUE(stored);
+}
+
+// Recording with the dialogue's cues from the page: a skeleton stream of three reaches and the
+// teacher's timed cues, uploaded, run Appendix E's dialogue as `cogil dialogue --skeleton --cues`
+// does (the same answers and the same lesson), and reaching is stored; a cue line without a time
+// is 400 naming the line, and the library stays byte-identical.
+TEST(DashboardActions, RecordingWithTheDialoguesCuesLearnsAsTheCommandLineDoes) {
+  const test::Served s(test::Served::Library::pushing_only);
+  const Box box = read_scene(s.files.options.scene).objects.front();
+  const RecordedSession session = reaching_session(
+      3, box,
+      {test::isac().arm(Arm::right).shoulder, test::isac().workspace(Arm::right).length_arm});
+  const test::TempDir dir("dashboard_record");
+  write_kinect_csv(session.poses, {}, {}, dir / "s.csv");
+  const std::string cues = session_cues(session, "reaching", true);
+  std::ofstream(dir / "cues.txt") << cues;
+  const std::string stream = test::slurp(dir / "s.csv");
+  httplib::Client client("127.0.0.1", s.port);
+  client.set_read_timeout(60, 0);
+  const std::string before = test::slurp(s.files.options.library);
+  const auto refused = client.Post(
+      "/api/dialogue", httplib::MultipartFormDataItems{{"cues", cues + "I am ready\n", "", ""},
+                                                       {"skeleton", stream, "s.csv", "text/csv"}});
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->status, 400) << refused->body;
+  const std::string error = Json::parse(refused->body)["error"];
+  EXPECT_EQ(error.rfind("cues.txt: line ", 0), 0u) << error;
+  EXPECT_EQ(test::slurp(s.files.options.library), before);
+
+  const auto recorded = client.Post(
+      "/api/dialogue", httplib::MultipartFormDataItems{{"cues", cues, "", ""},
+                                                       {"arm", "right", "", ""},
+                                                       {"skeleton", stream, "s.csv", "text/csv"}});
+  ASSERT_TRUE(recorded);
+  ASSERT_EQ(recorded->status, 200) << recorded->body;
+  const Json page = Json::parse(recorded->body);
+  const test::CliRun cli = test::run_cogil(
+      "dialogue --library " + (dir / "lib.db") + " --skeleton " + (dir / "s.csv") + " --scene " +
+      s.files.options.scene + " --cues " + (dir / "cues.txt") + " --json");
+  ASSERT_EQ(cli.status, 0) << cli.err;
+  const Json printed = Json::parse(cli.out);
+  ASSERT_EQ(page["turns"].size(), printed["turns"].size());
+  int acquired = 0;
+  for (std::size_t i = 0; i < page["turns"].size(); ++i) {
+    EXPECT_EQ(page["turns"][i]["robot"], printed["turns"][i]["robot"]) << i;
+    acquired += page["turns"][i].contains("acquired");
+  }
+  EXPECT_EQ(acquired, 3);
+  ASSERT_EQ(page["learned"].size(), 1u) << page.dump(1);
+  EXPECT_EQ(page["learned"][0]["features"], printed["learned"][0]["features"]);
+  EXPECT_EQ(page["learned"][0]["scores"], printed["learned"][0]["scores"]);
+  EXPECT_EQ(page["learned"][0]["demonstrations"], 3);
+  bool stored = false;
+  for (const Behavior& b : BehaviorLibrary(s.files.options.library).behaviors())
+    stored = stored || (b.name == "reaching" && to_int(b.post) == 1);
   EXPECT_TRUE(stored);
 }
 

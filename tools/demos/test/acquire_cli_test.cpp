@@ -21,9 +21,7 @@ namespace {
 const Box kRecordedBox{"box", Vec3(40, -40, -46), Vec3(18, 18, 12), "yellow"};
 
 Demonstration reach(std::uint64_t seed) {
-  DemoGenerator g(seed, SensorModel{"observation", 30, 0, 0, 0, 0});
-  return g.reaching({"t1", 1.0, 8, Vec3(0, 0, 1), 0.3}, Arm::right,
-                    Vec3(15 + double(seed % 3) * 4, -30, -25), kRecordedBox);
+  return reaching_path(seed, kRecordedBox);
 }
 
 std::vector<SkeletonPose> poses_of(const Demonstration& d, double t0 = 0) {
@@ -65,49 +63,20 @@ TEST(AcquireCli, WritesADemonstrationWithItsOrientation) {
 }
 
 // A stream of three reaches with pauses between; the cues cut each one out.
-struct ThreeReaches {
-  std::vector<Demonstration> paths;
-  std::vector<SkeletonPose> poses;
-  std::vector<std::pair<double, double>> windows;
-};
-ThreeReaches three_reaches() {
-  ThreeReaches out;
-  double t0 = 0.5;
-  for (std::uint64_t k = 1; k <= 3; ++k) {
-    out.paths.push_back(reach(k));
-    const auto poses = poses_of(out.paths.back(), t0);
-    out.windows.push_back({poses.front().t, poses.back().t});
-    out.poses.insert(out.poses.end(), poses.begin(), poses.end());
-    // Between reaches the hand rests where it ended for 0.6 s, then where the next one starts.
-    const SkeletonPose next = poses_of(reach(k + 1)).front();
-    for (int i = 1; i <= 27; ++i) {
-      SkeletonPose rest = i <= 18 ? poses.back() : next;
-      rest.t = poses.back().t + i / 30.0;
-      out.poses.push_back(rest);
-    }
-    t0 = out.poses.back().t + 1.0 / 30;
-  }
-  return out;
+RecordedSession three_reaches() {
+  return reaching_session(
+      3, kRecordedBox,
+      {test::isac().arm(Arm::right).shoulder, test::isac().workspace(Arm::right).length_arm});
 }
 
-std::string cue_file(const test::TempDir& dir, const ThreeReaches& s, bool dialogue) {
-  std::ofstream out(dir / "cues.txt");
-  out.precision(10);
-  out << "# time (s) and what the teacher said\n";
-  if (dialogue) out << "0.0 I will show you how to use the reaching behavior\n";
-  const char* ordinal[] = {"first", "second", "third"};
-  for (std::size_t i = 0; i < s.windows.size(); ++i) {
-    if (dialogue)
-      out << s.windows[i].first - 0.1 << " That's the " << ordinal[i] << " demonstration\n";
-    out << s.windows[i].first << " I am ready\n" << s.windows[i].second << " Stop recording\n";
-  }
-  if (dialogue) out << s.windows.back().second + 0.5 << " That's the end of the demonstrations\n";
+std::string cue_file(const test::TempDir& dir, const RecordedSession& s, bool dialogue) {
+  std::ofstream(dir / "cues.txt") << session_cues(s, "reaching", dialogue);
   return dir / "cues.txt";
 }
 
 TEST(AcquireCli, CuesCutOneDemonstrationPerRecordingWindow) {
   test::TempDir dir("acq_cues");
-  const ThreeReaches s = three_reaches();
+  const RecordedSession s = three_reaches();
   write_azure_json(s.poses, {}, {}, dir / "s.json");
   const test::CliRun r = test::run_cogil("acquire --skeleton " + (dir / "s.json") + " --scene " +
                                          scene_file(dir) + " --cues " + cue_file(dir, s, false) +
@@ -124,7 +93,7 @@ TEST(AcquireCli, CuesCutOneDemonstrationPerRecordingWindow) {
 
 TEST(AcquireCli, TheDialogueDrivenByAStreamLearnsFromEachWindow) {
   test::TempDir dir("acq_dialogue");
-  const ThreeReaches s = three_reaches();
+  const RecordedSession s = three_reaches();
   write_kinect_csv(s.poses, {}, {}, dir / "s.csv");
   const test::CliRun r = test::run_cogil("dialogue --library " + (dir / "lib.db") + " --skeleton " +
                                          (dir / "s.csv") + " --scene " + scene_file(dir) +
