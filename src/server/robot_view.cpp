@@ -14,7 +14,9 @@ Json robot_json(const RobotModel& robot) {
     for (int i = 0; i < arm.dof; ++i) joints.push_back(arm.joints[i].name);
     arms[to_string(a)] = {{"joints", std::move(joints)},
                           {"home", std::vector<double>(arm.home.data(), arm.home.data() + arm.dof)},
-                          {"tool", arm.tool_link}};
+                          {"tool", arm.tool_link},
+                          {"home_tool",
+                           {ws.tool_position.x(), ws.tool_position.y(), ws.tool_position.z()}}};
   }
   return {{"name", robot.name()}, {"urdf", "/api/robot.urdf"}, {"arms", std::move(arms)}};
 }
@@ -45,6 +47,28 @@ Json rehearsal_views(const Plan& plan, const RobotModel& robot) {
                                {"times", std::move(times)},
                                {"joint_path", std::move(joints)},
                                {"tool_path", std::move(tool)}};
+  }
+  // A command with two goals, both arms at once: each goal's arm on the executor's clock, as
+  // rehearse_arms checked them against each other.
+  if (plan.decision == Decision::both && !plan.goals.empty()) {
+    Json both = Json::object();
+    for (const GoalPlan& g : plan.goals) {
+      Json hand = Json::array(), joints = Json::array(), tool = Json::array();
+      for (const BehaviorMotion& m : g.motion)
+        for (const Vec3& p : m.trajectory.points) hand.push_back({p.x(), p.y(), p.z()});
+      const int dof = robot.arm(g.arm).dof;
+      for (const JointVector& q : g.joint_path) {
+        joints.push_back(std::vector<double>(q.data(), q.data() + dof));
+        forward_kinematics(robot, g.arm, q, ws);
+        tool.push_back({ws.tool_position.x(), ws.tool_position.y(), ws.tool_position.z()});
+      }
+      both[to_string(g.arm)] = {{"target", g.target.name},
+                                {"hand_path", std::move(hand)},
+                                {"times", via_point_times(g.motion, PlanOptions{}.settle_time)},
+                                {"joint_path", std::move(joints)},
+                                {"tool_path", std::move(tool)}};
+    }
+    views["both"] = std::move(both);
   }
   return views;
 }

@@ -17,7 +17,8 @@ Json robot_json(const RobotModel& robot);
 // "times": [s per via point, behavior after behavior], "joint_path": [[rad] per via point the
 // rehearsal solved, up to the failure], "tool_path": [[x, y, z] cm, the tool point of each of
 // those poses by the robot's forward kinematics (eq 77)]}. Attempts "both" and arms not
-// rehearsed are left out.
+// rehearsed are left out. A command with two goals decided `both` adds "both": {arm: the same
+// keys for its goal, with "target", its times on the executor's clock (via_point_times)}.
 Json rehearsal_views(const Plan& plan, const RobotModel& robot);
 
 // The IRS top view's paths: each attempt's generated hand path ([[x, y, z] cm]) by arm.

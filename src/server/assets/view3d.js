@@ -184,6 +184,18 @@ export class View3D {
         kind: 'rehearsal', arm: a.arm, attempt: a, view, frames: { [a.arm]: frames }, boxes: {},
         duration: frames.length ? frames[frames.length - 1].t : 0 };
     }
+    // Both arms at once (a command with two goals): each goal's arm on the shared clock.
+    const both = (plan.rehearsal || {}).both;
+    if (both) {
+      const frames = {};
+      let duration = 0;
+      for (const [arm, v] of Object.entries(both)) {
+        if (!this.info.arms[arm]) continue;
+        frames[arm] = v.joint_path.map((q, k) => ({ t: v.times[k], arms: { [arm]: q } }));
+        if (frames[arm].length) duration = Math.max(duration, frames[arm][frames[arm].length - 1].t);
+      }
+      this.clips['both rehearsal'] = { kind: 'both', views: both, frames, boxes: {}, duration };
+    }
     return Object.keys(this.clips);
   }
 
@@ -226,10 +238,12 @@ export class View3D {
       }
       this.failedLinks = links.map(l => l.name);
     }
-    if (c && c.kind === 'rehearsal') {
-      const path = c.view.hand_path.map(p => new THREE.Vector3(p[0] * M, p[1] * M, p[2] * M));
+    const views = !c ? [] : c.kind === 'rehearsal' ? [[c.view, c.attempt.verdict === 'ok']] :
+      c.kind === 'both' ? Object.values(c.views).map(v => [v, true]) : [];
+    for (const [v, ok] of views) {
+      const path = v.hand_path.map(p => new THREE.Vector3(p[0] * M, p[1] * M, p[2] * M));
       const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(path),
-                                  new THREE.LineBasicMaterial({ color: c.attempt.verdict === 'ok' ? 0x008800 : FAIL }));
+                                  new THREE.LineBasicMaterial({ color: ok ? 0x008800 : FAIL }));
       line.name = 'hand path';
       this.markers.add(line);
     }
@@ -243,7 +257,7 @@ export class View3D {
     const c = this.clip;
     if (c) {
       for (const [arm, frames] of Object.entries(c.frames)) {
-        const f = frameAt(frames, t) || (c.kind === 'rehearsal' ? frames[0] : null);
+        const f = frameAt(frames, t) || (c.kind !== 'execution' ? frames[0] : null);
         if (f) this.setArm(arm, f.arms[arm]);
       }
       for (const [name, samples] of Object.entries(c.boxes)) {

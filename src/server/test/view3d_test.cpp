@@ -8,10 +8,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <regex>
 #include <set>
 
 #include "core/test/paths.h"
+#include "memory/library.h"
 #include "server/test/served.h"
 
 namespace cogil {
@@ -53,6 +55,7 @@ void expect_rehearsals_drawn(const Json& ends, const std::set<std::string>& link
     // cogil's own (eq 77) puts the tool point of that pose; near the via point where IK met it.
     EXPECT_LT(distance(e["tool"], e["tool_path"][last]), 0.1) << name << ": " << e["tool"];
     EXPECT_LT(distance(e["tool"], e["hand_path"][last]), 10.0) << name << ": " << e["tool"];
+    ASSERT_EQ(e["home_tools"].size(), 2u) << e["home_tools"];
     for (const auto& [arm, home] : e["home_tools"].items())  // the idle arm waits at home
       if (arm != e["arm"]) {
         EXPECT_LT(distance(e["tools"][arm], home), 0.1) << name << " " << arm;
@@ -133,6 +136,55 @@ TEST(Dashboard3D, AReplayedExecutionEndsWithTheBoxWherePhysicsLeftIt) {
   EXPECT_GT(e["execution"]["displacement_along"].get<double>(), 5.0);
   EXPECT_GT(e["arrows"].get<int>(), 0);
   EXPECT_EQ(e["graph"], 4);  // starting -> reaching -> pushing right -> ending, highlighted
+}
+
+// A command with two goals: the "both rehearsal" clip moves both arms at once on the executor's
+// clock, each ending where its rehearsed path ends, and the replayed execution ends with each
+// goal's box where MuJoCo left it.
+TEST(Dashboard3D, BothArmsRehearsedAndReplayedTogether) {
+  const test::Served s;
+  for (const Behavior& b : table4_behaviors())
+    if (b.name == "pushing left") BehaviorLibrary(s.files.options.library).store(b);
+  std::ofstream(s.files.options.scene)
+      << R"({"table_z": -46, "objects": [)"
+      << R"({"name": "box", "position": [45, -30, -46], "size": [18, 18, 12], "color": "yellow"},)"
+      << R"({"name": "ball", "position": [45, 30, -46], "size": [10, 10, 10], "color": "red"}]})";
+  const std::string evaluate =
+      "(() => { const c = cogilView.clips['both rehearsal']; "
+      "if (!c) return {clips: Object.keys(cogilView.clips)}; "
+      "const tools = () => JSON.parse(JSON.stringify(cogilView.state().tools)); "
+      "const boxes = () => JSON.parse(JSON.stringify(cogilView.state().boxes)); "
+      "cogilView.select('both rehearsal'); cogilView.seek(c.duration / 2); const mid = tools(); "
+      "cogilView.seek(c.duration); const end = tools(); "
+      "cogilView.select('execution (MuJoCo)'); const x = cogilView.clip; cogilView.seek(0); "
+      "const start = boxes(); cogilView.seek(x.duration); "
+      "return {mid, end, views: c.views, start, finish: boxes(), execution: x.doc.execution, "
+      "home: Object.fromEntries(Object.entries(cogilView.info.arms).map(([a, i]) => "
+      "[a, i.home_tool]))}; })()";
+  const Json r = test::browse(
+      s.url("/?command=push%20the%20box%20to%20the%20right%20and%20push%20the%20ball%20to%20the%20"
+            "left&execute=1"),
+      evaluate, "dashboard_both");
+  ASSERT_TRUE(r.contains("result")) << r;
+  const Json& e = r["result"];
+  ASSERT_TRUE(e.contains("views")) << e;
+  ASSERT_EQ(e["views"].size(), 2u) << e["views"];
+  for (const char* arm : {"right", "left"}) {
+    const Json& v = e["views"][arm];
+    ASSERT_FALSE(v["tool_path"].empty()) << arm;
+    EXPECT_LT(distance(e["end"][arm], v["tool_path"].back()), 0.1) << arm;
+    EXPECT_GT(distance(e["mid"][arm], e["home"][arm]), 2.0) << arm << ": both move at once";
+  }
+  ASSERT_EQ(e["execution"]["goals"].size(), 2u) << e["execution"];
+  for (const Json& g : e["execution"]["goals"]) {
+    const std::string name = g["target"];
+    Json moved = Json::array();
+    for (int i = 0; i < 3; ++i)
+      moved.push_back(e["start"][name]["position"][i].get<double>() +
+                      g["target_displacement"][i].get<double>());
+    EXPECT_LT(distance(e["finish"][name]["position"], moved), 0.3) << name;
+    EXPECT_GT(std::abs(g["displacement_along"].get<double>()), 3.0) << name;
+  }
 }
 
 // A 1000-behavior library: the page answers and draws the chosen sequence (timings reported,
