@@ -11,9 +11,20 @@ namespace cogil {
 
 namespace {
 
+// cpp-httplib 0.11 compresses text/*, application/json, application/javascript and image/svg+xml
+// with brotli at its highest quality whenever the client accepts br: 40 ms for the 15 kB page and
+// 6 s for three.js's 1.5 MB core, which made the dashboard interactive only after 10 s. It
+// matches the media type whole, so the same type with a charset parameter goes uncompressed
+// (the page itself, text/html, is still compressed).
+std::string uncompressed_type(const std::string& type) {
+  if (type.rfind("text/javascript", 0) == 0) return "application/javascript; charset=utf-8";
+  if (type == "application/json" || type == "image/svg+xml") return type + "; charset=utf-8";
+  return type;
+}
+
 void send(const Reply& r, httplib::Response& response) {
   response.status = r.status;
-  response.set_content(r.body, r.type.c_str());
+  response.set_content(r.body, uncompressed_type(r.type).c_str());
 }
 
 // GET /api/events: every stage published after the subscription (or after ?after=ID), as

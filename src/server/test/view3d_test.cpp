@@ -75,8 +75,14 @@ void expect_rehearsals_drawn(const Json& ends, const std::set<std::string>& link
 
 TEST(Dashboard3D, TheRobotTheSceneAndEachArmsRehearsal) {
   const test::Served s;
-  const Json r = test::browse(s.url("/"), "({state: cogilView.state(), ends: " + kClipEnds + "})",
+  const Json r = test::browse(s.url("/"),
+                              "({state: cogilView.state(), ends: " + kClipEnds +
+                                  ", timing: JSON.parse(document.getElementById('timing')."
+                                  "textContent)})",
                               "dashboard_isac");
+  if (r.contains("result"))
+    std::printf("[ measure ] 4 behaviors, page milestones (ms from navigation): %s\n",
+                r["result"]["timing"].dump().c_str());
   ASSERT_TRUE(r.contains("result")) << r;
   const Json& state = r["result"]["state"];
   const auto links = urdf_links(test::source_dir() + "/data/robot/isac.urdf");
@@ -209,6 +215,7 @@ TEST(Dashboard3D, AThousandBehaviorLibrary) {
       "answer (while the modules load), a plan from the ready page %.1f ms\n",
       e["first"]["interactive_ms"].get<double>(), e["first"]["plan_drawn_ms"].get<double>(),
       e["timing"]["plan_drawn_ms"].get<double>());
+  std::printf("[ measure ] page milestones (ms from navigation): %s\n", e["first"].dump().c_str());
 }
 
 }  // namespace
