@@ -3,6 +3,7 @@
 
 #include "apps/cli/common.h"
 #include "core/files.h"
+#include "core/parallel.h"
 #include "experiments/experiments.h"
 #include "experiments/learning_experiments.h"
 #include "language/command.h"
@@ -78,6 +79,15 @@ void add_bench_command(CLI::App& app) {
           for (const Scene& s : scenes) plan_task(behaviors, {}, {}, robot, s, "bench", command);
         },
         5);
+    // The same 128 plans swept across the machine's cores (core/parallel.h), as the experiments
+    // run them.
+    const double all_3b_parallel = median_us(
+        [&] {
+          sweep(scenes.size(), [&](std::size_t i) {
+            return plan_task(behaviors, {}, {}, robot, scenes[i], "bench", command).decision;
+          });
+        },
+        5);
     // Issue 12's budgets: a plan with avoidance (the potential field, both arms) within 2 ms, and
     // with the global planner's way around a post within 100 ms.
     const Command avoiding = parse_command("push the box to the right while avoiding obstacles");
@@ -106,6 +116,8 @@ void add_bench_command(CLI::App& app) {
                          {"irs_left_us", irs[1]},
                          {"plan_us", plan},
                          {"experiment_3b_all_cases_ms", all_3b / 1000},
+                         {"experiment_3b_all_cases_parallel_ms", all_3b_parallel / 1000},
+                         {"sweep_threads", sweep_threads()},
                          {"plan_avoiding_field_us", field_us},
                          {"plan_avoiding_ompl_ms", ompl_us / 1000},
                          {"dissertation_total_ms", dissertation_ms},
