@@ -68,14 +68,19 @@ TEST_P(DescribedWorld, BuildsAndAgreesWithTheKinematics) {
   }
 }
 
-TEST_P(DescribedWorld, RehearsedPushMovesTheBoxInPhysics) {
+// Table 4's reaching and pushing right of `box` with the right arm, generated from home.
+std::vector<BehaviorMotion> push_right(const RobotModel& robot, const Box& box) {
   Task task;
-  task.target = kBox;
+  task.target = box;
   task.direction = Direction::right;
   KinematicsWorkspace ws;
-  forward_kinematics(robot(), Arm::right, robot().arm(Arm::right).home, ws);
-  const std::vector<BehaviorMotion> motion = generate_motion(
-      {test::table4("reaching"), test::table4("pushing right")}, task, ws.tool_position);
+  forward_kinematics(robot, Arm::right, robot.arm(Arm::right).home, ws);
+  return generate_motion({test::table4("reaching"), test::table4("pushing right")}, task,
+                         ws.tool_position);
+}
+
+TEST_P(DescribedWorld, RehearsedPushMovesTheBoxInPhysics) {
+  const std::vector<BehaviorMotion> motion = push_right(robot(), kBox);
   const Scene scene = scene_of(kBox);
   const Rehearsal r = rehearse(robot(), Arm::right, motion, scene, kBox);
   ASSERT_TRUE(r.ok()) << to_string(r.verdict) << " at " << r.behavior << " " << r.link;
@@ -92,13 +97,7 @@ TEST_P(DescribedWorld, RehearsedPushMovesTheBoxInPhysics) {
 // from the mass matrix's diagonal at home let the Panda's coupled joints 1 and 3 ring.
 TEST_P(DescribedWorld, ComputedTorqueTracksAFarReachBetterThanThePlainPid) {
   const Box far{"box", Vec3(70, 0, -46), Vec3(18, 18, 12), "yellow"};
-  Task task;
-  task.target = far;
-  task.direction = Direction::right;
-  KinematicsWorkspace ws;
-  forward_kinematics(robot(), Arm::right, robot().arm(Arm::right).home, ws);
-  const std::vector<BehaviorMotion> motion = generate_motion(
-      {test::table4("reaching"), test::table4("pushing right")}, task, ws.tool_position);
+  const std::vector<BehaviorMotion> motion = push_right(robot(), far);
   const Scene scene = scene_of(far);
   const Rehearsal r = rehearse(robot(), Arm::right, motion, scene, far);
   ASSERT_TRUE(r.ok()) << to_string(r.verdict) << " at " << r.behavior << " " << r.link;

@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <mutex>
+#include <optional>
 
 #include "core/files.h"
 #include "perception/objects.h"
@@ -35,25 +36,39 @@ bool spin_until(rosio::Node& node, F done, std::chrono::milliseconds timeout) {
   return done();
 }
 
-TEST(RosNodes, CommandToDecisionTrajectoryAndTheBoxMoving) {
+// A library of `behaviors` and a scene file, a roscore on loopback, the executive and the body on
+// them, and the test's own node.
+struct ExecutiveAndBody {
   Dir dir;
-  const std::string library = (dir.path / "lib.db").string(),
-                    scene_file = (dir.path / "scene.json").string();
-  BehaviorLibrary(library).store_all(table4_behaviors());
+  std::string library = (dir.path / "lib.db").string(),
+              scene_file = (dir.path / "scene.json").string();
+  std::optional<test::RosCore> core;
+  std::optional<test::Child> executive, body;
+  int argc = 1;
+  char name[9] = "ros_test";
+  char* argv[2] = {name, nullptr};
+  std::optional<rosio::Node> node;
+
+  ExecutiveAndBody(const std::vector<Behavior>& behaviors, const Scene& scene,
+                   const std::string& node_name) {
+    BehaviorLibrary(library).store_all(behaviors);
+    std::ofstream(scene_file) << to_json(scene).dump();
+    core.emplace(dir.path);
+    executive.emplace(std::vector<std::string>{test::cogil_ros(), "executive", "--library", library,
+                                               "--scene", scene_file},
+                      (dir.path / "executive.log").string());
+    body.emplace(std::vector<std::string>{test::cogil_ros(), "body", "--scene", scene_file},
+                 (dir.path / "body.log").string());
+    node.emplace(argc, argv, node_name);
+  }
+};
+
+TEST(RosNodes, CommandToDecisionTrajectoryAndTheBoxMoving) {
   Scene scene;
   scene.objects.push_back({"box", Vec3(40, -40, -46), Vec3(18, 18, 12), "yellow"});
-  std::ofstream(scene_file) << to_json(scene).dump();
-
-  test::RosCore core(dir.path);
-  test::Child executive(
-      {test::cogil_ros(), "executive", "--library", library, "--scene", scene_file},
-      (dir.path / "executive.log").string());
-  test::Child body({test::cogil_ros(), "body", "--scene", scene_file},
-                   (dir.path / "body.log").string());
-  int argc = 1;
-  char name[] = "ros_test";
-  char* argv[] = {name, nullptr};
-  rosio::Node node(argc, argv, "cogil_ros_test");
+  ExecutiveAndBody nodes(table4_behaviors(), scene, "cogil_ros_test");
+  const std::string &library = nodes.library, &scene_file = nodes.scene_file;
+  rosio::Node& node = *nodes.node;
   std::vector<Json> decisions, results;
   std::vector<rosio::JointTrajectory> trajectories;
   node.subscribe_string("/cogil/decision",
@@ -162,8 +177,8 @@ TEST(RosNodes, CommandToDecisionTrajectoryAndTheBoxMoving) {
   spin_until(
       node, [] { return false; }, 300ms);
   EXPECT_TRUE(trajectories.empty());
-  EXPECT_TRUE(executive.running());
-  EXPECT_TRUE(body.running());
+  EXPECT_TRUE(nodes.executive->running());
+  EXPECT_TRUE(nodes.body->running());
 }
 
 // The perception node publishes the scene it sees in an RGB-D view (as `cogil render` writes
@@ -224,27 +239,14 @@ TEST(RosNodes, PerceptionPublishesTheSceneTheExecutivePlansOn) {
 // its own trajectory topic; the body closes the gripper on the toy and lifts it 15 cm, as
 // `cogil execute` does.
 TEST(RosNodes, TheGripperTrajectoryLetsTheBodyLiftWhatItGrasps) {
-  Dir dir;
-  const std::string library = (dir.path / "lib.db").string(),
-                    scene_file = (dir.path / "scene.json").string();
   std::vector<Behavior> behaviors = table4_behaviors();
   for (Behavior& b : behaviors)
     if (b.name == "lifting") b.pre = Condition::object_in_hand;
-  BehaviorLibrary(library).store_all(behaviors);
   Scene scene;
   scene.objects.push_back({"yo-yo", Vec3(40, -30, -46), Vec3(6, 4, 6), "red"});
-  std::ofstream(scene_file) << to_json(scene).dump();
-
-  test::RosCore core(dir.path);
-  test::Child executive(
-      {test::cogil_ros(), "executive", "--library", library, "--scene", scene_file},
-      (dir.path / "executive.log").string());
-  test::Child body({test::cogil_ros(), "body", "--scene", scene_file},
-                   (dir.path / "body.log").string());
-  int argc = 1;
-  char name[] = "ros_test";
-  char* argv[] = {name, nullptr};
-  rosio::Node node(argc, argv, "cogil_ros_gripper_test");
+  ExecutiveAndBody nodes(behaviors, scene, "cogil_ros_gripper_test");
+  const std::string &library = nodes.library, &scene_file = nodes.scene_file;
+  rosio::Node& node = *nodes.node;
   std::vector<Json> decisions, results;
   std::vector<rosio::JointTrajectory> grippers;
   node.subscribe_string("/cogil/decision",
@@ -299,7 +301,7 @@ TEST(RosNodes, TheGripperTrajectoryLetsTheBodyLiftWhatItGrasps) {
   bad = g;
   bad.joint_names = {"left_gripper"};
   EXPECT_THROW(ros_nodes::gripper_from_message(Arm::right, bad), InputError);
-  EXPECT_TRUE(body.running());
+  EXPECT_TRUE(nodes.body->running());
 }
 
 TEST(RosBag, ABagOfADemonstrationTeachesTheSameFeaturesAsItsJson) {
