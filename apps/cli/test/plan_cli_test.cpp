@@ -63,9 +63,11 @@ TEST(PlanCli, AvoidsObstaclesBeforeGivingUpAnArmAndNamesTheMethod) {
       dir, "block.json",
       R"({"table_z": -46, "objects": [)" + box +
           R"(], "obstacles": [{"name": "block", "position": [38, -18, -46], "size": [12, 12, 18], "color": "blue"}]})");
+  // The seeded planner's first way is the same however long it may search: 2 s, so that a
+  // sanitizer build on a loaded machine finds it too (avoidance_test.cpp).
   auto plan = [&](const std::string& scene, const std::string& command) {
     const CliRun r = run_cogil("plan --library " + db + " --scene " + scene +
-                               " --json --command \"" + command + "\"");
+                               " --planning-budget 2 --json --command \"" + command + "\"");
     EXPECT_EQ(r.status, 0) << r.err;
     return json::parse(r.out);
   };

@@ -25,7 +25,12 @@ Scene far_post_scene() {
   return s;
 }
 
-Plan planned(const Scene& s, const std::string& command, const PlanOptions& options = {}) {
+// The global planner (seeded RRT-Connect) stops at its first way, the same however long it may
+// search; the default 50 ms budget is what a build with sanitizers on a loaded machine can
+// exceed (seen once in a fresh clone's .ci/run), so the tests give it 2 s unless they set a budget
+// of their own.
+Plan planned(const Scene& s, const std::string& command, PlanOptions options = {}) {
+  if (options.global.time_budget == GlobalPlanOptions{}.time_budget) options.global.time_budget = 2;
   return plan_task(table4_library(), {}, {}, test::robot(), s, "post.json", parse_command(command),
                    options);
 }
