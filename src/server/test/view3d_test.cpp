@@ -203,7 +203,9 @@ TEST(Dashboard3D, AThousandBehaviorLibrary) {
       "JSON.parse(document.getElementById('timing').textContent), rows: "
       "document.querySelectorAll('#library tr').length, on: "
       "document.querySelectorAll('#graph .node.on').length, note: "
-      "document.getElementById('graph-note').textContent}; })()";
+      "document.getElementById('graph-note').textContent, resources: "
+      "performance.getEntriesByType('resource').map(e => [e.name.split('/').slice(3).join('/'), "
+      "Math.round(e.startTime), Math.round(e.responseEnd)])}; })()";
   const Json r = test::browse(s.url("/"), evaluate, "dashboard_1000");
   ASSERT_TRUE(r.contains("result")) << r;
   const Json& e = r["result"];
