@@ -5,7 +5,9 @@ namespace {
 
 JointPid arm_pid(const World& world, Arm arm, double bandwidth_hz, bool computed_torque) {
   const JointVector limits = world.torque_limits(arm);
-  if (computed_torque) {  // per unit inertia; torques() clamps the torques
+  // Computed torque: gains per unit inertia and no limit of its own; torques() clamps the torques,
+  // so the integral's anti-windup does not see that clamp.
+  if (computed_torque) {
     const JointVector unit = (limits.array() > 0).cast<double>();
     return JointPid(pid_gains(unit, bandwidth_hz), unit * 1e6);
   }
