@@ -21,18 +21,18 @@ JointPid arm_pid(const World& world, Arm arm, double bandwidth_hz, bool computed
 ArmControl::ArmControl(const World& world, double bandwidth_hz, bool computed_torque)
     : pids_{arm_pid(world, Arm::right, bandwidth_hz, computed_torque),
             arm_pid(world, Arm::left, bandwidth_hz, computed_torque)},
+      limits_{world.torque_limits(Arm::right), world.torque_limits(Arm::left)},
       computed_torque_(computed_torque) {}
 
 JointVector ArmControl::torques(const World& world, Arm arm, const JointVector& q_ref,
                                 const JointVector& qd_ref, const JointVector& q_measured,
                                 double dt) {
-  JointPid& pid = pids_[arm == Arm::right ? 0 : 1];
-  const JointVector u = pid.update(q_ref, qd_ref, q_measured, world.joint_velocities(arm), dt);
+  const int a = arm == Arm::right ? 0 : 1;
+  const JointVector u = pids_[a].update(q_ref, qd_ref, q_measured, world.joint_velocities(arm), dt);
   if (!computed_torque_) return u;
-  const JointVector limits = world.torque_limits(arm);
   return (world.inertia_times(arm, u) + world.gravity_torques(arm))
-      .cwiseMax(-limits)
-      .cwiseMin(limits);
+      .cwiseMax(-limits_[a])
+      .cwiseMin(limits_[a]);
 }
 
 }  // namespace cogil

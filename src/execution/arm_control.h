@@ -24,6 +24,7 @@ class ArmControl {
 
  private:
   std::array<JointPid, 2> pids_;
+  std::array<JointVector, 2> limits_;  // N m, each arm's torque limits
   bool computed_torque_;
 };
 

@@ -407,11 +407,6 @@ PlanSchedule plan_schedule(const RobotModel& robot, const Plan& plan,
   return out;
 }
 
-std::array<JointReference, 2> joint_schedule(const RobotModel& robot, const Plan& plan,
-                                             const ExecutionOptions& options) {
-  return plan_schedule(robot, plan, options).joints;
-}
-
 ExecutionResult execute_plan(const RobotModel& robot, const Scene& scene, const Box& target,
                              const Plan& plan, const ExecutionOptions& options) {
   if (plan.motion.empty())

@@ -166,12 +166,8 @@ ExecutionResult execute_together(const RobotModel& robot, const Scene& scene,
 
 // The joint-space reference the executor would follow for a plan's chosen motion: each arm's
 // timed knots (rad) from the start at home, the arm without a behavior holding still; a two-goal
-// plan's goals each on its arm. What a ROS JointTrajectory carries (src/ros). InputError as
-// execute_plan.
-std::array<JointReference, 2> joint_schedule(const RobotModel& robot, const Plan& plan,
-                                             const ExecutionOptions& options = {});
-// joint_schedule with each arm's gripper closure on the same clock (an arm without a behavior:
-// empty).
+// plan's goals each on its arm; and each arm's gripper closure on the same clock (empty for an arm
+// without a behavior). What the ROS trajectories carry (src/ros). InputError as execute_plan.
 struct PlanSchedule {
   std::array<JointReference, 2> joints;
   std::array<GripperReference, 2> grippers;

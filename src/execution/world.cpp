@@ -321,6 +321,15 @@ double World::tool_to_box(Arm arm, int box) const {
   return std::sqrt(outside) * 100.0;
 }
 
+int World::nearest_box(Arm arm, double reach) const {
+  int nearest = -1;
+  for (int box = 0; box < static_cast<int>(impl_->boxes.size()); ++box) {
+    const double d = tool_to_box(arm, box);
+    if (d <= reach) nearest = box, reach = d;
+  }
+  return nearest;
+}
+
 Vec3 World::box_position(int box) const {
   const Impl::FreeBox& f = impl_->boxes.at(box);
   const mjtNum* p = impl_->d->xpos + 3 * f.body;

@@ -88,6 +88,8 @@ class World {
   int held_by(Arm arm) const;  // the box the arm holds, -1 when none
   // Distance (cm) from the tool point to a free box, 0 inside it.
   double tool_to_box(Arm arm, int box) const;
+  // The free box nearest the arm's tool point within `reach` cm, -1 when none.
+  int nearest_box(Arm arm, double reach) const;
   Vec3 box_position(int box) const;  // footprint centre, cm
 
   // The same for the target.

@@ -22,6 +22,11 @@ int index(Arm arm) {
   return arm == Arm::right ? 0 : 1;
 }
 
+// "/cogil/<arm>/<name>": an arm's joint_trajectory or gripper_trajectory.
+std::string arm_topic(Arm arm, const std::string& name) {
+  return "/cogil/" + std::string(to_string(arm)) + "/" + name;
+}
+
 RobotModel robot_of(const NodeOptions& o) {
   return read_robot_model(o.robot.empty() ? default_robot_urdf() : o.robot);
 }
@@ -143,17 +148,12 @@ BodyRun follow(const RobotModel& robot, const Scene& scene, const Box& target,
       // The executor's gripper (World::grip): closing within grip_reach of a box takes hold of the
       // nearest, opening lets it go.
       const GripperReference& g = grippers[index(arm)];
-      if (!g.empty() && g.at(t) > 0.5 && world.held_by(arm) < 0) {
-        int nearest = -1;
-        double best = options.grip_reach;
-        for (const Box& b : scene.objects) {
-          const int box = world.box_index(b.name);
-          const double d = box < 0 ? best + 1 : world.tool_to_box(arm, box);
-          if (d <= best) nearest = box, best = d;
-        }
-        if (nearest >= 0) world.grip(arm, nearest);
-        run.grasped[index(arm)] = run.grasped[index(arm)] || nearest >= 0;
-      } else if (!g.empty() && g.at(t) < 0.5 && world.held_by(arm) >= 0) {
+      const double closure = g.empty() ? 0 : g.at(t);
+      if (closure > 0.5 && world.held_by(arm) < 0) {
+        const int box = world.nearest_box(arm, options.grip_reach);
+        if (box >= 0) world.grip(arm, box);
+        run.grasped[index(arm)] = run.grasped[index(arm)] || box >= 0;
+      } else if (closure < 0.5 && world.held_by(arm) >= 0) {
         world.release(arm);
       }
       const JointReference& r = refs[index(arm)].empty() ? hold[index(arm)] : refs[index(arm)];
@@ -190,12 +190,14 @@ void run_executive(rosio::Node& node, const NodeOptions& options) {
           plan_task(BehaviorLibrary(options.library), robot, *scene,
                     options.scene.empty() ? "/cogil/scene" : options.scene, parse_command(text));
       report = plan_json(plan);
-      std::vector<rosio::JointTrajectory> out;
-      std::vector<std::pair<Arm, rosio::JointTrajectory>> grips;
+      struct ArmTrajectories {
+        Arm arm;
+        rosio::JointTrajectory joints, gripper;
+      };
+      std::vector<ArmTrajectories> out;
       std::vector<rosio::Path> paths;
       if (plan.decision != Decision::learn && plan.decision != Decision::refuse) {
         const PlanSchedule schedule = plan_schedule(robot, plan);
-        const auto& refs = schedule.joints;
         const double stamp = node.now();
         Json arms = Json::array();
         for (Arm arm : kArms) {
@@ -203,8 +205,8 @@ void run_executive(rosio::Node& node, const NodeOptions& options) {
           for (Arm a : plan.motion_arms) moves = moves || a == arm;
           for (const GoalPlan& g : plan.goals) moves = moves || g.arm == arm;
           if (!moves) continue;
-          out.push_back(to_message(robot, arm, refs[index(arm)], stamp));
-          grips.emplace_back(arm, to_message(arm, schedule.grippers[index(arm)], stamp));
+          out.push_back({arm, to_message(robot, arm, schedule.joints[index(arm)], stamp),
+                         to_message(arm, schedule.grippers[index(arm)], stamp)});
           arms.push_back(to_string(arm));
         }
         report["trajectories"] = arms;
@@ -222,13 +224,10 @@ void run_executive(rosio::Node& node, const NodeOptions& options) {
       }
       node.publish_string("/cogil/decision", report.dump(), true);
       // The grippers before the arms: the body runs a plan 50 ms after its first arm trajectory.
-      for (const auto& [arm, t] : grips)
-        node.publish_trajectory("/cogil/" + std::string(to_string(arm)) + "/gripper_trajectory", t);
-      for (const rosio::JointTrajectory& t : out) {
-        const bool right = t.joint_names == joint_names(robot, Arm::right);
-        node.publish_trajectory(
-            std::string("/cogil/") + (right ? "right" : "left") + "/joint_trajectory", t);
-      }
+      for (const ArmTrajectories& t : out)
+        node.publish_trajectory(arm_topic(t.arm, "gripper_trajectory"), t.gripper);
+      for (const ArmTrajectories& t : out)
+        node.publish_trajectory(arm_topic(t.arm, "joint_trajectory"), t.joints);
       if (!paths.empty()) node.publish_paths("/cogil/rehearsal", paths);
     } catch (const InputError& e) {
       std::cerr << "executive: " << e.what() << "\n";
@@ -238,8 +237,8 @@ void run_executive(rosio::Node& node, const NodeOptions& options) {
   // Advertise the outputs before the first command so that subscribers are connected.
   node.publish_string("/cogil/decision", Json{{"ready", true}}.dump(), true);  // latched
   for (Arm arm : kArms) {
-    node.publish_trajectory("/cogil/" + std::string(to_string(arm)) + "/joint_trajectory", {});
-    node.publish_trajectory("/cogil/" + std::string(to_string(arm)) + "/gripper_trajectory", {});
+    node.publish_trajectory(arm_topic(arm, "joint_trajectory"), {});
+    node.publish_trajectory(arm_topic(arm, "gripper_trajectory"), {});
   }
   while (node.ok()) node.spin_once(0.05);
 }
@@ -256,21 +255,21 @@ void run_body(rosio::Node& node, const NodeOptions& options) {
   std::map<double, Pending> pending;  // by header stamp
   double first_arrival = 0;
   for (Arm side : kArms) {
-    const std::string prefix = std::string("/cogil/") + to_string(side);
-    node.subscribe_trajectory(prefix + "/joint_trajectory", [&](const rosio::JointTrajectory& m) {
-      if (m.times.empty()) return;  // the executive's advertisement
-      try {
-        auto [arm, ref] = from_message(robot, m);
-        Pending& p = pending[m.stamp];
-        if (!p.arms) first_arrival = node.now();
-        p.joints[index(arm)] = ref;
-        p.arms = true;
-      } catch (const InputError& e) {
-        std::cerr << "body: " << e.what() << "\n";
-      }
-    });
+    node.subscribe_trajectory(arm_topic(side, "joint_trajectory"),
+                              [&](const rosio::JointTrajectory& m) {
+                                if (m.times.empty()) return;  // the executive's advertisement
+                                try {
+                                  auto [arm, ref] = from_message(robot, m);
+                                  Pending& p = pending[m.stamp];
+                                  if (!p.arms) first_arrival = node.now();
+                                  p.joints[index(arm)] = ref;
+                                  p.arms = true;
+                                } catch (const InputError& e) {
+                                  std::cerr << "body: " << e.what() << "\n";
+                                }
+                              });
     node.subscribe_trajectory(
-        prefix + "/gripper_trajectory", [&, side](const rosio::JointTrajectory& m) {
+        arm_topic(side, "gripper_trajectory"), [&, side](const rosio::JointTrajectory& m) {
           if (m.times.empty()) return;
           try {
             pending[m.stamp].grippers[index(side)] = gripper_from_message(side, m);
