@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
-#include "execution/controller.h"
+#include "execution/arm_control.h"
 #include "robot/kinematics.h"
 
 namespace cogil {
@@ -50,6 +50,7 @@ void validate(const std::vector<BehaviorMotion>& motion, const std::vector<Arm>&
 // times, each behavior followed by a hold; the arm without a behavior holds where it is.
 struct Schedule {
   std::array<JointReference, 2> refs;
+  std::array<GripperReference, 2> grippers;
   std::vector<double> start, end;  // per behavior: time of its first via point, end of its hold
 };
 
@@ -74,6 +75,7 @@ Schedule make_schedule(const RobotModel& robot, const std::vector<BehaviorMotion
         q[a] = inverse_kinematics(robot, arms[b], ToolTarget{tr.points[j]}, q[a], ws, options.ik).q;
       }
       s.refs[a].add(t0 + tr.times[j] - tr.times.front(), q[a]);
+      s.grippers[a].add(t0 + tr.times[j] - tr.times.front(), tr.gripper[j]);
     }
     s.start.push_back(t0);
     t0 += tr.duration() + options.settle_time;
@@ -171,12 +173,7 @@ void run(const RobotModel& robot, const Scene& scene, const Box& target, std::ve
     world.set_arm(arm, q0 - offset[index(arm)]);  // the encoders read the commanded start
   }
   world.check_start_clear();
-  std::vector<JointPid> pids;
-  for (Arm arm : kArms) {
-    pids.emplace_back(pid_gains(world.mass_diagonal(arm), options.control_bandwidth_hz),
-                      world.torque_limits(arm));
-    pids.back().preload(world.gravity_torques(arm));
-  }
+  ArmControl control(world, options.control_bandwidth_hz, options.computed_torque);
   double t_end = 0;
   for (Track& k : tracks) {
     k.box0 = world.box_position(k.box);
@@ -234,8 +231,8 @@ void run(const RobotModel& robot, const Scene& scene, const Box& target, std::ve
     for (Arm arm : kArms) {
       const int a = index(arm);
       owner[a]->s.refs[a].evaluate(t, q_ref, qd_ref);
-      world.set_torques(arm, pids[a].update(q_ref, qd_ref, world.joint_angles(arm) + offset[a],
-                                            world.joint_velocities(arm), dt));
+      world.set_torques(
+          arm, control.torques(world, arm, q_ref, qd_ref, world.joint_angles(arm) + offset[a], dt));
     }
     world.step();
     if (d->warning[mjWARN_BADQACC].number > 0 || !std::isfinite(d->qpos[0]))
@@ -274,7 +271,12 @@ void run(const RobotModel& robot, const Scene& scene, const Box& target, std::ve
       const BehaviorMotion& now = k.motion[k.active];
       const bool grasping =
           world.held_by(arm) == k.box || (now.touches_target && g1 == world.end_effector(arm));
-      if (d->time < k.push_start && !grasping) k.r.early_target_contact = true;
+      if (d->time < k.push_start && !grasping && !k.r.early_target_contact) {
+        k.r.early_target_contact = true;
+        k.r.early_contact_link = world.label(g1);
+        k.r.early_contact_behavior = now.behavior;
+        k.r.early_contact_time = d->time;
+      }
     }
   }
   for (Track& k : tracks) {
@@ -340,6 +342,11 @@ ExecutionResult execute_together(const RobotModel& robot, const Scene& scene,
     r.target = goals[g].target.name;
     all.success = all.success && r.success;
     all.obstacle_contact = all.obstacle_contact || r.obstacle_contact;
+    if (r.early_target_contact && !all.early_target_contact) {
+      all.early_contact_link = r.early_contact_link;
+      all.early_contact_behavior = r.early_contact_behavior;
+      all.early_contact_time = r.early_contact_time;
+    }
     all.early_target_contact = all.early_target_contact || r.early_target_contact;
     all.table_contact = all.table_contact || r.table_contact;
     all.target_obstacle_contact = all.target_obstacle_contact || r.target_obstacle_contact;
@@ -375,28 +382,29 @@ ExecutionResult execute(const RobotModel& robot, const Scene& scene, const Box& 
                  options);
 }
 
-std::array<JointReference, 2> joint_schedule(const RobotModel& robot, const Plan& plan,
-                                             const ExecutionOptions& options) {
+PlanSchedule plan_schedule(const RobotModel& robot, const Plan& plan,
+                           const ExecutionOptions& options) {
   if (plan.decision == Decision::learn || (plan.motion.empty() && plan.goals.empty()))
     throw_input_error("plan", "motion", "", "is empty: nothing to execute");
+  PlanSchedule out;
   if (plan.goals.empty()) {
     validate(plan.motion, plan.motion_arms, plan.joint_path);
     bool one_arm = true;
     for (Arm x : plan.motion_arms) one_arm = one_arm && x == plan.motion_arms.front();
-    return make_schedule(robot, plan.motion, plan.motion_arms,
-                         one_arm ? plan.joint_path : std::vector<JointVector>{}, options)
-        .refs;
+    Schedule s = make_schedule(robot, plan.motion, plan.motion_arms,
+                               one_arm ? plan.joint_path : std::vector<JointVector>{}, options);
+    return {s.refs, s.grippers};
   }
-  std::array<JointReference, 2> refs;
   for (const GoalPlan& g : plan.goals) {
     const std::vector<Arm> arms(g.motion.size(), g.arm);
     validate(g.motion, arms, g.joint_path);
-    refs[index(g.arm)] =
-        make_schedule(robot, g.motion, arms, g.joint_path, options).refs[index(g.arm)];
+    Schedule s = make_schedule(robot, g.motion, arms, g.joint_path, options);
+    out.joints[index(g.arm)] = s.refs[index(g.arm)];
+    out.grippers[index(g.arm)] = s.grippers[index(g.arm)];
   }
   for (Arm arm : kArms)
-    if (refs[index(arm)].empty()) refs[index(arm)].add(0, robot.arm(arm).home);
-  return refs;
+    if (out.joints[index(arm)].empty()) out.joints[index(arm)].add(0, robot.arm(arm).home);
+  return out;
 }
 
 ExecutionResult execute_plan(const RobotModel& robot, const Scene& scene, const Box& target,
@@ -454,6 +462,10 @@ Json to_json(const ExecutionResult& r, bool with_trajectory) {
   j["behaviors"] = std::move(ends);
   if (r.obstacle_contact)
     j["contact"] = {{"link", r.contact_link}, {"with", r.contact_with}, {"time", r.contact_time}};
+  if (r.early_target_contact)
+    j["early_contact"] = {{"link", r.early_contact_link},
+                          {"behavior", r.early_contact_behavior},
+                          {"time", r.early_contact_time}};
   if (!r.goals.empty()) {
     j["goals"] = Json::array();
     for (const ExecutionResult& g : r.goals) j["goals"].push_back(to_json(g, false));

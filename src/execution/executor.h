@@ -25,6 +25,14 @@ struct ExecutionOptions {
   // reach by up to 3 cm and cut its corners, so arms the rehearsal approved touched obstacles
   // (Exp. 3B-5a-3, 6a-3, 7a-3); at 6 Hz none does.
   double control_bandwidth_hz = 6.0;
+  // The loop's output is an acceleration that the arm's mass matrix turns into torques, with the
+  // bias forces (gravity, Coriolis) added: computed-torque control, the closed loop the same at
+  // every pose. false: the closed-loop PID of the seed's arm control module (Chapter IV) alone,
+  // gains from the mass matrix's diagonal at the start, gravity held by the preloaded integral. The
+  // plain PID is stable for ISAC, but on a Panda reaching far it rang at about 5 Hz (joints 1 and
+  // 3, nearly parallel there, couple through the mass matrix's off-diagonal), and the hand met the
+  // box it was to push.
+  bool computed_torque = true;
   double settle_time = 0.5;  // s held at the end of each behavior
   double final_time = 0.5;   // s after the last behavior: the pushed target comes to rest
   // The body's systematic error (Experiment 1C): encoder reading minus true angle per joint, in
@@ -95,6 +103,9 @@ struct ExecutionResult {
   // The arm touched the target before the push began, other than the hand closing on it or
   // holding it (behaviors that grasp, BehaviorMotion::touches_target).
   bool early_target_contact = false;
+  std::string early_contact_link;        // the first early target contact: "right link 5" ...
+  std::string early_contact_behavior;    // ... in this behavior ...
+  double early_contact_time = -1;        // ... at this time (s), -1 when none
   bool table_contact = false;            // reported, not part of success
   bool arm_contact = false;              // the two arms touched each other (a failure)
   double arm_contact_time = -1;          // s, -1 when none
@@ -155,10 +166,14 @@ ExecutionResult execute_together(const RobotModel& robot, const Scene& scene,
 
 // The joint-space reference the executor would follow for a plan's chosen motion: each arm's
 // timed knots (rad) from the start at home, the arm without a behavior holding still; a two-goal
-// plan's goals each on its arm. What a ROS JointTrajectory carries (src/ros). InputError as
-// execute_plan.
-std::array<JointReference, 2> joint_schedule(const RobotModel& robot, const Plan& plan,
-                                             const ExecutionOptions& options = {});
+// plan's goals each on its arm; and each arm's gripper closure on the same clock (empty for an arm
+// without a behavior). What the ROS trajectories carry (src/ros). InputError as execute_plan.
+struct PlanSchedule {
+  std::array<JointReference, 2> joints;
+  std::array<GripperReference, 2> grippers;
+};
+PlanSchedule plan_schedule(const RobotModel& robot, const Plan& plan,
+                           const ExecutionOptions& options = {});
 
 // A plan's chosen motion (plan.motion, plan.motion_arms, plan.joint_path; a two-goal plan's
 // goals together). InputError when the plan has no motion (decision learn) or the rehearsal

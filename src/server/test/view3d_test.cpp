@@ -8,10 +8,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <regex>
 #include <set>
 
 #include "core/test/paths.h"
+#include "memory/library.h"
 #include "server/test/served.h"
 
 namespace cogil {
@@ -53,6 +55,7 @@ void expect_rehearsals_drawn(const Json& ends, const std::set<std::string>& link
     // cogil's own (eq 77) puts the tool point of that pose; near the via point where IK met it.
     EXPECT_LT(distance(e["tool"], e["tool_path"][last]), 0.1) << name << ": " << e["tool"];
     EXPECT_LT(distance(e["tool"], e["hand_path"][last]), 10.0) << name << ": " << e["tool"];
+    ASSERT_EQ(e["home_tools"].size(), 2u) << e["home_tools"];
     for (const auto& [arm, home] : e["home_tools"].items())  // the idle arm waits at home
       if (arm != e["arm"]) {
         EXPECT_LT(distance(e["tools"][arm], home), 0.1) << name << " " << arm;
@@ -72,8 +75,14 @@ void expect_rehearsals_drawn(const Json& ends, const std::set<std::string>& link
 
 TEST(Dashboard3D, TheRobotTheSceneAndEachArmsRehearsal) {
   const test::Served s;
-  const Json r = test::browse(s.url("/"), "({state: cogilView.state(), ends: " + kClipEnds + "})",
+  const Json r = test::browse(s.url("/"),
+                              "({state: cogilView.state(), ends: " + kClipEnds +
+                                  ", timing: JSON.parse(document.getElementById('timing')."
+                                  "textContent)})",
                               "dashboard_isac");
+  if (r.contains("result"))
+    std::printf("[ measure ] 4 behaviors, page milestones (ms from navigation): %s\n",
+                r["result"]["timing"].dump().c_str());
   ASSERT_TRUE(r.contains("result")) << r;
   const Json& state = r["result"]["state"];
   const auto links = urdf_links(test::source_dir() + "/data/robot/isac.urdf");
@@ -135,6 +144,55 @@ TEST(Dashboard3D, AReplayedExecutionEndsWithTheBoxWherePhysicsLeftIt) {
   EXPECT_EQ(e["graph"], 4);  // starting -> reaching -> pushing right -> ending, highlighted
 }
 
+// A command with two goals: the "both rehearsal" clip moves both arms at once on the executor's
+// clock, each ending where its rehearsed path ends, and the replayed execution ends with each
+// goal's box where MuJoCo left it.
+TEST(Dashboard3D, BothArmsRehearsedAndReplayedTogether) {
+  const test::Served s;
+  for (const Behavior& b : table4_behaviors())
+    if (b.name == "pushing left") BehaviorLibrary(s.files.options.library).store(b);
+  std::ofstream(s.files.options.scene)
+      << R"({"table_z": -46, "objects": [)"
+      << R"({"name": "box", "position": [45, -30, -46], "size": [18, 18, 12], "color": "yellow"},)"
+      << R"({"name": "ball", "position": [45, 30, -46], "size": [10, 10, 10], "color": "red"}]})";
+  const std::string evaluate =
+      "(() => { const c = cogilView.clips['both rehearsal']; "
+      "if (!c) return {clips: Object.keys(cogilView.clips)}; "
+      "const tools = () => JSON.parse(JSON.stringify(cogilView.state().tools)); "
+      "const boxes = () => JSON.parse(JSON.stringify(cogilView.state().boxes)); "
+      "cogilView.select('both rehearsal'); cogilView.seek(c.duration / 2); const mid = tools(); "
+      "cogilView.seek(c.duration); const end = tools(); "
+      "cogilView.select('execution (MuJoCo)'); const x = cogilView.clip; cogilView.seek(0); "
+      "const start = boxes(); cogilView.seek(x.duration); "
+      "return {mid, end, views: c.views, start, finish: boxes(), execution: x.doc.execution, "
+      "home: Object.fromEntries(Object.entries(cogilView.info.arms).map(([a, i]) => "
+      "[a, i.home_tool]))}; })()";
+  const Json r = test::browse(
+      s.url("/?command=push%20the%20box%20to%20the%20right%20and%20push%20the%20ball%20to%20the%20"
+            "left&execute=1"),
+      evaluate, "dashboard_both");
+  ASSERT_TRUE(r.contains("result")) << r;
+  const Json& e = r["result"];
+  ASSERT_TRUE(e.contains("views")) << e;
+  ASSERT_EQ(e["views"].size(), 2u) << e["views"];
+  for (const char* arm : {"right", "left"}) {
+    const Json& v = e["views"][arm];
+    ASSERT_FALSE(v["tool_path"].empty()) << arm;
+    EXPECT_LT(distance(e["end"][arm], v["tool_path"].back()), 0.1) << arm;
+    EXPECT_GT(distance(e["mid"][arm], e["home"][arm]), 2.0) << arm << ": both move at once";
+  }
+  ASSERT_EQ(e["execution"]["goals"].size(), 2u) << e["execution"];
+  for (const Json& g : e["execution"]["goals"]) {
+    const std::string name = g["target"];
+    Json moved = Json::array();
+    for (int i = 0; i < 3; ++i)
+      moved.push_back(e["start"][name]["position"][i].get<double>() +
+                      g["target_displacement"][i].get<double>());
+    EXPECT_LT(distance(e["finish"][name]["position"], moved), 0.3) << name;
+    EXPECT_GT(std::abs(g["displacement_along"].get<double>()), 3.0) << name;
+  }
+}
+
 // A 1000-behavior library: the page answers and draws the chosen sequence (timings reported,
 // not asserted).
 TEST(Dashboard3D, AThousandBehaviorLibrary) {
@@ -145,7 +203,9 @@ TEST(Dashboard3D, AThousandBehaviorLibrary) {
       "JSON.parse(document.getElementById('timing').textContent), rows: "
       "document.querySelectorAll('#library tr').length, on: "
       "document.querySelectorAll('#graph .node.on').length, note: "
-      "document.getElementById('graph-note').textContent}; })()";
+      "document.getElementById('graph-note').textContent, resources: "
+      "performance.getEntriesByType('resource').map(e => [e.name.split('/').slice(3).join('/'), "
+      "Math.round(e.startTime), Math.round(e.responseEnd)])}; })()";
   const Json r = test::browse(s.url("/"), evaluate, "dashboard_1000");
   ASSERT_TRUE(r.contains("result")) << r;
   const Json& e = r["result"];
@@ -157,6 +217,7 @@ TEST(Dashboard3D, AThousandBehaviorLibrary) {
       "answer (while the modules load), a plan from the ready page %.1f ms\n",
       e["first"]["interactive_ms"].get<double>(), e["first"]["plan_drawn_ms"].get<double>(),
       e["timing"]["plan_drawn_ms"].get<double>());
+  std::printf("[ measure ] page milestones (ms from navigation): %s\n", e["first"].dump().c_str());
 }
 
 }  // namespace
