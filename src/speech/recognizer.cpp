@@ -202,7 +202,10 @@ double Decoding::worst_word_gap() const {
 struct Recognizer::Decoder {
   ps_decoder_t* grammar = nullptr;
   ps_decoder_t* phones = nullptr;
-  ps_decoder_t* wide = nullptr;  // the grammar with beams 1e20 wider, for when `grammar` fails
+  // The grammar with wider beams and every senone scored: the retry when `grammar` finds
+  // nothing, and the decoder of choose().
+  ps_decoder_t* wide = nullptr;
+  bool retry = true;
   std::unordered_map<std::string, int> phone_counts;  // dictionary entry -> its phones
   ~Decoder() {
     if (grammar) ps_free(grammar);
@@ -242,19 +245,24 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
     throw std::runtime_error("PocketSphinx rejected the command grammar");
   // A long sentence in an unfamiliar voice can still lose its path ("can you push the ball while
   // avoiding the obstacle or keep similar dynamics", espeak-ng's en-us at 175 words a minute):
-  // a second pass with wider beams (RecognizerOptions::retry_widening) finds it.
-  if (options.retry_widening > 1) {
-    std::vector<std::string> wide_args = args;
-    for (const char* beam : {"-beam", "-pbeam", "-wbeam"}) {
-      auto it = std::find(wide_args.begin(), wide_args.end(), beam) + 1;
-      std::ostringstream beam_value;  // not std::to_string: its %f writes 1e-80 as 0, no beam
-      beam_value << std::stod(*it) / options.retry_widening;
-      *it = beam_value.str();
-    }
-    decoder_->wide = make_decoder(wide_args);
-    if (ps_set_jsgf_string(decoder_->wide, kGrammarSearch, options.jsgf.c_str()) < 0)
-      throw std::runtime_error("PocketSphinx rejected the command grammar");
+  // a second pass with wider beams (RecognizerOptions::retry_widening) finds it. The same
+  // decoder scores sentences against each other (choose()), so it computes every senone in
+  // every frame: PocketSphinx scores a frame relative to its best active senone, and which are
+  // active depends on the grammar, so without it one sentence scored in two grammars differed
+  // by up to 70 nats ("lift the ball" alone fitting a "lift the box" 36 nats better than
+  // "lift the box" alone; with it the sentence heard fits best alone in 40 of 40).
+  std::vector<std::string> wide_args = args;
+  for (const char* beam : {"-beam", "-pbeam", "-wbeam"}) {
+    auto it = std::find(wide_args.begin(), wide_args.end(), beam) + 1;
+    std::ostringstream beam_value;  // not std::to_string: its %f writes 1e-80 as 0, no beam
+    beam_value << std::stod(*it) / std::max(1.0, options.retry_widening);
+    *it = beam_value.str();
   }
+  wide_args.insert(wide_args.end(), {"-compallsen", "yes"});
+  decoder_->wide = make_decoder(wide_args);
+  decoder_->retry = options.retry_widening > 1;
+  if (ps_set_jsgf_string(decoder_->wide, kGrammarSearch, options.jsgf.c_str()) < 0)
+    throw std::runtime_error("PocketSphinx rejected the command grammar");
   // Context-independent phones, no phone language model: every phone may follow every other.
   args.insert(args.end(), {"-allphone_ci", "yes"});
   decoder_->phones = make_decoder(args);
@@ -284,7 +292,7 @@ Decoding Recognizer::decode(std::span<const std::int16_t> samples, const std::st
   }
   ps_decoder_t* grammar = decoder_->grammar;
   d.hypothesis = run_pass(grammar, search, audio, words);
-  if (d.hypothesis.empty() && sentence.empty() && decoder_->wide)
+  if (d.hypothesis.empty() && sentence.empty() && decoder_->retry)
     d.hypothesis = run_pass(grammar = decoder_->wide, kGrammarSearch, audio, words);
   d.frames = ps_get_n_frames(grammar);
   phone_pass.get();
@@ -311,10 +319,9 @@ std::optional<Choice> Recognizer::choose(std::span<const std::int16_t> samples,
   std::string rule;
   for (const std::string& s : sentences) rule += (rule.empty() ? "" : " | ") + s;
   const std::string jsgf = "#JSGF V1.0;\ngrammar choice;\npublic <s> = " + rule + ";\n";
-  // The retry's wide beams when there is one: the grammar is small, so they cost little, and a
-  // sentence far behind at its first word ("grasp" for a "drop the toy") survives to the words
-  // that decide.
-  ps_decoder_t* ps = decoder_->wide ? decoder_->wide : decoder_->grammar;
+  // Wide beams: the grammar is small, so they cost little, and a sentence far behind at its
+  // first word ("grasp" for a "drop the toy") survives to the words that decide.
+  ps_decoder_t* ps = decoder_->wide;
   if (ps_set_jsgf_string(ps, kChoiceSearch, jsgf.c_str()) < 0)
     throw std::runtime_error("PocketSphinx rejected the sentences \"" + rule + "\"");
   std::vector<Segment> segments;

@@ -21,7 +21,7 @@ struct RecognizerOptions {
   std::string jsgf;                     // empty: command_jsgf()
   std::vector<std::string> extra_args;  // more PocketSphinx options: {"-beam", "1e-40"}
   // When the grammar pass finds no sentence, it is decoded again with its beams this many times
-  // wider (1: no retry).
+  // wider (1: no retry). choose() uses these beams too.
   double retry_widening = 1e20;
 };
 
@@ -90,7 +90,8 @@ class Recognizer {
   Decoding decode(std::span<const std::int16_t> samples_16k, const std::string& sentence = "");
 
   // The one of `sentences` (dictionary spelling) that fits the audio best, by the grammar pass
-  // held to them alone (no phone loop; the retry's beams); nullopt if none survives them.
+  // held to them alone (no phone loop; the retry's beams; every senone scored in every frame, so
+  // that scores from different calls on the same audio compare); nullopt if none survives.
   std::optional<Choice> choose(std::span<const std::int16_t> samples_16k,
                                const std::vector<std::string>& sentences);
 
