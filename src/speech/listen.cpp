@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -85,13 +86,10 @@ void find_runner_up(Recognizer& recognizer, std::span<const std::int16_t> sample
                     Decoding& decoding) {
   decoding.alternatives.clear();
   if (decoding.hypothesis.empty()) return;
-  // The neighbour is chosen by a pass over all of them, then it and the hypothesis are each
-  // scored by a pass held to that one sentence: a path's acoustic score depends on the grammar
-  // it was found in (the alternation's was up to 70 nats lower for the same sentence).
-  const auto chosen = recognizer.choose(samples_16k, one_word_neighbours(decoding.hypothesis));
-  if (!chosen) return;
-  const auto other = recognizer.choose(samples_16k, {chosen->sentence});
-  const auto best = recognizer.choose(samples_16k, {decoding.hypothesis});
+  // The best-fitting neighbour by one pass over all of them, beside the hypothesis alone: their
+  // scores compare (Recognizer::choose).
+  const auto [best, other] = recognizer.choose_both(samples_16k, {decoding.hypothesis},
+                                                    one_word_neighbours(decoding.hypothesis));
   if (other && best)
     decoding.alternatives.push_back(
         {other->sentence, best->acoustic_score - other->acoustic_score});
@@ -177,12 +175,25 @@ std::optional<bool> parse_answer(const std::string& text) {
   return std::nullopt;
 }
 
+RecognizerOptions recognizer_options(const ListenOptions& options) {
+  RecognizerOptions r;
+  if (options.frequency_warp != 1) {
+    std::ostringstream warp;
+    warp << options.frequency_warp;
+    r.extra_args = {"-warp_type", "inverse_linear", "-warp_params", warp.str()};
+  }
+  return r;
+}
+
 ListenResult listen(const std::string& wav_path, const ListenOptions& options) {
   const Audio audio = read_utterance(wav_path);
   static std::mutex busy;
   const std::lock_guard lock(busy);
-  static Recognizer recognizer;
-  return understand(recognizer, audio, options);
+  static std::map<double, Recognizer> recognizers;  // by warp
+  auto it = recognizers.find(options.frequency_warp);
+  if (it == recognizers.end())
+    it = recognizers.emplace(options.frequency_warp, Recognizer(recognizer_options(options))).first;
+  return understand(it->second, audio, options);
 }
 
 Json to_json(const ListenResult& r) {

@@ -202,15 +202,18 @@ double Decoding::worst_word_gap() const {
 struct Recognizer::Decoder {
   ps_decoder_t* grammar = nullptr;
   ps_decoder_t* phones = nullptr;
-  // The grammar with wider beams and every senone scored: the retry when `grammar` finds
-  // nothing, and the decoder of choose().
-  ps_decoder_t* wide = nullptr;
+  ps_decoder_t* wide = nullptr;  // the grammar with wider beams, for when `grammar` fails
+  // Wide beams and every senone scored in every frame: the decoders of choose(), two so that
+  // choose_both() runs both at once.
+  ps_decoder_t* choice[2] = {nullptr, nullptr};
   bool retry = true;
   std::unordered_map<std::string, int> phone_counts;  // dictionary entry -> its phones
   ~Decoder() {
     if (grammar) ps_free(grammar);
     if (phones) ps_free(phones);
     if (wide) ps_free(wide);
+    for (ps_decoder_t* c : choice)
+      if (c) ps_free(c);
   }
 };
 
@@ -245,12 +248,7 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
     throw std::runtime_error("PocketSphinx rejected the command grammar");
   // A long sentence in an unfamiliar voice can still lose its path ("can you push the ball while
   // avoiding the obstacle or keep similar dynamics", espeak-ng's en-us at 175 words a minute):
-  // a second pass with wider beams (RecognizerOptions::retry_widening) finds it. The same
-  // decoder scores sentences against each other (choose()), so it computes every senone in
-  // every frame: PocketSphinx scores a frame relative to its best active senone, and which are
-  // active depends on the grammar, so without it one sentence scored in two grammars differed
-  // by up to 70 nats ("lift the ball" alone fitting a "lift the box" 36 nats better than
-  // "lift the box" alone; with it the sentence heard fits best alone in 40 of 40).
+  // a second pass with wider beams (RecognizerOptions::retry_widening) finds it.
   std::vector<std::string> wide_args = args;
   for (const char* beam : {"-beam", "-pbeam", "-wbeam"}) {
     auto it = std::find(wide_args.begin(), wide_args.end(), beam) + 1;
@@ -258,11 +256,18 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
     beam_value << std::stod(*it) / std::max(1.0, options.retry_widening);
     *it = beam_value.str();
   }
-  wide_args.insert(wide_args.end(), {"-compallsen", "yes"});
-  decoder_->wide = make_decoder(wide_args);
   decoder_->retry = options.retry_widening > 1;
+  decoder_->wide = make_decoder(wide_args);
   if (ps_set_jsgf_string(decoder_->wide, kGrammarSearch, options.jsgf.c_str()) < 0)
     throw std::runtime_error("PocketSphinx rejected the command grammar");
+  // choose() scores sentences against each other, so its decoders compute every senone in every
+  // frame: PocketSphinx scores a frame relative to its best active senone, and which are active
+  // depends on the grammar, so without it one sentence scored in two grammars differed by up to
+  // 70 nats ("lift the ball" alone fitting a "lift the box" 36 nats better than "lift the box"
+  // alone; with it the sentence heard fits best alone in 40 of 40). The grammar and phone-loop
+  // passes keep PocketSphinx's own scoring, which the acceptance threshold was set on.
+  wide_args.insert(wide_args.end(), {"-compallsen", "yes"});
+  for (ps_decoder_t*& c : decoder_->choice) c = make_decoder(wide_args);
   // Context-independent phones, no phone language model: every phone may follow every other.
   args.insert(args.end(), {"-allphone_ci", "yes"});
   decoder_->phones = make_decoder(args);
@@ -313,23 +318,42 @@ Decoding Recognizer::decode(std::span<const std::int16_t> samples, const std::st
   return d;
 }
 
-std::optional<Choice> Recognizer::choose(std::span<const std::int16_t> samples,
-                                         const std::vector<std::string>& sentences) {
+namespace {
+
+// The pass of choose(): `audio` already dithered.
+std::optional<Choice> choose_on(ps_decoder_t* ps, const std::vector<std::int16_t>& audio,
+                                const std::vector<std::string>& sentences) {
   if (sentences.empty()) return std::nullopt;
   std::string rule;
   for (const std::string& s : sentences) rule += (rule.empty() ? "" : " | ") + s;
   const std::string jsgf = "#JSGF V1.0;\ngrammar choice;\npublic <s> = " + rule + ";\n";
-  // Wide beams: the grammar is small, so they cost little, and a sentence far behind at its
-  // first word ("grasp" for a "drop the toy") survives to the words that decide.
-  ps_decoder_t* ps = decoder_->wide;
   if (ps_set_jsgf_string(ps, kChoiceSearch, jsgf.c_str()) < 0)
     throw std::runtime_error("PocketSphinx rejected the sentences \"" + rule + "\"");
   std::vector<Segment> segments;
   Choice c;
-  c.sentence = run_pass(ps, kChoiceSearch, dithered(samples), segments);
+  c.sentence = run_pass(ps, kChoiceSearch, audio, segments);
   if (c.sentence.empty()) return std::nullopt;
   for (const Segment& s : segments) c.acoustic_score += s.score;
   return c;
+}
+
+}  // namespace
+
+// Wide beams: the grammars are small, so they cost little, and a sentence far behind at its
+// first word ("grasp" for a "drop the toy") survives to the words that decide.
+std::optional<Choice> Recognizer::choose(std::span<const std::int16_t> samples,
+                                         const std::vector<std::string>& sentences) {
+  return choose_on(decoder_->choice[0], dithered(samples), sentences);
+}
+
+std::pair<std::optional<Choice>, std::optional<Choice>> Recognizer::choose_both(
+    std::span<const std::int16_t> samples, const std::vector<std::string>& first,
+    const std::vector<std::string>& second) {
+  const std::vector<std::int16_t> audio = dithered(samples);
+  auto other =
+      std::async(std::launch::async, [&] { return choose_on(decoder_->choice[1], audio, second); });
+  std::optional<Choice> one = choose_on(decoder_->choice[0], audio, first);
+  return {std::move(one), other.get()};
 }
 
 std::vector<std::string> missing_words(const std::string& dict_path,

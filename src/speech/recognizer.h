@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cogil {
@@ -94,6 +95,10 @@ class Recognizer {
   // that scores from different calls on the same audio compare); nullopt if none survives.
   std::optional<Choice> choose(std::span<const std::int16_t> samples_16k,
                                const std::vector<std::string>& sentences);
+  // choose(first) and choose(second) at the same time, on two decoders.
+  std::pair<std::optional<Choice>, std::optional<Choice>> choose_both(
+      std::span<const std::int16_t> samples_16k, const std::vector<std::string>& first,
+      const std::vector<std::string>& second);
 
  private:
   struct Decoder;

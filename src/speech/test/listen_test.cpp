@@ -216,7 +216,9 @@ TEST(Listen, TheWideBeamRetryFindsALongSentenceTheFirstPassLost) {
   const std::string text =
       "can you push the ball while avoiding the obstacle or keep similar dynamics";
   const Audio audio = read_utterance(spoken_wav(text, {"en-us", 175, 50}, false));
-  Recognizer no_retry({.retry_widening = 1});
+  RecognizerOptions first_pass_only;
+  first_pass_only.retry_widening = 1;
+  Recognizer no_retry(first_pass_only);
   ASSERT_TRUE(no_retry.decode(audio.samples).hypothesis.empty())
       << "the first pass no longer loses this sentence: the test needs a harder one";
   Recognizer with_retry;
