@@ -140,7 +140,7 @@ void add_dialogue_command(CLI::App& app) {
       }
       AudioStream audio(options->audio == "-" ? std::cin : file,
                         options->audio == "-" ? "stdin" : options->audio, options->rate);
-      Recognizer recognizer(recognizer_options(listen_options));
+      Recognizer recognizer;
       listen_live(audio, recognizer, listen_options, {}, [&](const LiveResult& live) {
         Json turn = {{"human", "(speech " + std::to_string(live.start_s) + "-" +
                                    std::to_string(live.end_s) + " s)"}};

@@ -1,8 +1,8 @@
 // `cogil listen FILE.wav | -`: a recorded utterance, or a live stream on stdin cut into
 // utterances, to parsed commands (speech/listen.h, speech/live.h). What was not a sentence of the
 // grammar is reported as not understood (exit status 0, "parsed": null); audio that cannot be
-// read is bad input (exit status 2). `cogil listen --calibrate DIR` adapts the frequency warp and
-// the thresholds to one speaker and writes them to a profile file that --speaker reads.
+// read is bad input (exit status 2). `cogil listen --calibrate DIR` adapts the thresholds to one
+// speaker and writes them to a profile file that --speaker reads.
 #include <cstdio>
 #include <filesystem>
 
@@ -65,11 +65,11 @@ void add_listen_command(CLI::App& app) {
           options->out.empty()
               ? (std::filesystem::path(options->calibrate) / "speaker.json").string()
               : options->out;
-      const SpeakerProfile profile = calibrate_speaker(recordings, listen_options);
+      Recognizer recognizer;
+      const SpeakerProfile profile = calibrate_speaker(recognizer, recordings, listen_options);
       write_speaker_profile(out, profile);
       if (options->json) return print_json(to_json(profile));
-      std::cout << "calibrated on " << recordings.size() << " recordings: frequency_warp "
-                << profile.options.frequency_warp << ", max_normalized_gap "
+      std::cout << "calibrated on " << recordings.size() << " recordings: max_normalized_gap "
                 << profile.options.max_normalized_gap << " (was "
                 << listen_options.max_normalized_gap << "), written to " << out << "\n";
       return;
@@ -80,7 +80,7 @@ void add_listen_command(CLI::App& app) {
       return print_text(result);
     }
     AudioStream stream(std::cin, "stdin", options->rate);
-    Recognizer recognizer(recognizer_options(listen_options));
+    Recognizer recognizer;
     VadOptions vad;
     vad.end_ms = options->end_ms;
     listen_live(stream, recognizer, listen_options, vad, [&](const LiveResult& live) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -175,25 +174,12 @@ std::optional<bool> parse_answer(const std::string& text) {
   return std::nullopt;
 }
 
-RecognizerOptions recognizer_options(const ListenOptions& options) {
-  RecognizerOptions r;
-  if (options.frequency_warp != 1) {
-    std::ostringstream warp;
-    warp << options.frequency_warp;
-    r.extra_args = {"-warp_type", "inverse_linear", "-warp_params", warp.str()};
-  }
-  return r;
-}
-
 ListenResult listen(const std::string& wav_path, const ListenOptions& options) {
   const Audio audio = read_utterance(wav_path);
   static std::mutex busy;
   const std::lock_guard lock(busy);
-  static std::map<double, Recognizer> recognizers;  // by warp
-  auto it = recognizers.find(options.frequency_warp);
-  if (it == recognizers.end())
-    it = recognizers.emplace(options.frequency_warp, Recognizer(recognizer_options(options))).first;
-  return understand(it->second, audio, options);
+  static Recognizer recognizer;
+  return understand(recognizer, audio, options);
 }
 
 Json to_json(const ListenResult& r) {

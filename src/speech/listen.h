@@ -31,13 +31,7 @@ struct ListenOptions {
   double max_normalized_gap = 0.9;  // Decoding::normalized_gap above this: not a grammar sentence
   // A runner-up sentence with another meaning within this many nats of the best: ask.
   double confirm_margin = 8;
-  // The speaker's frequency warp (vocal tract length normalization, set by a calibration):
-  // recognisers for these options stretch the filter bank's frequency axis by it (1: none).
-  double frequency_warp = 1;
 };
-
-// The recogniser for `options`: the default one, its front end warped by frequency_warp.
-RecognizerOptions recognizer_options(const ListenOptions& options);
 
 enum class Rejection { none, silence, steady_noise, no_sentence, off_grammar, unparsable };
 const char* to_string(Rejection rejection);
@@ -85,8 +79,7 @@ void find_runner_up(Recognizer& recognizer, std::span<const std::int16_t> sample
 std::optional<bool> parse_answer(const std::string& text);
 
 // Reads the WAV (read_utterance: throws InputError for bad files) and understands it with a
-// recogniser for `options` built on first use and shared by later calls with the same warp, one
-// call at a time.
+// recogniser built on first use and shared by later calls, one call at a time.
 ListenResult listen(const std::string& wav_path, const ListenOptions& options = {});
 
 // {"text", "understood", "parsed" (to_json(Command) or null), "answer" ("yes", "no" or null), "cue"

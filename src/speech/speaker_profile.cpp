@@ -4,8 +4,6 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <limits>
 #include <map>
 #include <sstream>
 
@@ -78,40 +76,20 @@ std::vector<CalibrationRecording> read_calibration_set(const std::string& dir) {
   return set;
 }
 
-SpeakerProfile calibrate_speaker(const std::vector<CalibrationRecording>& recordings,
+SpeakerProfile calibrate_speaker(Recognizer& recognizer,
+                                 const std::vector<CalibrationRecording>& recordings,
                                  const ListenOptions& base) {
   SpeakerProfile profile;
   profile.options = base;
-  std::vector<Audio> audio;
-  for (const CalibrationRecording& r : recordings) audio.push_back(read_utterance(r.wav));
-  double best = -std::numeric_limits<double>::infinity();
-  for (double warp : kWarps) {
-    ListenOptions warped = base;
-    warped.frequency_warp = warp;
-    Recognizer recognizer(recognizer_options(warped));
-    double score = 0;
-    long frames = 0;
-    for (std::size_t i = 0; i < recordings.size(); ++i) {
-      const auto fit = recognizer.choose(audio[i].samples, {dictionary_text(recordings[i].text)});
-      if (!fit) continue;
-      score += fit->acoustic_score;
-      frames += static_cast<long>(audio[i].samples.size()) * 100 / kRecognizerRate;
-    }
-    if (frames == 0) continue;  // no sentence survived: this warp fits nothing
-    profile.warp_fits.push_back({warp, score / static_cast<double>(frames)});
-    if (profile.warp_fits.back().score_per_frame > best)
-      best = profile.warp_fits.back().score_per_frame, profile.options.frequency_warp = warp;
-  }
-  Recognizer recognizer(recognizer_options(profile.options));
   std::vector<double> gaps;
-  for (std::size_t i = 0; i < recordings.size(); ++i) {
-    const CalibrationRecording& r = recordings[i];
-    const Decoding known = recognizer.decode(audio[i].samples, dictionary_text(r.text));
-    const ListenResult heard = understand(recognizer, audio[i], profile.options);
+  for (const CalibrationRecording& r : recordings) {
+    const Audio audio = read_utterance(r.wav);
+    const Decoding known = recognizer.decode(audio.samples, dictionary_text(r.text));
+    const ListenResult heard = understand(recognizer, audio, base);
     profile.sentences.push_back({r.wav, r.text, heard.text, known.normalized_gap()});
     if (!known.words.empty()) gaps.push_back(known.normalized_gap());
   }
-  if (gaps.empty()) return profile;  // nothing aligned: the default thresholds stay
+  if (gaps.empty()) return profile;  // nothing aligned: the defaults stay
   profile.normalized_gap_median = median(gaps);
   profile.options.max_normalized_gap =
       std::clamp(profile.normalized_gap_median + kGapSpread, base.max_normalized_gap,
@@ -126,13 +104,8 @@ Json to_json(const SpeakerProfile& p) {
                          {"text", s.text},
                          {"heard", s.heard},
                          {"normalized_gap", s.normalized_gap}});
-  Json fits = Json::array();
-  for (const WarpFit& f : p.warp_fits)
-    fits.push_back({{"warp", f.warp}, {"score_per_frame", f.score_per_frame}});
   return {{"max_normalized_gap", p.options.max_normalized_gap},
           {"confirm_margin", p.options.confirm_margin},
-          {"frequency_warp", p.options.frequency_warp},
-          {"warp_fits", fits},
           {"normalized_gap_median", p.normalized_gap_median},
           {"sentences", sentences}};
 }
@@ -149,12 +122,6 @@ ListenOptions read_speaker_options(const std::string& path) {
   ListenOptions options;
   options.max_normalized_gap = root.at("max_normalized_gap").number();
   options.confirm_margin = root.at("confirm_margin").non_negative();
-  options.frequency_warp = root.at("frequency_warp").number();
-  if (options.frequency_warp < std::begin(kWarps)[0] ||
-      options.frequency_warp > std::end(kWarps)[-1])
-    root.at("frequency_warp")
-        .fail("is outside the warps a calibration tries (" + std::to_string(kWarps[0]) + " to " +
-              std::to_string(std::end(kWarps)[-1]) + ")");
   if (options.max_normalized_gap > ListenOptions{}.max_normalized_gap + kMaxGapRaise)
     root.at("max_normalized_gap")
         .fail("is above the largest a calibration sets (" +

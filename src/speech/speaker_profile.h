@@ -1,7 +1,6 @@
 // speech: calibration to one speaker (`cogil listen --calibrate DIR`): a few recordings of known
-// sentences choose the speaker's frequency warp (vocal tract length normalization) and move the
-// acceptance thresholds to where that speaker's sentences lie, and the result is kept in a small
-// JSON file that `listen` and `dialogue` read (--speaker FILE).
+// sentences move the acceptance thresholds to where that speaker's sentences lie, and the
+// result is kept in a small JSON file that `listen` and `dialogue` read (--speaker FILE).
 #pragma once
 
 #include <string>
@@ -29,31 +28,17 @@ struct CalibratedSentence {
   double normalized_gap = 0;  // of the known sentence, aligned to the audio
 };
 
-struct WarpFit {
-  double warp = 1;
-  double score_per_frame = 0;  // the known sentences' acoustic score (choose()) per frame
-};
-
 struct SpeakerProfile {
-  ListenOptions options;  // frequency_warp: the best of warp_fits
-  std::vector<WarpFit> warp_fits;
+  ListenOptions options;
   double normalized_gap_median = 0;  // over the speaker's known sentences
   std::vector<CalibratedSentence> sentences;
 };
 
-// The frequency warps tried, from a longer vocal tract than the acoustic model's speakers (< 1)
-// to a shorter one (> 1): on five sentences the fit rose with the warp to 1.24 for espeak-ng's
-// female en-us+f3, whose accuracy on its other sentences went from 79 % unwarped to 87 % at
-// 1.18-1.24; the grid stops where vocal tract length normalization usually does.
-inline constexpr double kWarps[] = {0.88, 0.94, 1.0, 1.06, 1.12, 1.18, 1.24};
-
-// The speaker's warp and thresholds. Each warp of kWarps is tried: the known sentences are
-// scored each alone (Recognizer::choose) and the warp with the best score per frame is kept
-// (maximum likelihood, as vocal tract length normalization chooses). Then, under that warp, each
-// recording's normalized gap with the grammar held to its known sentence: max_normalized_gap
-// becomes the median plus kGapSpread, never below `base`'s nor more than kMaxGapRaise above it;
-// confirm_margin stays.
-SpeakerProfile calibrate_speaker(const std::vector<CalibrationRecording>& recordings,
+// The speaker's thresholds: each recording's normalized gap with the grammar held to its known
+// sentence; max_normalized_gap becomes the median plus kGapSpread, never below `base`'s nor more
+// than kMaxGapRaise above it; confirm_margin stays.
+SpeakerProfile calibrate_speaker(Recognizer& recognizer,
+                                 const std::vector<CalibrationRecording>& recordings,
                                  const ListenOptions& base = {});
 
 // How far above a voice's median normalized gap its commands reach: the 95th percentile of the

@@ -11,7 +11,6 @@
 #include "core/test/cli_run.h"
 #include "speech/resample.h"
 #include "speech/speaker.h"
-#include "speech/speaker_profile.h"
 #include "speech/wav.h"
 
 namespace cogil::test {
@@ -138,10 +137,6 @@ TEST(ListenCli, CalibrationWritesAProfileThatListenAndTheDialogueUse) {
   const json profile = json::parse(cal.out);
   EXPECT_EQ(profile["sentences"].size(), 5u);
   EXPECT_GE(profile["max_normalized_gap"].get<double>(), 0.9);
-  EXPECT_EQ(profile["warp_fits"].size(), std::size(kWarps));
-  EXPECT_NE(
-      std::find(std::begin(kWarps), std::end(kWarps), profile["frequency_warp"].get<double>()),
-      std::end(kWarps));
   ASSERT_TRUE(std::filesystem::exists(dir / "me/speaker.json"));
   speak("push the box to the left", dir / "left.wav", me);
   const CliRun heard = run_cogil("listen " + (dir / "left.wav") + " --speaker " +
@@ -151,7 +146,6 @@ TEST(ListenCli, CalibrationWritesAProfileThatListenAndTheDialogueUse) {
 
   json wide = profile;
   wide["confirm_margin"] = 1e6;
-  wide["frequency_warp"] = 1;  // the klatt voice below is not the calibrated one
   write_file(dir / "ask.json", wide.dump());
   const std::string db = table4_library(dir);
   speak("push the box to the right", dir / "right.wav", {"en-us+klatt", 150, 35});
@@ -170,13 +164,6 @@ TEST(ListenCli, CalibrationWritesAProfileThatListenAndTheDialogueUse) {
   const CliRun bad =
       run_cogil("listen " + (dir / "left.wav") + " --speaker " + (dir / "script.txt"));
   EXPECT_EQ(bad.status, 2) << bad.err;
-  json stretched = profile;
-  stretched["frequency_warp"] = 2.0;
-  write_file(dir / "stretched.json", stretched.dump());
-  const CliRun far =
-      run_cogil("listen " + (dir / "left.wav") + " --speaker " + (dir / "stretched.json"));
-  EXPECT_EQ(far.status, 2);
-  EXPECT_NE(far.err.find("frequency_warp"), std::string::npos) << far.err;
 }
 
 // Appendix E by voice: the teacher's sentences are WAV files, the demonstrations are files, the

@@ -32,10 +32,8 @@ bool right(const ListenResult& r, const Command& want) {
 
 // Decodes every recording once (two threads, a recogniser each); the decisions are taken later.
 // With `runner_up`, also the runner-up where understand() would look for it.
-void decode_all(std::vector<Heard>& all, bool runner_up = true,
-                const RecognizerOptions& options = {}) {
-  std::vector<Recognizer> recognizers;
-  for (int t = 0; t < 2; ++t) recognizers.emplace_back(options);
+void decode_all(std::vector<Heard>& all, bool runner_up = true) {
+  std::vector<Recognizer> recognizers(2);
   parallel_for(all.size(), 2, [&](std::size_t i, int t) {
     const Audio a = read_utterance(all[i].path);
     all[i].levels = measure_levels(a);
@@ -128,9 +126,8 @@ TEST(Generalize, CalibrationAndHeldOutVoicesPerVoice) {
   EXPECT_EQ(q.accepted, 0);
 }
 
-// Five known sentences of a voice the acoustic model fits badly (espeak-ng's female en-us+f3)
-// choose its frequency warp and thresholds, and more of the rest of its commands are understood,
-// while its off-task speech stays out.
+// A voice whose sentences all sit high: five known sentences move its threshold up, and more of
+// the rest of its commands pass, while its off-task speech stays out.
 TEST(Generalize, CalibrationOnFiveSentencesRaisesAccuracyOnTheRestOfThatVoice) {
   const SynthVoice voice = held_out_voices()[2];  // espeak-ng en-us+f3 at 150 words a minute
   std::vector<Sentence> commands = covering_sentences();
@@ -142,22 +139,20 @@ TEST(Generalize, CalibrationOnFiveSentencesRaisesAccuracyOnTheRestOfThatVoice) {
   std::vector<Sentence> rest;
   for (std::size_t i = 0; i < commands.size(); ++i)
     if (i % 7 != 0 || i >= 35) rest.push_back(commands[i]);
-  const SpeakerProfile profile = calibrate_speaker(five);
-  std::vector<Heard> before = recordings(voice, rest, 20), after = before;
-  decode_all(before, false);
-  decode_all(after, false, recognizer_options(profile.options));
-  const Tally was = tally(before, {}), is = tally(after, profile.options);
+  std::vector<Heard> all = recordings(voice, rest, 20);
+  decode_all(all, false);
+  Recognizer recognizer;
+  const SpeakerProfile profile = calibrate_speaker(recognizer, five);
+  const Tally before = tally(all, {}), after = tally(all, profile.options);
   std::printf(
-      "%s: frequency_warp %.2f, max_normalized_gap %.2f -> %.2f; commands %d -> %d of %d, "
-      "off-task %d -> %d of %d\n",
-      voice.label().c_str(), profile.options.frequency_warp, ListenOptions{}.max_normalized_gap,
-      profile.options.max_normalized_gap, was.understood, is.understood, was.commands, was.accepted,
-      is.accepted, was.off_task);
-  for (const WarpFit& f : profile.warp_fits)
-    std::printf("  warp %.2f: %.3f nats a frame\n", f.warp, f.score_per_frame);
-  EXPECT_NE(profile.options.frequency_warp, 1.0);
-  EXPECT_GT(is.understood, was.understood);
-  EXPECT_LE(is.accepted, std::max(was.accepted, is.off_task * 2 / 100 + 1));
+      "%s: max_normalized_gap %.2f -> %.2f; commands %d -> %d of %d, off-task %d -> %d of %d\n",
+      voice.label().c_str(), ListenOptions{}.max_normalized_gap, profile.options.max_normalized_gap,
+      before.understood, after.understood, before.commands, before.accepted, after.accepted,
+      before.off_task);
+  EXPECT_GT(profile.options.max_normalized_gap, ListenOptions{}.max_normalized_gap);
+  EXPECT_GT(after.understood, before.understood);
+  // A higher threshold lets some off-task speech of this voice through too (README "Speech").
+  EXPECT_LE(after.accepted, after.off_task / 10);
   for (const CalibratedSentence& s : profile.sentences) EXPECT_FALSE(s.text.empty());
 }
 
