@@ -76,6 +76,7 @@ figures: build
 	./build/cogil experiment 1b --out out/figures >/dev/null
 	./build/cogil experiment 2 --out out/figures >/dev/null
 	$(PYTHON) tools/figures/generalization.py out/figures --out out/figures
+	$(PYTHON) tools/figures/table15.py out/figures --out out/figures
 	$(PYTHON) tools/figures/push_points.py out/figures --out out/figures
 	$(PYTHON) tools/figures/yoyo.py out/figures --out out/figures
 

@@ -7,7 +7,9 @@ and against what the figures show, draws the figures and checks what was drawn a
 - 1a: each figure's demonstrations are those of its bundled set (and arm), each path is its file's
   samples, the stored features (the bars marked "stored") are Table 27's of the set (index.json)
   and the largest of their group, above 0.5; the scores are 1a.csv's; the 3-D panel has a path
-  and a star per demonstration, the bars are the scores.
+  and a star per demonstration, the bars are the scores. Table 15's chart has a pair of bars
+  per executed push and the average for each column, this run's the CSV's values (the average
+  their mean) and the printed ones the dissertation's.
 - 1b: every push point lies on the pushed face, both outcomes occur, the Gaussian is the mean and
   covariance of the successful points and its mean lies inside their convex hull; the ellipses
   are drawn around that mean.
@@ -33,6 +35,7 @@ import matplotlib.image  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import push_points  # noqa: E402
+import table15  # noqa: E402
 import tables  # noqa: E402
 import yoyo  # noqa: E402
 
@@ -141,6 +144,25 @@ def check_1a(work):
             want = [float(s["score"]) for s in d["scores"] if s["group"] == group]
             expect(heights == want, f"Fig {figure} {group}: bars {heights}, scores {want}")
         plt.close(figure_)
+    check_table15(work)
+
+
+def check_table15(work):
+    data = table15.read(work)
+    pushes = data["pushes"][:-1]
+    expect(len(pushes) == 8 and len(set(pushes)) == 8, f"Table 15: pushes {pushes}")
+    figure = draw_and_check(table15.build, (data,), os.path.join(work, table15.FILE),
+                            set(table15.COLOURS.values()))
+    for ax, (column, _) in zip(figure.axes, table15.COLUMNS):
+        run = data["run"][column]
+        expect(math.isclose(run[-1], sum(run[:-1]) / len(pushes), abs_tol=1e-6),
+               f"Table 15 {column}: the average {run[-1]} is not the pushes' mean")
+        for who in ("run", "printed"):
+            heights = [p.get_height() for p in ax.patches if p.get_gid() == f"{who} {column}"]
+            expect(heights == data[who][column], f"Table 15 {column}: {who} bars {heights}")
+        expect(all(0 <= v < 50 for v in data["printed"][column]),
+               f"Table 15 {column}: printed {data['printed'][column]}")
+    plt.close(figure)
 
 
 def inside_hull(point, points):
