@@ -214,9 +214,10 @@ TEST(Dashboard3D, AThousandBehaviorLibrary) {
   EXPECT_NE(e["note"].get<std::string>().find("1002 behaviors"), std::string::npos) << e["note"];
   std::printf(
       "[ measure ] 1000 behaviors: interactive %.0f ms; the first plan drawn %.1f ms after its "
-      "answer (while the modules load), a plan from the ready page %.1f ms\n",
+      "answer (while the modules load), a plan from the ready page %.1f ms (%.1f ms of it the "
+      "page's script)\n",
       e["first"]["interactive_ms"].get<double>(), e["first"]["plan_drawn_ms"].get<double>(),
-      e["timing"]["plan_drawn_ms"].get<double>());
+      e["timing"]["plan_drawn_ms"].get<double>(), e["timing"]["plan_script_ms"].get<double>());
   std::printf("[ measure ] page milestones (ms from navigation): %s\n", e["first"].dump().c_str());
 }
 
