@@ -11,9 +11,7 @@ and the printed Gaussian's 1-sigma ellipse (Fig 64).
 Writes OUT/fig64_push_points.png.
 """
 
-import argparse
 import math
-import os
 import pathlib
 import sys
 
@@ -113,21 +111,8 @@ def build(data):
 
 
 def draw(directory, out_dir):
-    os.makedirs(out_dir, exist_ok=True)
-    fig = build(read(directory))
-    path = os.path.join(out_dir, FILE)
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
-    return path
-
-
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("data", help="the --out folder of cogil experiment 1b")
-    parser.add_argument("--out", default="out/figures", help="folder for the image")
-    args = parser.parse_args()
-    print(draw(args.data, args.out))
+    return tables.save(build(read(directory)), out_dir, FILE)
 
 
 if __name__ == "__main__":
-    main()
+    tables.command_line(__doc__.splitlines()[0], "1b", draw)

@@ -10,8 +10,6 @@ average.
 Writes OUT/table15_dtw.png.
 """
 
-import argparse
-import os
 import pathlib
 import sys
 
@@ -71,21 +69,8 @@ def build(data):
 
 
 def draw(directory, out_dir):
-    os.makedirs(out_dir, exist_ok=True)
-    fig = build(read(directory))
-    path = os.path.join(out_dir, FILE)
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
-    return path
-
-
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("data", help="the --out folder of cogil experiment 1a")
-    parser.add_argument("--out", default="out/figures", help="folder for the image")
-    args = parser.parse_args()
-    print(draw(args.data, args.out))
+    return tables.save(build(read(directory)), out_dir, FILE)
 
 
 if __name__ == "__main__":
-    main()
+    tables.command_line(__doc__.splitlines()[0], "1a", draw)
