@@ -40,15 +40,23 @@ bool capsule_hits(const BoxObstacle& box, double radius, const Vec3& a, const Ve
   return std::min({f1, f2, box_distance(box, a), box_distance(box, b)}) <= radius;
 }
 
-// The capsules' bounding boxes are farther apart than their radii and `margin` along some axis,
-// so their gap is larger than `margin` (the broad phase before capsule_gap).
-bool apart(const LinkCapsule& x, const LinkCapsule& y, double margin) {
-  const double reach = x.radius + y.radius + margin;
-  for (int i = 0; i < 3; ++i) {
-    if (std::min(x.a[i], x.b[i]) - std::max(y.a[i], y.b[i]) > reach) return true;
-    if (std::min(y.a[i], y.b[i]) - std::max(x.a[i], x.b[i]) > reach) return true;
-  }
-  return false;
+}  // namespace
+
+// A capsule's axis-aligned bounding box, grown by its radius.
+Bounds::Bounds(const LinkCapsule& c)
+    : lo(c.a.cwiseMin(c.b).array() - c.radius), hi(c.a.cwiseMax(c.b).array() + c.radius) {}
+
+void Bounds::extend(const Bounds& other) {
+  lo = lo.cwiseMin(other.lo);
+  hi = hi.cwiseMax(other.hi);
+}
+
+namespace {
+
+// The bounding boxes are farther apart than `margin` along some axis, so the capsules' gap is
+// larger than `margin` (the broad phase before capsule_gap).
+bool apart(const Bounds& x, const Bounds& y, double margin) {
+  return ((x.lo - y.hi).cwiseMax(y.lo - x.hi).array() > margin).any();
 }
 
 }  // namespace
@@ -61,8 +69,12 @@ CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene
   const Arm idle = arm == Arm::right ? Arm::left : Arm::right;
   forward_kinematics(model, idle, model.arm(idle).home, ws_);
   idle_ = link_capsules(model.arm(idle), ws_);
-  for (std::size_t i = 0; i < idle_.size(); ++i)
+  idle_all_ = Bounds(idle_[0]);
+  for (std::size_t i = 0; i < idle_.size(); ++i) {
     idle_names_[i] = std::string("the ") + to_string(idle) + " arm's " + idle_[i].link;
+    idle_bounds_[i] = Bounds(idle_[i]);
+    idle_all_.extend(idle_bounds_[i]);
+  }
   check_idle_ = true;
 }
 
@@ -110,10 +122,16 @@ Verdict CollisionChecker::check_current(bool pushing, const Vec3& d, CollisionRe
         return hit(Verdict::collision_obstacle, s.link, scene_.obstacles[i].name.c_str());
     if (std::min(s.a.z(), s.b.z()) - s.radius < scene_.table_z && s.a.x() > 0)
       return hit(Verdict::collision_obstacle, s.link, "table");
-    for (std::size_t i = 0; check_idle_ && !idle_hit_.link[0] && i < idle_.size(); ++i)
-      if (!apart(s, idle_[i], options_.arm_margin) &&
-          capsule_gap(s, idle_[i]) < options_.arm_margin)
-        idle_hit_ = {s.link, idle_names_[i].c_str()};
+    if (check_idle_ && !idle_hit_.link[0]) {
+      const Bounds bounds(s);
+      for (std::size_t i = 0; i < idle_.size() && !apart(bounds, idle_all_, options_.arm_margin);
+           ++i)
+        if (!apart(bounds, idle_bounds_[i], options_.arm_margin) &&
+            capsule_gap(s, idle_[i]) < options_.arm_margin) {
+          idle_hit_ = {s.link, idle_names_[i].c_str()};
+          break;
+        }
+    }
     if (in_hand || (is_hand && (hand_touches || glancing))) continue;
     const double margin = is_hand && pushing ? s.radius - options_.contact_tolerance : s.radius;
     if (capsule_hits(moved, margin, s.a, s.b))

@@ -15,6 +15,14 @@ struct CollisionReport {
   const char* box = "";   // the name of what it hit (points into the scene or "table")
 };
 
+// An axis-aligned box that holds capsules.
+struct Bounds {
+  Bounds() = default;
+  explicit Bounds(const LinkCapsule& c);
+  void extend(const Bounds& other);
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+};
+
 class CollisionChecker {
  public:
   CollisionChecker(const RobotModel& model, Arm arm, const Scene& scene, const Box& target,
@@ -50,6 +58,8 @@ class CollisionChecker {
   std::vector<BoxObstacle> obstacles_;
   bool check_idle_ = false;
   ArmCapsules idle_{};                                // the other arm at home
+  std::array<Bounds, kMaxArmLinks> idle_bounds_{};    // each of its capsules'
+  Bounds idle_all_;                                   // all of them
   std::array<std::string, kMaxArmLinks> idle_names_;  // "the left arm's link 3" ...
   CollisionReport idle_hit_;
   KinematicsWorkspace ws_;

@@ -84,6 +84,33 @@ Eigen::Matrix<double, 6, N> residual_jacobian(const ToolTarget& target, double w
   return j;
 }
 
+// h x = g for a symmetric positive definite h (the damped normal equations), by Cholesky
+// factorization unrolled for N: a seventh of the instructions of Eigen's pivoting LDLT for 6 x 6.
+template <int N>
+Eigen::Matrix<double, N, 1> solve_spd(Eigen::Matrix<double, N, N> h,
+                                      Eigen::Matrix<double, N, 1> x) {
+  for (int j = 0; j < N; ++j) {
+    double d = h(j, j);
+    for (int k = 0; k < j; ++k) d -= h(j, k) * h(j, k);
+    const double l = std::sqrt(d);
+    h(j, j) = l;
+    for (int i = j + 1; i < N; ++i) {
+      double v = h(i, j);
+      for (int k = 0; k < j; ++k) v -= h(i, k) * h(j, k);
+      h(i, j) = v / l;
+    }
+  }
+  for (int i = 0; i < N; ++i) {  // L y = g
+    for (int k = 0; k < i; ++k) x[i] -= h(i, k) * x[k];
+    x[i] /= h(i, i);
+  }
+  for (int i = N - 1; i >= 0; --i) {  // L^T x = y
+    for (int k = i + 1; k < N; ++k) x[i] -= h(k, i) * x[k];
+    x[i] /= h(i, i);
+  }
+  return x;
+}
+
 // Levenberg-Marquardt on the residual [p* - p; w (a* - a)], projected onto the joint limits, for
 // an arm of N joints. Eq 76 is solved numerically; the IRS only needs a solution and its residual.
 template <int N>
@@ -118,7 +145,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
     while (!improved && lambda < 1e8) {
       Eigen::Matrix<double, N, N> h = jtj;
       h.diagonal().array() += lambda * (1.0 + jtj.diagonal().array());
-      Vector step = h.ldlt().solve(g);
+      Vector step = solve_spd<N>(h, g);
       const double largest = step.cwiseAbs().maxCoeff();
       if (largest > 0.5) step *= 0.5 / largest;  // at most 0.5 rad per joint per iteration
       JointVector trial = q;
@@ -199,19 +226,27 @@ bool is_identity_rotation(const Eigen::Isometry3d& x) {
          m(0, 1) == 0 && m(2, 1) == 0 && m(0, 2) == 0 && m(1, 2) == 0;
 }
 
+// The index of the principal axis `axis` lies along (either sign), or -1.
+int principal_axis(const Vec3& axis) {
+  if (axis.y() == 0 && axis.z() == 0 && std::abs(axis.x()) == 1) return 0;
+  if (axis.x() == 0 && axis.z() == 0 && std::abs(axis.y()) == 1) return 1;
+  if (axis.x() == 0 && axis.y() == 0 && std::abs(axis.z()) == 1) return 2;
+  return -1;
+}
+
 // r = r * R(axis, angle). About a principal axis (every joint of an arm built from URDF boxes and
 // cylinders) that is two columns turned in their plane, a sixth of the general product.
-void turn(Eigen::Matrix3d& r, const Vec3& axis, double angle) {
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3, k = (i + 2) % 3;
-    if (axis[j] != 0 || axis[k] != 0 || std::abs(axis[i]) != 1) continue;
-    const double c = std::cos(angle), s = axis[i] * std::sin(angle);
-    const Vec3 cj = r.col(j), ck = r.col(k);
-    r.col(j) = c * cj + s * ck;
-    r.col(k) = c * ck - s * cj;
+void turn(Eigen::Matrix3d& r, const Vec3& axis, int principal, double angle) {
+  if (principal < 0) {
+    r = r * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
     return;
   }
-  r = r * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  constexpr int kNext[3] = {1, 2, 0}, kAfter[3] = {2, 0, 1};
+  const int j = kNext[principal], k = kAfter[principal];
+  const double c = std::cos(angle), s = axis[principal] * std::sin(angle);
+  const Vec3 cj = r.col(j), ck = r.col(k);
+  r.col(j) = c * cj + s * ck;
+  r.col(k) = c * ck - s * cj;
 }
 
 }  // namespace
@@ -226,8 +261,10 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
     p += r * joint.origin.translation();
     if (!is_identity_rotation(joint.origin)) r = r * joint.origin.linear();
     ws.joint_positions[k] = p;
-    ws.joint_axes[k] = r * joint.axis;
-    turn(r, joint.axis, q[k]);
+    const int principal = principal_axis(joint.axis);
+    ws.joint_axes[k] =
+        principal < 0 ? Vec3(r * joint.axis) : Vec3(joint.axis[principal] * r.col(principal));
+    turn(r, joint.axis, principal, q[k]);
   }
   ws.tool_position = p + r * a.tool.translation();
   ws.tool_rotation = r * a.tool.linear();
