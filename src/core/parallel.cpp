@@ -16,6 +16,22 @@ int sweep_threads() {
   return cores > 0 ? static_cast<int>(cores) : 1;
 }
 
+namespace {
+thread_local bool running_cases = false;
+}  // namespace
+
+bool in_sweep() {
+  return running_cases;
+}
+
+SweepScope::SweepScope() : outer_(running_cases) {
+  running_cases = true;
+}
+
+SweepScope::~SweepScope() {
+  running_cases = outer_;
+}
+
 SweepOptions default_sweep(std::string label) {
   SweepOptions options;
   options.label = std::move(label);

@@ -29,6 +29,20 @@ SweepOptions default_sweep(std::string label);
 void print_progress(const SweepOptions& options, std::size_t done, std::size_t total);
 void end_progress_line();
 
+// Whether this thread runs a sweep's cases: a sweep started there runs on this thread alone, so
+// nested sweeps (a teach's DTW pairs inside an experiment's cases) do not multiply the threads.
+bool in_sweep();
+class SweepScope {
+ public:
+  SweepScope();
+  ~SweepScope();
+  SweepScope(const SweepScope&) = delete;
+  SweepScope& operator=(const SweepScope&) = delete;
+
+ private:
+  bool outer_;
+};
+
 // f(0) ... f(n - 1), each on some thread; the first exception thrown is rethrown once all stop.
 template <typename F>
 auto sweep(std::size_t n, F&& f, const SweepOptions& options = {})
@@ -41,6 +55,7 @@ auto sweep(std::size_t n, F&& f, const SweepOptions& options = {})
   const auto start = std::chrono::steady_clock::now();
   std::size_t shown = 0;  // the count on the progress line
   auto work = [&] {
+    const SweepScope scope;
     for (std::size_t i = next++; i < n; i = next++) {
       try {
         results[i] = f(i);
@@ -59,7 +74,7 @@ auto sweep(std::size_t n, F&& f, const SweepOptions& options = {})
       shown = finished;
     }
   };
-  const int threads = options.threads > 0 ? options.threads : sweep_threads();
+  const int threads = in_sweep() ? 1 : options.threads > 0 ? options.threads : sweep_threads();
   std::vector<std::thread> pool;
   for (int t = 1; t < threads && static_cast<std::size_t>(t) < n; ++t) pool.emplace_back(work);
   work();

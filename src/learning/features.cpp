@@ -5,8 +5,10 @@
 #include <limits>
 #include <numeric>
 #include <ostream>
+#include <utility>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "learning/dtw.h"
 
 namespace cogil {
@@ -115,20 +117,21 @@ Eigen::Matrix3Xd normalized_shape(const Eigen::Matrix3Xd& path) {
 }
 
 // Mean over all pairs of exp(-DTW^2 / kv) (eq 51); pairs with an empty sequence score zero.
+// The pairs' DTWs are swept across the cores (core/parallel.h); the mean is of the sorted terms,
+// so it does not depend on which thread computed which.
 double pair_similarity(const std::vector<Eigen::Matrix3Xd>& paths, double kv) {
   const std::size_t n = paths.size();
   if (n < 2) return 0;
-  std::vector<double> terms;
-  DtwWorkspace ws;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (paths[i].cols() == 0 || paths[j].cols() == 0) {
-        terms.push_back(0);
-        continue;
-      }
-      const double d = dtw(paths[i], paths[j], kNoWindow, &ws);
-      terms.push_back(std::exp(-d * d / kv));
-    }
+    for (std::size_t j = i + 1; j < n; ++j) pairs.emplace_back(i, j);
+  const std::vector<double> terms = sweep(pairs.size(), [&](std::size_t k) {
+    const auto [i, j] = pairs[k];
+    if (paths[i].cols() == 0 || paths[j].cols() == 0) return 0.0;
+    thread_local DtwWorkspace ws;
+    const double d = dtw(paths[i], paths[j], kNoWindow, &ws);
+    return std::exp(-d * d / kv);
+  });
   return sorted_mean(terms, terms.size());
 }
 

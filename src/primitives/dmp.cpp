@@ -123,7 +123,10 @@ RolloutSpec demonstrated_spec(const Dmp& dmp) {
 
 DmpIntegrator::DmpIntegrator(const Dmp& dmp, const Vec3& start, const Vec3& goal, double tau,
                              double dt)
-    : evaluator_(dmp.forcing), exact_(dmp.gains, tau, dt), goal_(goal), tau_(tau) {
+    : evaluator_(dmp.forcing),
+      exact_(ExactStep::cached(dmp.gains, tau, dt)),
+      goal_(goal),
+      tau_(tau) {
   state_.row(0) = start.transpose();
   state_.row(1).setZero();
   scale_ = dmp.spatial_scale(start, goal);

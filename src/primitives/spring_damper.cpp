@@ -1,5 +1,6 @@
 #include "primitives/spring_damper.h"
 
+#include <array>
 #include <cmath>
 
 #include "core/error.h"
@@ -38,7 +39,23 @@ Mat6 expm(const Mat6& m) {
 
 }  // namespace
 
-ExactStep::ExactStep(const SpringDamper& gains, double tau, double dt) : dt_(dt) {
+const ExactStep& ExactStep::cached(const SpringDamper& gains, double tau, double dt) {
+  constexpr int kSize = 8;
+  thread_local std::array<ExactStep, kSize> steps;
+  thread_local int next = 0;
+  if (!(tau > 0 && dt > 0)) return steps[next] = ExactStep(gains, tau, dt);  // throws
+  for (const ExactStep& s : steps)
+    if (s.dt_ == dt && s.tau_ == tau && s.gains_.alpha_z == gains.alpha_z &&
+        s.gains_.beta_z == gains.beta_z)
+      return s;
+  ExactStep& slot = steps[next];
+  slot = ExactStep(gains, tau, dt);
+  next = (next + 1) % kSize;
+  return slot;
+}
+
+ExactStep::ExactStep(const SpringDamper& gains, double tau, double dt)
+    : dt_(dt), gains_(gains), tau_(tau) {
   const double alpha_beta = gains.alpha_z * gains.beta_z;
   if (!(tau > 0)) throw_input_error("dmp", "tau", std::to_string(tau), "is not positive");
   if (!(dt > 0)) throw_input_error("dmp", "dt", std::to_string(dt), "is not positive");

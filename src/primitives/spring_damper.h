@@ -29,6 +29,9 @@ class ExactStep {
  public:
   ExactStep() = default;
   ExactStep(const SpringDamper& gains, double tau, double dt);
+  // The same, remembered per thread for the last few (gains, tau, dt): a planner rolls out the
+  // same behaviors' DMPs for every command, and a transition costs 2-12 thousand instructions.
+  static const ExactStep& cached(const SpringDamper& gains, double tau, double dt);
 
   double dt() const { return dt_; }
   // From t to t + dt, given f at t - dt, t, t + dt, t + 2 dt. Never allocates.
@@ -40,6 +43,8 @@ class ExactStep {
   // Responses to the goal and to the four values of f (columns).
   Eigen::Matrix<double, 2, 5> gamma_ = Eigen::Matrix<double, 2, 5>::Zero();
   double dt_ = 0;
+  SpringDamper gains_;
+  double tau_ = 0;
 };
 
 Json to_json(const SpringDamper& gains);

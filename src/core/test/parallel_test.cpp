@@ -42,6 +42,32 @@ TEST(Sweep, EveryCaseRunsOnceAndOnSeveralThreads) {
   EXPECT_GT(std::unique(ids.begin(), ids.end()) - ids.begin(), 1);
 }
 
+TEST(Sweep, ASweepInsideASweepRunsOnItsCaseThread) {
+  SweepOptions options;
+  options.threads = 3;
+  EXPECT_FALSE(in_sweep());
+  const std::vector<int> nested = sweep(
+      6,
+      [&](std::size_t i) {
+        const std::thread::id outer = std::this_thread::get_id();
+        EXPECT_TRUE(in_sweep());
+        const std::vector<int> inner = sweep(
+            5,
+            [&](std::size_t j) {
+              EXPECT_EQ(std::this_thread::get_id(), outer);
+              return static_cast<int>(i * 10 + j);
+            },
+            options);
+        int sum = 0;
+        for (int v : inner) sum += v;
+        return sum;
+      },
+      options);
+  EXPECT_FALSE(in_sweep());
+  for (std::size_t i = 0; i < nested.size(); ++i)
+    EXPECT_EQ(nested[i], static_cast<int>(50 * i + 10));
+}
+
 TEST(Sweep, TheFirstExceptionIsRethrownAfterAllStop) {
   SweepOptions options;
   options.threads = 3;

@@ -202,5 +202,26 @@ TEST(Dmp, ExactStepAgreesWithFineRk4) {
   }
 }
 
+// The remembered transitions are those a construction gives, for each of more (gains, tau, dt)
+// than the memory holds, asked for in turn and again; a step that is not positive still throws.
+TEST(Dmp, CachedExactStepsEqualFreshOnes) {
+  const SpringDamper gains;
+  SpringState start;
+  start << 1, -2, 3, 0.5, 0.25, -1;
+  const Vec3 goal(10, 20, -5), f0(1, 2, 3), f1(2, 1, 0), f2(-1, 0, 4), f3(0, 3, 1);
+  for (int round = 0; round < 2; ++round)
+    for (int k = 0; k < 12; ++k) {
+      const double tau = 0.5 + 0.25 * k, dt = 0.01 * (1 + k % 5);
+      SpringState fresh = start, cached = start;
+      ExactStep(gains, tau, dt).advance(fresh, goal, f0, f1, f2, f3);
+      const ExactStep& remembered = ExactStep::cached(gains, tau, dt);
+      EXPECT_EQ(remembered.dt(), dt);
+      remembered.advance(cached, goal, f0, f1, f2, f3);
+      EXPECT_EQ(cached, fresh) << "tau " << tau << " dt " << dt;
+    }
+  EXPECT_THROW(ExactStep::cached(gains, 1.0, 0.0), InputError);
+  EXPECT_THROW(ExactStep::cached(gains, -1.0, 0.01), InputError);
+}
+
 }  // namespace
 }  // namespace cogil
