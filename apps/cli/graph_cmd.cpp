@@ -21,7 +21,7 @@ void add_graph_command(CLI::App& app) {
       std::cout << graph_dot(graph);
       return;
     }
-    for (const Behavior& from : graph.nodes()) {
+    for (const GraphNode& from : graph.nodes()) {
       std::cout << from.name << " ->";
       for (std::size_t to : graph.successors(*graph.index_of(from.name)))
         std::cout << " [" << graph.nodes()[to].name << "]";

@@ -168,7 +168,7 @@ class Demo {
   void graph_edges() {
     const BehaviorGraph graph(BehaviorLibrary(library_path_).behaviors());
     std::cout << "  the behavior graph, built by pre/post matching (no edge taught by hand):\n";
-    for (const Behavior& from : graph.nodes()) {
+    for (const GraphNode& from : graph.nodes()) {
       std::cout << "    " << from.name << " ->";
       for (std::size_t to : graph.successors(*graph.index_of(from.name)))
         std::cout << " " << graph.nodes()[to].name << ";";

@@ -8,11 +8,16 @@
 
 namespace cogil {
 
-BehaviorGraph::BehaviorGraph(std::vector<Behavior> behaviors) : nodes_(std::move(behaviors)) {
+BehaviorGraph::BehaviorGraph(const std::vector<Behavior>& behaviors) {
+  nodes_.reserve(behaviors.size());
+  for (const Behavior& b : behaviors) nodes_.push_back({b.name, b.pre, b.internal, b.post, b.cost});
+  by_name_.resize(nodes_.size());
+  for (std::size_t i = 0; i < nodes_.size(); ++i) by_name_[i] = i;
+  std::stable_sort(by_name_.begin(), by_name_.end(),
+                   [&](std::size_t x, std::size_t y) { return nodes_[x].name < nodes_[y].name; });
   bool has_start = false, has_end = false;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const Behavior& b = nodes_[i];
-    by_name_[b.name] = i;
+    const GraphNode& b = nodes_[i];
     if (b.name == kStarting) {
       starting_ = i;
       has_start = true;
@@ -32,9 +37,12 @@ BehaviorGraph::BehaviorGraph(std::vector<Behavior> behaviors) : nodes_(std::move
 }
 
 std::optional<std::size_t> BehaviorGraph::index_of(const std::string& name) const {
-  const auto it = by_name_.find(name);
-  if (it == by_name_.end()) return std::nullopt;
-  return it->second;
+  // Of equal names, the last behavior (stable_sort keeps them in the library's order).
+  const auto it =
+      std::upper_bound(by_name_.begin(), by_name_.end(), name,
+                       [&](const std::string& n, std::size_t i) { return n < nodes_[i].name; });
+  if (it == by_name_.begin() || nodes_[*(it - 1)].name != name) return std::nullopt;
+  return *(it - 1);
 }
 
 bool BehaviorGraph::has_edge(std::size_t from, std::size_t to) const {
@@ -94,12 +102,12 @@ SequenceResult find_sequence(const BehaviorGraph& graph, const std::string& goal
     result.reason = "the behavior '" + goal + "' is not in the library: it must be taught";
     return result;
   }
-  const std::vector<Behavior>& nodes = graph.nodes();
+  const std::vector<GraphNode>& nodes = graph.nodes();
   if (*goal_index == graph.starting() || *goal_index == graph.ending()) {
     result.reason = "'" + goal + "' begins or ends every sequence and cannot be its goal";
     return result;
   }
-  const Behavior& target = nodes[*goal_index];
+  const GraphNode& target = nodes[*goal_index];
 
   // Dijkstra over post-result values: state v means "the last behavior provided v".
   struct Arrival {

@@ -21,11 +21,21 @@ inline bool accepts(Condition post_of_previous, Condition pre_of_next) {
 // Nodes are the library's behaviors. Edges j -> i wherever accepts(post_j, pre_i), except into
 // "starting", out of "ending" and self-loops; every behavior has an edge to "ending", which
 // closes each sequence (eq 65). Built by indexing behaviors by feature value, not all pairs.
+// What the graph keeps of a behavior: its name, its features and its cost (not its learned
+// models, so that building the graph for a command copies no trajectories).
+struct GraphNode {
+  std::string name;
+  Condition pre = Condition::unnecessary;
+  InternalConstraint internal = InternalConstraint::unnecessary;
+  Condition post = Condition::unnecessary;
+  double cost = 1.0;
+};
+
 class BehaviorGraph {
  public:
-  explicit BehaviorGraph(std::vector<Behavior> behaviors);
+  explicit BehaviorGraph(const std::vector<Behavior>& behaviors);
 
-  const std::vector<Behavior>& nodes() const { return nodes_; }
+  const std::vector<GraphNode>& nodes() const { return nodes_; }
   std::optional<std::size_t> index_of(const std::string& name) const;
   std::size_t starting() const { return starting_; }
   std::size_t ending() const { return ending_; }
@@ -40,8 +50,8 @@ class BehaviorGraph {
   }
 
  private:
-  std::vector<Behavior> nodes_;
-  std::unordered_map<std::string, std::size_t> by_name_;
+  std::vector<GraphNode> nodes_;
+  std::vector<std::size_t> by_name_;  // node indices in the order of their names
   std::map<Condition, std::vector<std::size_t>> by_pre_;  // behaviors a sequence may enter
   std::map<std::pair<Condition, Condition>, std::size_t> cheapest_;
   std::size_t starting_ = 0;

@@ -4,7 +4,7 @@ namespace cogil {
 
 Json graph_json(const BehaviorGraph& graph) {
   Json j = {{"nodes", Json::array()}, {"edges", Json::array()}};
-  for (const Behavior& b : graph.nodes()) j["nodes"].push_back(b.name);
+  for (const GraphNode& b : graph.nodes()) j["nodes"].push_back(b.name);
   for (auto [from, to] : graph.edges())
     j["edges"].push_back({graph.nodes()[from].name, graph.nodes()[to].name});
   return j;
@@ -13,7 +13,7 @@ Json graph_json(const BehaviorGraph& graph) {
 std::string graph_dot(const BehaviorGraph& graph) {
   auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
   std::string out = "digraph behaviors {\n  rankdir=LR;\n";
-  for (const Behavior& b : graph.nodes())
+  for (const GraphNode& b : graph.nodes())
     out += "  " + quoted(b.name) + " [label=\"" + b.name + "\\n" + std::to_string(to_int(b.pre)) +
            " / " + std::to_string(to_int(b.internal)) + " / " + std::to_string(to_int(b.post)) +
            "\"];\n";

@@ -40,7 +40,7 @@ Reply graph_reply(const DashboardOptions& o, const std::map<std::string, std::st
     const long limit = std::strtol(max->second.c_str(), nullptr, 10);
     if (limit >= 0 && edges.size() > static_cast<std::size_t>(limit)) {
       Json j = {{"nodes", Json::array()}, {"edges", Json::array()}};
-      for (const Behavior& b : graph.nodes()) j["nodes"].push_back(b.name);
+      for (const GraphNode& b : graph.nodes()) j["nodes"].push_back(b.name);
       j["edge_count"] = edges.size();
       j["truncated"] = true;
       return json_reply(j);

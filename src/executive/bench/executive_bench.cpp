@@ -1,7 +1,10 @@
-// The central executive's planning time for a command with one goal and for one with two goals (both arms generated,
-// rehearsed against the scene and against each other) and for the arms' rehearsal alone.
+// The central executive's planning time for a command with one goal and for one with two goals
+// (both arms generated, rehearsed against the scene and against each other) and for the arms'
+// rehearsal alone.
 #include <benchmark/benchmark.h>
 
+#include "core/files.h"
+#include "core/json_field.h"
 #include "executive/executive.h"
 #include "robot/test/robot_test_util.h"
 
@@ -38,6 +41,28 @@ void BM_PlanOneGoal(benchmark::State& state) {
   if (plan.decision != Decision::right) state.SkipWithError(to_string(plan.decision));
 }
 BENCHMARK(BM_PlanOneGoal)->Unit(benchmark::kMicrosecond);
+
+// `cogil bench`'s experiment_3b_all_cases_ms: the 128 scenes of Experiment 3B (a box and an
+// obstacle each), planned one after another on one thread.
+void BM_Experiment3BAllCases(benchmark::State& state) {
+  const auto all = table4_library();
+  const Command command = parse_command("push the box to the right");
+  std::vector<Scene> scenes;
+  const Json cases = read_json_file(data_path("experiments/3b.json")).at("cases");
+  for (const Json& c : cases) {
+    const JsonField f(c, "3b.json", c.at("id").get<std::string>());
+    Scene s;
+    s.objects.push_back({"box", f.at("box_position").vec3(), Vec3(18, 18, 12), "yellow"});
+    s.obstacles.push_back({"obstacle", f.at("obstacle").at("position").vec3(),
+                           f.at("obstacle").at("size").vec3(), "blue"});
+    scenes.push_back(s);
+  }
+  for (auto _ : state)
+    for (const Scene& s : scenes)
+      benchmark::DoNotOptimize(plan_task(all, {}, {}, test::isac(), s, "3b.json", command));
+  if (scenes.size() != 128) state.SkipWithError("3b.json does not hold 128 cases");
+}
+BENCHMARK(BM_Experiment3BAllCases)->Unit(benchmark::kMillisecond);
 
 void BM_PlanTwoGoals(benchmark::State& state) {
   const auto all = behaviors();

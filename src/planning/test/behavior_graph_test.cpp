@@ -163,5 +163,26 @@ TEST(BehaviorGraph, WeightedDijkstraAgreesWithBruteForce) {
   }
 }
 
+// index_of finds every behavior by its name (of two with one name, the later), and no other name;
+// the nodes keep the library's order, names, features and costs.
+TEST(BehaviorGraphTest, IndexOfFindsEveryNameAndTheLaterOfTwo) {
+  std::mt19937 rng(7);
+  std::vector<Behavior> behaviors = random_library(rng, 300, 4, true);
+  behaviors.insert(behaviors.end() - 1, make("b17", 2, 3, 0.7));  // a second "b17"
+  const BehaviorGraph g(behaviors);
+  ASSERT_EQ(g.nodes().size(), behaviors.size());
+  for (std::size_t i = 0; i < behaviors.size(); ++i) {
+    EXPECT_EQ(g.nodes()[i].name, behaviors[i].name);
+    EXPECT_EQ(g.nodes()[i].pre, behaviors[i].pre);
+    EXPECT_EQ(g.nodes()[i].post, behaviors[i].post);
+    EXPECT_EQ(g.nodes()[i].cost, behaviors[i].cost);
+    const auto found = g.index_of(behaviors[i].name);
+    ASSERT_TRUE(found.has_value()) << behaviors[i].name;
+    EXPECT_EQ(g.nodes()[*found].name, behaviors[i].name);
+  }
+  EXPECT_EQ(g.index_of("b17"), behaviors.size() - 2);
+  for (const char* unknown : {"", "b", "b300", "zzz", "b17 "}) EXPECT_FALSE(g.index_of(unknown));
+}
+
 }  // namespace
 }  // namespace cogil
