@@ -10,3 +10,5 @@ cogil_test(experiments_test
                    test/experiment_1c_test.cpp test/experiment_3a_robots_test.cpp
            DEPS cogil::experiments LABELS slow PROGRAMS cogil)
 cogil_test(experiments_table_test SOURCES test/table_test.cpp DEPS cogil::experiments)
+cogil_test(rehearsal_reference_test SOURCES test/rehearsal_reference_test.cpp
+           DEPS cogil::experiments)

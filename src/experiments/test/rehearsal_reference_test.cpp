@@ -1,0 +1,126 @@
+// Speed work must not change what the executive decides (issue 18): every plan of Experiments 3A
+// and 3B, on ISAC (with and without avoidance), the UR5e pair and the Panda pair, against the
+// reference data/experiments/rehearsal_reference.json. Each case must keep its decision and every
+// arm attempt (verdict, via point, link, what it hit, methods), and the chosen joint path must end
+// within 1e-3 rad of the reference's (stored to 1e-9): the IK converges to 0.01 cm and 1e-4 rad,
+// so rounding moves its answers by about that much (measured: up to 4e-5 rad, in the hand's
+// roll, which the push leaves free). COGIL_WRITE_REFERENCE=1 writes the reference
+// instead (from the build being measured against: the reference was written by commit b34a655,
+// before the speed work of issue 18's third session).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include "core/files.h"
+#include "experiments/common.h"
+
+namespace cogil {
+namespace {
+
+using namespace experiment;
+
+struct Variant {
+  const char* name;
+  const char* robot;  // data/ path, or "" for ISAC
+  bool avoiding;
+};
+
+constexpr Variant kVariants[] = {{"isac", "", false},
+                                 {"isac avoiding", "", true},
+                                 {"dual_ur5e", "robot/dual_ur5e.json", false},
+                                 {"dual_panda", "robot/dual_panda.json", false}};
+
+// An attempt as one line: "right verdict=collision_object via_point=42 link=end-effector ...".
+std::string attempt_line(const Json& attempt) {
+  const auto text = [](const Json& value) {
+    if (value.is_string()) return value.get<std::string>();
+    if (!value.is_array()) return value.dump();
+    std::string joined;
+    for (const Json& item : value) joined += (joined.empty() ? "" : ",") + item.get<std::string>();
+    return joined;
+  };
+  std::string line = attempt.at("arm").get<std::string>();
+  for (const auto& [key, value] : attempt.items())
+    if (key != "arm" && key != "method") line += " " + key + "=" + text(value);
+  return line;
+}
+
+Json plan_record(const std::string& id, const Plan& plan) {
+  Json attempts = Json::array(), end = Json::array();
+  for (const Json& a : attempts_json(plan)) attempts.push_back(attempt_line(a));
+  if (!plan.joint_path.empty())
+    for (int k = 0; k < plan.joint_path.back().size(); ++k)
+      end.push_back(std::round(plan.joint_path.back()[k] * 1e9) / 1e9);
+  return {
+      {"id", id}, {"decision", decision_of(plan)}, {"attempts", attempts}, {"joint_path_end", end}};
+}
+
+// Every case of 3A (locations) and 3B (cases) planned as the experiments plan them.
+Json plan_all(const RobotModel& robot, bool avoiding) {
+  Json out = Json::array();
+  for (const char* experiment : {"3a", "3b"}) {
+    const std::string file = data_path(std::string("experiments/") + experiment + ".json");
+    const Json data = read_json_file(file);
+    const bool three_a = std::string(experiment) == "3a";
+    const Json& cases = data.at(three_a ? "locations" : "cases");
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const Json& c = cases[i];
+      Scene scene = table_scene(data);
+      const JsonField field(c, file, three_a ? "locations" : c.at("id").get<std::string>());
+      scene.objects.push_back({"box", field.at(three_a ? "position" : "box_position").vec3(),
+                               Vec3(18, 18, 12), "yellow"});
+      if (!three_a) {
+        const JsonField obstacle = field.at("obstacle");
+        scene.obstacles.push_back(
+            {"obstacle", obstacle.at("position").vec3(), obstacle.at("size").vec3(), "blue"});
+      }
+      const std::string id =
+          three_a ? "3A-" + std::to_string(i + 1) : c.at("id").get<std::string>();
+      out.push_back(plan_record(id, plan_push(robot, scene, data, avoiding, true)));
+    }
+  }
+  return out;
+}
+
+TEST(RehearsalReference, DecisionsAndAttemptsAreTheReferences) {
+  const std::string path = data_path("experiments/rehearsal_reference.json");
+  Json now = Json::object();
+  for (const Variant& v : kVariants) {
+    const RobotModel robot = read_robot_model(*v.robot ? data_path(v.robot) : default_robot_urdf());
+    now[v.name] = plan_all(robot, v.avoiding);
+  }
+  if (const char* write = std::getenv("COGIL_WRITE_REFERENCE");
+      write && std::string(write) == "1") {
+    std::ofstream file(path);  // one case a line, so that a change shows as the cases it moved
+    file << "{";
+    for (const Variant& v : kVariants) {
+      file << (&v == kVariants ? "" : ",") << "\n\"" << v.name << "\": [";
+      for (std::size_t i = 0; i < now[v.name].size(); ++i)
+        file << (i ? ",\n  " : "\n  ") << now[v.name][i].dump();
+      file << "]";
+    }
+    file << "\n}\n";
+    GTEST_SKIP() << "wrote " << path;
+  }
+  const Json reference = read_json_file(path);
+  for (const Variant& v : kVariants) {
+    const Json& ref = reference.at(v.name);
+    const Json& got = now.at(v.name);
+    ASSERT_EQ(got.size(), ref.size()) << v.name;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+      const std::string where = std::string(v.name) + " " + ref[i].at("id").get<std::string>();
+      EXPECT_EQ(got[i].at("decision"), ref[i].at("decision")) << where;
+      EXPECT_EQ(got[i].at("attempts"), ref[i].at("attempts")) << where;
+      const Json& a = got[i].at("joint_path_end");
+      const Json& b = ref[i].at("joint_path_end");
+      ASSERT_EQ(a.size(), b.size()) << where;
+      for (std::size_t k = 0; k < a.size(); ++k)
+        EXPECT_NEAR(a[k].get<double>(), b[k].get<double>(), 1e-3) << where << " joint " << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cogil
