@@ -243,7 +243,9 @@ void turn(Eigen::Matrix3d& r, const Vec3& axis, int principal, double angle) {
   }
   constexpr int kNext[3] = {1, 2, 0}, kAfter[3] = {2, 0, 1};
   const int j = kNext[principal], k = kAfter[principal];
-  const double c = std::cos(angle), s = axis[principal] * std::sin(angle);
+  double s = 0, c = 0;
+  sin_cos(angle, s, c);
+  s *= axis[principal];
   const Vec3 cj = r.col(j), ck = r.col(k);
   r.col(j) = c * cj + s * ck;
   r.col(k) = c * ck - s * cj;
@@ -318,6 +320,52 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
   }
   if (!ws_at_best) forward_kinematics(model, arm, best.q, ws);  // leave the workspace at the answer
   return best;
+}
+
+void sin_cos(double angle, double& s, double& c) {
+  if (!(std::abs(angle) <= 1e5)) {
+    s = std::sin(angle);
+    c = std::cos(angle);
+    return;
+  }
+  // angle = n pi/2 + r, |r| <= pi/4 (Cody-Waite): pi/2 as 33 bits, so that n times them is exact
+  // for |n| < 2^20, and the rest, which carries to about 1e-27.
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kPiOver2High = 1.57079632673412561417e+00;
+  constexpr double kPiOver2Low = 6.07710050650619224932e-11;
+  const double n = std::nearbyint(angle * kTwoOverPi);
+  const double r = (angle - n * kPiOver2High) - n * kPiOver2Low;
+  const double r2 = r * r;
+  // 1/k! for the odd (sin) and even (cos) terms, Horner from the highest.
+  const double sin_r =
+      r + r * r2 *
+              (-1.0 / 6 +
+               r2 * (1.0 / 120 +
+                     r2 * (-1.0 / 5040 +
+                           r2 * (1.0 / 362880 +
+                                 r2 * (-1.0 / 39916800 +
+                                       r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
+  const double cos_r =
+      1 + r2 * (-0.5 +
+                r2 * (1.0 / 24 +
+                      r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
+                                               r2 * (-1.0 / 3628800 +
+                                                     r2 * (1.0 / 479001600 +
+                                                           r2 * (-1.0 / 87178291200 +
+                                                                 r2 * (1.0 / 20922789888000))))))));
+  switch (static_cast<long long>(n) & 3) {
+    case 0:
+      s = sin_r, c = cos_r;
+      break;
+    case 1:
+      s = cos_r, c = -sin_r;
+      break;
+    case 2:
+      s = -sin_r, c = -cos_r;
+      break;
+    default:
+      s = -cos_r, c = sin_r;
+  }
 }
 
 bool within_limits(const RobotModel& model, Arm arm, const JointVector& q) {

@@ -75,6 +75,12 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
                             const JointVector& seed, KinematicsWorkspace& ws,
                             const IkOptions& options = {});
 
+// sin and cos of a joint angle together, within 2 ulp of std::sin and std::cos: for |angle| up to
+// 1e5 rad by reduction to [-pi/4, pi/4] and the Taylor polynomials (to x^15 and x^16, below half an
+// ulp there), beyond that by std::sin and std::cos. A third of glibc's sincos in instructions,
+// which was a tenth of a plan.
+void sin_cos(double angle, double& s, double& c);
+
 bool within_limits(const RobotModel& model, Arm arm, const JointVector& q);
 JointVector clamp_to_limits(const RobotModel& model, Arm arm, const JointVector& q);
 

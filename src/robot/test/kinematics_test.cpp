@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
 
 #include "core/error.h"
 #include "robot_test_util.h"
@@ -162,6 +166,36 @@ TEST(Kinematics, RejectsNonFiniteTargets) {
   EXPECT_THROW(inverse_kinematics(isac(), Arm::right, {Vec3(nan, 0, 0)}, home, ws), InputError);
   EXPECT_THROW(inverse_kinematics(isac(), Arm::right, {Vec3(40, 0, -40), Vec3(0, 0, 2)}, home, ws),
                InputError);
+}
+
+// sin_cos against the C library, in ulps of 1 (the error that matters to positions): random
+// angles over the joints' range and far beyond, and angles next to every multiple of pi/2 up to
+// 1e3, where the reduction cancels most.
+TEST(SinCos, AgreesWithTheCLibraryToTwoUlp) {
+  std::mt19937 rng(3);
+  std::vector<double> angles = {
+      0.0,  -0.0, 1e-300, std::numbers::pi / 4, -std::numbers::pi / 4, std::numbers::pi, 1e5,
+      -1e5, 2e5,  1e300};
+  for (double range : {1.0, 10.0, 1e3, 1e5}) {
+    std::uniform_real_distribution<double> angle(-range, range);
+    for (int i = 0; i < 100000; ++i) angles.push_back(angle(rng));
+  }
+  for (int k = -637; k <= 637; ++k)
+    for (double d : {-1e-9, -1e-15, 0.0, 1e-15, 1e-9})
+      angles.push_back(k * std::numbers::pi / 2 + d);
+  const double ulp = std::numeric_limits<double>::epsilon();
+  double worst = 0;
+  for (double a : angles) {
+    double s = 0, c = 0;
+    sin_cos(a, s, c);
+    worst = std::max({worst, std::abs(s - std::sin(a)), std::abs(c - std::cos(a))});
+    ASSERT_LE(std::abs(s - std::sin(a)), 2 * ulp) << a;
+    ASSERT_LE(std::abs(c - std::cos(a)), 2 * ulp) << a;
+  }
+  RecordProperty("worst_ulp", std::to_string(worst / ulp));
+  double s = 0, c = 0;
+  sin_cos(std::numeric_limits<double>::quiet_NaN(), s, c);
+  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
 
 }  // namespace
