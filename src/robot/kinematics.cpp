@@ -29,11 +29,23 @@ JointVector restart_seed(const ArmModel& arm, int k, double hand_roll) {
   return q;
 }
 
+// The axis error (an atan2, 6 % of an IK) is computed when first asked for, which converged()
+// does only once the position has converged.
 struct Residual {
   Eigen::Matrix<double, 6, 1> r;
   double position_error;
-  double axis_error;
+  Vec3 axis = Vec3::Zero(), wanted = Vec3::Zero();  // the tool axis and the target's
+  bool constrained = false;
   double cost;
+
+  double axis_error() const {
+    if (axis_error_ < 0)
+      axis_error_ = constrained ? std::atan2(axis.cross(wanted).norm(), axis.dot(wanted)) : 0.0;
+    return axis_error_;
+  }
+
+ private:
+  mutable double axis_error_ = -1;
 };
 
 Residual residual(const KinematicsWorkspace& ws, const ToolTarget& target, double weight) {
@@ -43,10 +55,11 @@ Residual residual(const KinematicsWorkspace& ws, const ToolTarget& target, doubl
   if (target.constrain_axis) {
     const Vec3 a = ws.tool_axis();
     res.r.tail<3>() = weight * (target.axis - a);
-    res.axis_error = std::atan2(a.cross(target.axis).norm(), a.dot(target.axis));
+    res.axis = a;
+    res.wanted = target.axis;
+    res.constrained = true;
   } else {
     res.r.tail<3>().setZero();
-    res.axis_error = 0;
   }
   res.cost = res.r.squaredNorm();
   return res;
@@ -54,7 +67,7 @@ Residual residual(const KinematicsWorkspace& ws, const ToolTarget& target, doubl
 
 bool converged(const Residual& res, const IkOptions& options) {
   return res.position_error <= options.position_tolerance &&
-         res.axis_error <= options.axis_tolerance;
+         res.axis_error() <= options.axis_tolerance;
 }
 
 // The tool Jacobian at the configuration whose forward kinematics `ws` holds.
@@ -171,7 +184,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
   result.success = converged(best, options);
   result.q = q;
   result.position_error = best.position_error;
-  result.axis_error = best.axis_error;
+  result.axis_error = best.axis_error();
   return result;
 }
 
