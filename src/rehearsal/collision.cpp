@@ -21,6 +21,12 @@ double box_distance(const BoxObstacle& box, const Vec3& p) {
 // links passing a corner with room to spare). The distance along the segment is convex, so a
 // golden-section search finds its minimum.
 bool capsule_hits(const BoxObstacle& box, double radius, const Vec3& a, const Vec3& b) {
+  // The segment's bounding box beyond the grown box along some axis: no hit, without the slab
+  // test's divisions.
+  const Eigen::Array3d reach = box.size.array() / 2 + radius;
+  if (((a.cwiseMin(b) - box.centre).array() > reach).any() ||
+      ((box.centre - a.cwiseMax(b)).array() > reach).any())
+    return false;
   if (!segment_hits(box, radius, a, b)) return false;
   double lo = 0, hi = 1;
   constexpr double kGolden = 0.6180339887498949;
