@@ -84,10 +84,10 @@ void fill_jacobian(int dof, KinematicsWorkspace& ws) {
 // configuration whose forward kinematics `ws` holds.
 template <int N>
 Eigen::Matrix<double, 6, N> residual_jacobian(const ToolTarget& target, double w,
-                                              KinematicsWorkspace& ws) {
-  fill_jacobian(N, ws);
+                                              const KinematicsWorkspace& ws) {
   Eigen::Matrix<double, 6, N> j;
-  j.template topRows<3>() = ws.jacobian.template topLeftCorner<3, N>();
+  for (int k = 0; k < N; ++k)
+    j.template block<3, 1>(0, k) = ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
   if (target.constrain_axis) {
     const Vec3 axis = ws.tool_axis();
     for (int k = 0; k < N; ++k) j.template block<3, 1>(3, k) = w * ws.joint_axes[k].cross(axis);
@@ -144,16 +144,21 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
        ++result.iterations) {
     if (!ws_at_q) forward_kinematics(model, arm, q, ws);
     ws_at_q = true;
-    Eigen::Matrix<double, 6, N> j = residual_jacobian<N>(target, w, ws);
-    // Joints held at a limit by the descent direction g = J^T r leave the problem (active set).
-    const Vector descent = j.transpose() * best.r;
+    const Eigen::Matrix<double, 6, N> j = residual_jacobian<N>(target, w, ws);
+    // Joints held at a limit by the descent direction g = J^T r leave the problem (active set):
+    // their rows and columns of J^T J and their g are zero. Written out, J^T J is its upper
+    // triangle mirrored, a third of Eigen's fixed-size product in instructions.
+    Vector g;
+    std::array<bool, N> active;
     for (int k = 0; k < N; ++k) {
-      if ((q[k] <= a.lower[k] && descent[k] < 0) || (q[k] >= a.upper[k] && descent[k] > 0)) {
-        j.col(k).setZero();
-      }
+      g[k] = j.col(k).dot(best.r);
+      active[k] = !((q[k] <= a.lower[k] && g[k] < 0) || (q[k] >= a.upper[k] && g[k] > 0));
+      if (!active[k]) g[k] = 0;
     }
-    const Eigen::Matrix<double, N, N> jtj = j.transpose() * j;
-    const Vector g = j.transpose() * best.r;
+    Eigen::Matrix<double, N, N> jtj;
+    for (int c = 0; c < N; ++c)
+      for (int r = 0; r <= c; ++r)
+        jtj(r, c) = jtj(c, r) = active[r] && active[c] ? j.col(r).dot(j.col(c)) : 0.0;
     bool improved = false;
     while (!improved && lambda < 1e8) {
       Eigen::Matrix<double, N, N> h = jtj;
