@@ -105,21 +105,21 @@ Eigen::Matrix<double, N, 1> solve_spd(Eigen::Matrix<double, N, N> h,
   for (int j = 0; j < N; ++j) {
     double d = h(j, j);
     for (int k = 0; k < j; ++k) d -= h(j, k) * h(j, k);
-    const double l = std::sqrt(d);
-    h(j, j) = l;
+    const double inverse = 1 / std::sqrt(d);  // one division a column: they are slow and serial
+    h(j, j) = inverse;                        // the diagonal holds 1 / L(j, j)
     for (int i = j + 1; i < N; ++i) {
       double v = h(i, j);
       for (int k = 0; k < j; ++k) v -= h(i, k) * h(j, k);
-      h(i, j) = v / l;
+      h(i, j) = v * inverse;
     }
   }
   for (int i = 0; i < N; ++i) {  // L y = g
     for (int k = 0; k < i; ++k) x[i] -= h(i, k) * x[k];
-    x[i] /= h(i, i);
+    x[i] *= h(i, i);
   }
   for (int i = N - 1; i >= 0; --i) {  // L^T x = y
     for (int k = i + 1; k < N; ++k) x[i] -= h(k, i) * x[k];
-    x[i] /= h(i, i);
+    x[i] *= h(i, i);
   }
   return x;
 }
@@ -252,17 +252,16 @@ int principal_axis(const Vec3& axis) {
   return -1;
 }
 
-// r = r * R(axis, angle). About a principal axis (every joint of an arm built from URDF boxes and
-// cylinders) that is two columns turned in their plane, a sixth of the general product.
-void turn(Eigen::Matrix3d& r, const Vec3& axis, int principal, double angle) {
+// r = r * R(axis, angle), s and c its sine and cosine. About a principal axis (every joint of an
+// arm built from URDF boxes and cylinders) that is two columns turned in their plane, a sixth of
+// the general product.
+void turn(Eigen::Matrix3d& r, const Vec3& axis, int principal, double angle, double s, double c) {
   if (principal < 0) {
     r = r * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
     return;
   }
   constexpr int kNext[3] = {1, 2, 0}, kAfter[3] = {2, 0, 1};
   const int j = kNext[principal], k = kAfter[principal];
-  double s = 0, c = 0;
-  sin_cos(angle, s, c);
   s *= axis[principal];
   const Vec3 cj = r.col(j), ck = r.col(k);
   r.col(j) = c * cj + s * ck;
@@ -276,6 +275,10 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
   const ArmModel& a = model.arm(arm);
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();  // orientation of the current frame
   Vec3 p = Vec3::Zero();                            // its origin
+  // The joints' sines and cosines first: independent of each other and of the chain, so that
+  // their polynomials overlap instead of waiting in it.
+  std::array<double, kMaxArmDof> sines, cosines;
+  for (int k = 0; k < a.dof; ++k) sin_cos(q[k], sines[k], cosines[k]);
   for (int k = 0; k < a.dof; ++k) {
     const JointModel& joint = a.joints[k];
     p += r * joint.origin.translation();
@@ -284,7 +287,7 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
     const int principal = principal_axis(joint.axis);
     ws.joint_axes[k] =
         principal < 0 ? Vec3(r * joint.axis) : Vec3(joint.axis[principal] * r.col(principal));
-    turn(r, joint.axis, principal, q[k]);
+    turn(r, joint.axis, principal, q[k], sines[k], cosines[k]);
   }
   ws.tool_position = p + r * a.tool.translation();
   ws.tool_rotation = r * a.tool.linear();
