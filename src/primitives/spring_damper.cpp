@@ -43,13 +43,12 @@ const ExactStep& ExactStep::cached(const SpringDamper& gains, double tau, double
   constexpr int kSize = 8;
   thread_local std::array<ExactStep, kSize> steps;
   thread_local int next = 0;
-  if (!(tau > 0 && dt > 0)) return steps[next] = ExactStep(gains, tau, dt);  // throws
-  for (const ExactStep& s : steps)
+  for (const ExactStep& s : steps)  // unused slots hold dt 0, which no valid step asks for
     if (s.dt_ == dt && s.tau_ == tau && s.gains_.alpha_z == gains.alpha_z &&
-        s.gains_.beta_z == gains.beta_z)
+        s.gains_.beta_z == gains.beta_z && dt > 0 && tau > 0)
       return s;
   ExactStep& slot = steps[next];
-  slot = ExactStep(gains, tau, dt);
+  slot = ExactStep(gains, tau, dt);  // an invalid tau or dt throws here, the slot unchanged
   next = (next + 1) % kSize;
   return slot;
 }

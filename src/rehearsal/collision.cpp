@@ -75,7 +75,7 @@ CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene
   const Arm idle = arm == Arm::right ? Arm::left : Arm::right;
   forward_kinematics(model, idle, model.arm(idle).home, ws_);
   idle_ = link_capsules(model.arm(idle), ws_);
-  idle_all_ = Bounds(idle_[0]);
+  if (idle_.size() > 0) idle_all_ = Bounds(idle_[0]);
   for (std::size_t i = 0; i < idle_.size(); ++i) {
     idle_names_[i] = std::string("the ") + to_string(idle) + " arm's " + idle_[i].link;
     idle_bounds_[i] = Bounds(idle_[i]);
@@ -128,16 +128,15 @@ Verdict CollisionChecker::check_current(bool pushing, const Vec3& d, CollisionRe
         return hit(Verdict::collision_obstacle, s.link, scene_.obstacles[i].name.c_str());
     if (std::min(s.a.z(), s.b.z()) - s.radius < scene_.table_z && s.a.x() > 0)
       return hit(Verdict::collision_obstacle, s.link, "table");
-    if (check_idle_ && !idle_hit_.link[0]) {
-      const Bounds bounds(s);
-      for (std::size_t i = 0; i < idle_.size() && !apart(bounds, idle_all_, options_.arm_margin);
-           ++i)
-        if (!apart(bounds, idle_bounds_[i], options_.arm_margin) &&
-            capsule_gap(s, idle_[i]) < options_.arm_margin) {
-          idle_hit_ = {s.link, idle_names_[i].c_str()};
-          break;
-        }
-    }
+    const Bounds bounds(s);
+    const bool near_idle =
+        check_idle_ && !idle_hit_.link[0] && !apart(bounds, idle_all_, options_.arm_margin);
+    for (std::size_t i = 0; near_idle && i < idle_.size(); ++i)
+      if (!apart(bounds, idle_bounds_[i], options_.arm_margin) &&
+          capsule_gap(s, idle_[i]) < options_.arm_margin) {
+        idle_hit_ = {s.link, idle_names_[i].c_str()};
+        break;
+      }
     if (in_hand || (is_hand && (hand_touches || glancing))) continue;
     const double margin = is_hand && pushing ? s.radius - options_.contact_tolerance : s.radius;
     if (capsule_hits(moved, margin, s.a, s.b))

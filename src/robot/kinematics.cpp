@@ -105,6 +105,7 @@ Eigen::Matrix<double, N, 1> solve_spd(Eigen::Matrix<double, N, N> h,
   for (int j = 0; j < N; ++j) {
     double d = h(j, j);
     for (int k = 0; k < j; ++k) d -= h(j, k) * h(j, k);
+    if (!(d > 0)) return Eigen::Matrix<double, N, 1>::Zero();  // rounding: no step, more damping
     const double inverse = 1 / std::sqrt(d);  // one division a column: they are slow and serial
     h(j, j) = inverse;                        // the diagonal holds 1 / L(j, j)
     for (int i = j + 1; i < N; ++i) {
