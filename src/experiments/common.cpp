@@ -86,6 +86,31 @@ Scene table_scene(const Json& data) {
   return scene;
 }
 
+std::vector<Scene> scenes_3a(const Json& data, const std::string& file) {
+  std::vector<Scene> scenes;
+  for (const Json& loc : data.at("locations")) {
+    Scene scene = table_scene(data);
+    scene.objects.push_back({"box", JsonField(loc, file, "locations").at("position").vec3(),
+                             Vec3(18, 18, 12), "yellow"});
+    scenes.push_back(std::move(scene));
+  }
+  return scenes;
+}
+
+std::vector<Scene> scenes_3b(const Json& data, const std::string& file) {
+  std::vector<Scene> scenes;
+  for (const Json& c : data.at("cases")) {
+    Scene scene = table_scene(data);
+    const JsonField field(c, file, c.at("id").get<std::string>());
+    scene.objects.push_back({"box", field.at("box_position").vec3(), Vec3(18, 18, 12), "yellow"});
+    const JsonField obstacle = field.at("obstacle");
+    scene.obstacles.push_back(
+        {"obstacle", obstacle.at("position").vec3(), obstacle.at("size").vec3(), "blue"});
+    scenes.push_back(std::move(scene));
+  }
+  return scenes;
+}
+
 Plan plan_push(const RobotModel& robot, const Scene& scene, const Json& data, bool avoiding,
                bool rehearse_every_arm) {
   static const std::vector<Behavior> behaviors = experiment_behaviors();

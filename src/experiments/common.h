@@ -28,6 +28,10 @@ std::vector<Behavior> with_terminals(std::vector<Behavior> learned);
 // dissertation's decision ("right", "left", "refuse") from a case's `reported`.
 // Each case's plan is executed on the body (experiments/body_experiments.h) and tallied.
 Scene table_scene(const Json& data);
+// The scenes of 3a.json's locations (a box each) and of 3b.json's cases (a box and an obstacle),
+// `file` naming the data in errors.
+std::vector<Scene> scenes_3a(const Json& data, const std::string& file);
+std::vector<Scene> scenes_3b(const Json& data, const std::string& file);
 // The plan of `data`'s command ("push the box to the right", "... while avoiding obstacles" when
 // `avoiding`) in `scene` with Table 4's behaviors and no stored compensator.
 Plan plan_push(const RobotModel& robot, const Scene& scene, const Json& data, bool avoiding,

@@ -18,13 +18,7 @@ ExperimentReport experiment_3a(const RobotModel& robot, bool avoiding) {
   int agree = 0, n = 0;
   TrialTally tally;
   const Json& locations = data.at("locations");
-  std::vector<Scene> scenes;
-  for (const Json& loc : locations) {
-    Scene scene = table_scene(data);
-    scene.objects.push_back({"box", JsonField(loc, file, "locations").at("position").vec3(),
-                             Vec3(18, 18, 12), "yellow"});
-    scenes.push_back(std::move(scene));
-  }
+  const std::vector<Scene> scenes = scenes_3a(data, file);
   const std::vector<PushTrial> trials = push_trials(robot, scenes, data, avoiding, "3a locations");
   for (std::size_t i = 0; i < locations.size(); ++i) {
     const Json& loc = locations[i];

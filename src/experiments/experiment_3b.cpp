@@ -21,16 +21,7 @@ ExperimentReport experiment_3b(const RobotModel& robot, bool avoiding) {
   std::vector<CaseOutcome> outcomes;
   TrialTally tally;
   const Json& cases = data.at("cases");
-  std::vector<Scene> scenes;
-  for (const Json& c : cases) {
-    Scene scene = table_scene(data);
-    const JsonField field(c, file, c.at("id").get<std::string>());
-    scene.objects.push_back({"box", field.at("box_position").vec3(), Vec3(18, 18, 12), "yellow"});
-    const JsonField obstacle = field.at("obstacle");
-    scene.obstacles.push_back(
-        {"obstacle", obstacle.at("position").vec3(), obstacle.at("size").vec3(), "blue"});
-    scenes.push_back(std::move(scene));
-  }
+  const std::vector<Scene> scenes = scenes_3b(data, file);
   const std::vector<PushTrial> trials = push_trials(robot, scenes, data, avoiding, "3b cases");
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Json& c = cases[i];

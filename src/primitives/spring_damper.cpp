@@ -40,21 +40,25 @@ Mat6 expm(const Mat6& m) {
 }  // namespace
 
 const ExactStep& ExactStep::cached(const SpringDamper& gains, double tau, double dt) {
+  struct Entry {
+    SpringDamper gains;
+    double tau = 0, dt = 0;  // 0: unused (no valid step asks for it)
+    ExactStep step;
+  };
   constexpr int kSize = 8;
-  thread_local std::array<ExactStep, kSize> steps;
+  thread_local std::array<Entry, kSize> entries;
   thread_local int next = 0;
-  for (const ExactStep& s : steps)  // unused slots hold dt 0, which no valid step asks for
-    if (s.dt_ == dt && s.tau_ == tau && s.gains_.alpha_z == gains.alpha_z &&
-        s.gains_.beta_z == gains.beta_z && dt > 0 && tau > 0)
-      return s;
-  ExactStep& slot = steps[next];
-  slot = ExactStep(gains, tau, dt);  // an invalid tau or dt throws here, the slot unchanged
+  for (const Entry& e : entries)
+    if (e.dt == dt && e.tau == tau && e.gains.alpha_z == gains.alpha_z &&
+        e.gains.beta_z == gains.beta_z && dt > 0 && tau > 0)
+      return e.step;
+  Entry& slot = entries[next];
+  slot = {gains, tau, dt, ExactStep(gains, tau, dt)};  // an invalid tau or dt throws here
   next = (next + 1) % kSize;
-  return slot;
+  return slot.step;
 }
 
-ExactStep::ExactStep(const SpringDamper& gains, double tau, double dt)
-    : dt_(dt), gains_(gains), tau_(tau) {
+ExactStep::ExactStep(const SpringDamper& gains, double tau, double dt) : dt_(dt) {
   const double alpha_beta = gains.alpha_z * gains.beta_z;
   if (!(tau > 0)) throw_input_error("dmp", "tau", std::to_string(tau), "is not positive");
   if (!(dt > 0)) throw_input_error("dmp", "dt", std::to_string(dt), "is not positive");

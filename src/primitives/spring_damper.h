@@ -43,8 +43,6 @@ class ExactStep {
   // Responses to the goal and to the four values of f (columns).
   Eigen::Matrix<double, 2, 5> gamma_ = Eigen::Matrix<double, 2, 5>::Zero();
   double dt_ = 0;
-  SpringDamper gains_;
-  double tau_ = 0;
 };
 
 Json to_json(const SpringDamper& gains);

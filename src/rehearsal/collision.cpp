@@ -101,6 +101,17 @@ bool CollisionChecker::advance_target(const Vec3& d, double hand_radius) {
   return true;
 }
 
+void CollisionChecker::note_idle_contact(const LinkCapsule& s) {
+  const Bounds bounds(s);
+  if (apart(bounds, idle_all_, options_.arm_margin)) return;
+  for (std::size_t i = 0; i < idle_.size(); ++i)
+    if (!apart(bounds, idle_bounds_[i], options_.arm_margin) &&
+        capsule_gap(s, idle_[i]) < options_.arm_margin) {
+      idle_hit_ = {s.link, idle_names_[i].c_str()};
+      return;
+    }
+}
+
 Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& d,
                                 CollisionReport& report, bool hand_touches, bool in_hand) {
   forward_kinematics(model_, arm_, q, ws_);  // eq 77
@@ -128,15 +139,7 @@ Verdict CollisionChecker::check_current(bool pushing, const Vec3& d, CollisionRe
         return hit(Verdict::collision_obstacle, s.link, scene_.obstacles[i].name.c_str());
     if (std::min(s.a.z(), s.b.z()) - s.radius < scene_.table_z && s.a.x() > 0)
       return hit(Verdict::collision_obstacle, s.link, "table");
-    const Bounds bounds(s);
-    const bool near_idle =
-        check_idle_ && !idle_hit_.link[0] && !apart(bounds, idle_all_, options_.arm_margin);
-    for (std::size_t i = 0; near_idle && i < idle_.size(); ++i)
-      if (!apart(bounds, idle_bounds_[i], options_.arm_margin) &&
-          capsule_gap(s, idle_[i]) < options_.arm_margin) {
-        idle_hit_ = {s.link, idle_names_[i].c_str()};
-        break;
-      }
+    if (check_idle_ && !idle_hit_.link[0]) note_idle_contact(s);
     if (in_hand || (is_hand && (hand_touches || glancing))) continue;
     const double margin = is_hand && pushing ? s.radius - options_.contact_tolerance : s.radius;
     if (capsule_hits(moved, margin, s.a, s.b))

@@ -49,6 +49,8 @@ class CollisionChecker {
 
  private:
   bool advance_target(const Vec3& direction, double hand_radius);
+  // Records in idle_hit_ the first of the idle arm's capsules that `s` comes within arm_margin of.
+  void note_idle_contact(const LinkCapsule& s);
 
   const RobotModel& model_;
   Arm arm_;

@@ -70,12 +70,16 @@ bool converged(const Residual& res, const IkOptions& options) {
          res.axis_error() <= options.axis_tolerance;
 }
 
+// Column k of the tool point's Jacobian (cm/rad) at the configuration `ws` holds.
+Vec3 tool_point_column(const KinematicsWorkspace& ws, int k) {
+  return ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
+}
+
 // The tool Jacobian at the configuration whose forward kinematics `ws` holds.
 void fill_jacobian(int dof, KinematicsWorkspace& ws) {
   for (int k = dof; k < kMaxArmDof; ++k) ws.jacobian.col(k).setZero();
   for (int k = 0; k < dof; ++k) {
-    ws.jacobian.block<3, 1>(0, k) =
-        ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
+    ws.jacobian.block<3, 1>(0, k) = tool_point_column(ws, k);
     ws.jacobian.block<3, 1>(3, k) = ws.joint_axes[k];
   }
 }
@@ -86,8 +90,7 @@ template <int N>
 Eigen::Matrix<double, 6, N> residual_jacobian(const ToolTarget& target, double w,
                                               const KinematicsWorkspace& ws) {
   Eigen::Matrix<double, 6, N> j;
-  for (int k = 0; k < N; ++k)
-    j.template block<3, 1>(0, k) = ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
+  for (int k = 0; k < N; ++k) j.template block<3, 1>(0, k) = tool_point_column(ws, k);
   if (target.constrain_axis) {
     const Vec3 axis = ws.tool_axis();
     for (int k = 0; k < N; ++k) j.template block<3, 1>(3, k) = w * ws.joint_axes[k].cross(axis);
@@ -256,9 +259,11 @@ int principal_axis(const Vec3& axis) {
 // r = r * R(axis, angle), s and c its sine and cosine. About a principal axis (every joint of an
 // arm built from URDF boxes and cylinders) that is two columns turned in their plane, a sixth of
 // the general product.
-void turn(Eigen::Matrix3d& r, const Vec3& axis, int principal, double angle, double s, double c) {
-  if (principal < 0) {
-    r = r * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+void turn(Eigen::Matrix3d& r, const Vec3& axis, int principal, double s, double c) {
+  if (principal < 0) {  // Rodrigues: c I + s [axis]x + (1 - c) axis axis^T
+    Eigen::Matrix3d cross;
+    cross << 0, -axis.z(), axis.y(), axis.z(), 0, -axis.x(), -axis.y(), axis.x(), 0;
+    r = r * (c * Eigen::Matrix3d::Identity() + s * cross + (1 - c) * axis * axis.transpose());
     return;
   }
   constexpr int kNext[3] = {1, 2, 0}, kAfter[3] = {2, 0, 1};
@@ -288,7 +293,7 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
     const int principal = principal_axis(joint.axis);
     ws.joint_axes[k] =
         principal < 0 ? Vec3(r * joint.axis) : Vec3(joint.axis[principal] * r.col(principal));
-    turn(r, joint.axis, principal, q[k], sines[k], cosines[k]);
+    turn(r, joint.axis, principal, sines[k], cosines[k]);
   }
   ws.tool_position = p + r * a.tool.translation();
   ws.tool_rotation = r * a.tool.linear();

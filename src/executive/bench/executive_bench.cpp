@@ -57,10 +57,13 @@ void BM_Experiment3BAllCases(benchmark::State& state) {
                            f.at("obstacle").at("size").vec3(), "blue"});
     scenes.push_back(s);
   }
+  if (scenes.size() != 128) {
+    state.SkipWithError("3b.json does not hold 128 cases");
+    return;
+  }
   for (auto _ : state)
     for (const Scene& s : scenes)
       benchmark::DoNotOptimize(plan_task(all, {}, {}, test::isac(), s, "3b.json", command));
-  if (scenes.size() != 128) state.SkipWithError("3b.json does not hold 128 cases");
 }
 BENCHMARK(BM_Experiment3BAllCases)->Unit(benchmark::kMillisecond);
 

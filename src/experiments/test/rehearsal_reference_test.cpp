@@ -65,20 +65,11 @@ Json plan_all(const RobotModel& robot, bool avoiding) {
     const Json data = read_json_file(file);
     const bool three_a = std::string(experiment) == "3a";
     const Json& cases = data.at(three_a ? "locations" : "cases");
+    const std::vector<Scene> scenes = three_a ? scenes_3a(data, file) : scenes_3b(data, file);
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      const Json& c = cases[i];
-      Scene scene = table_scene(data);
-      const JsonField field(c, file, three_a ? "locations" : c.at("id").get<std::string>());
-      scene.objects.push_back({"box", field.at(three_a ? "position" : "box_position").vec3(),
-                               Vec3(18, 18, 12), "yellow"});
-      if (!three_a) {
-        const JsonField obstacle = field.at("obstacle");
-        scene.obstacles.push_back(
-            {"obstacle", obstacle.at("position").vec3(), obstacle.at("size").vec3(), "blue"});
-      }
       const std::string id =
-          three_a ? "3A-" + std::to_string(i + 1) : c.at("id").get<std::string>();
-      out.push_back(plan_record(id, plan_push(robot, scene, data, avoiding, true)));
+          three_a ? "3A-" + std::to_string(i + 1) : cases[i].at("id").get<std::string>();
+      out.push_back(plan_record(id, plan_push(robot, scenes[i], data, avoiding, true)));
     }
   }
   return out;
