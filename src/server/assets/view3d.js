@@ -102,9 +102,12 @@ export class View3D {
     });
   }
 
-  async loadRobot() {
-    this.info = await fetch('/api/robot').then(r => r.json());
-    const urdf = await fetch(this.info.urdf).then(r => r.text());
+  // `info` and `urdf`: /api/robot's answer and the URDF's text (or promises of them), when the page
+  // asked for them before the modules arrived.
+  async loadRobot(info = fetch('/api/robot').then(r => r.json()),
+                  urdf = Promise.resolve(info).then(i => fetch(i.urdf)).then(r => r.text())) {
+    this.info = await info;
+    urdf = await urdf;
     const robot = new URDFLoader().parse(urdf);
     robot.traverse(o => {
       if (o.isMesh && !o.userData.bone) o.material = new THREE.MeshStandardMaterial({ color: 0xb8c0c8 });

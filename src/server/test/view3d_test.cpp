@@ -6,11 +6,13 @@
 // go to the build folder (dashboard_*.png) to be looked at.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <regex>
 #include <set>
+#include <vector>
 
 #include "core/test/paths.h"
 #include "memory/library.h"
@@ -193,14 +195,22 @@ TEST(Dashboard3D, BothArmsRehearsedAndReplayedTogether) {
   }
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
 // A 1000-behavior library: the page answers and draws the chosen sequence (timings reported,
-// not asserted).
+// not asserted). Ten plans from the ready page, since one frame may wait behind the browser's other
+// processes on two cores; and the same browser's first WebGL context on a bare page, the floor
+// under the time to interactive that no page of ours can go below.
 TEST(Dashboard3D, AThousandBehaviorLibrary) {
   const test::Served s(test::Served::Library::large);
   const std::string evaluate =
       "(async () => { const first = JSON.parse(document.getElementById('timing').textContent); "
-      "await plan(); return {first, timing: "
-      "JSON.parse(document.getElementById('timing').textContent), rows: "
+      "const plans = []; for (let i = 0; i < 10; ++i) { await plan(); "
+      "plans.push(JSON.parse(document.getElementById('timing').textContent)); } "
+      "return {first, plans, rows: "
       "document.querySelectorAll('#library tr').length, on: "
       "document.querySelectorAll('#graph .node.on').length, note: "
       "document.getElementById('graph-note').textContent, resources: "
@@ -212,13 +222,30 @@ TEST(Dashboard3D, AThousandBehaviorLibrary) {
   EXPECT_EQ(e["rows"], 1003);  // the header, starting, ending and 1000 behaviors
   EXPECT_EQ(e["on"], 4);       // starting -> reaching -> pushing right -> ending
   EXPECT_NE(e["note"].get<std::string>().find("1002 behaviors"), std::string::npos) << e["note"];
+  ASSERT_EQ(e["plans"].size(), 10u);
+  std::vector<double> drawn, script;
+  for (const Json& p : e["plans"]) {
+    drawn.push_back(p["plan_drawn_ms"].get<double>());
+    script.push_back(p["plan_script_ms"].get<double>());
+  }
+  const Json bare = test::browse(
+      "data:text/html,<body data-ready=1>",
+      "(() => { const c = document.createElement('canvas'); const t = performance.now(); "
+      "c.getContext('webgl2', {antialias: true, preserveDrawingBuffer: true}); "
+      "return performance.now() - t; })()",
+      "dashboard_bare");
+  ASSERT_TRUE(bare.contains("result")) << bare;
+  const Json& f = e["first"];
   std::printf(
-      "[ measure ] 1000 behaviors: interactive %.0f ms; the first plan drawn %.1f ms after its "
-      "answer (while the modules load), a plan from the ready page %.1f ms (%.1f ms of it the "
-      "page's script)\n",
-      e["first"]["interactive_ms"].get<double>(), e["first"]["plan_drawn_ms"].get<double>(),
-      e["timing"]["plan_drawn_ms"].get<double>(), e["timing"]["plan_script_ms"].get<double>());
-  std::printf("[ measure ] page milestones (ms from navigation): %s\n", e["first"].dump().c_str());
+      "[ measure ] 1000 behaviors: interactive %.0f ms, of it %.0f ms making the WebGL context "
+      "(a bare page's first context in the same browser: %.0f ms); the first plan drawn %.1f ms "
+      "after its answer (while the modules load); 10 plans from the ready page drawn after their "
+      "answers in %.1f ms median, %.1f ms at most (the page's script %.1f ms median)\n",
+      f["interactive_ms"].get<double>(),
+      f["webgl_ms"].get<double>() - f["modules_ms"].get<double>(), bare["result"].get<double>(),
+      f["plan_drawn_ms"].get<double>(), median(drawn), *std::max_element(drawn.begin(), drawn.end()),
+      median(script));
+  std::printf("[ measure ] page milestones (ms from navigation): %s\n", f.dump().c_str());
 }
 
 }  // namespace
