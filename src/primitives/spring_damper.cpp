@@ -1,5 +1,6 @@
 #include "primitives/spring_damper.h"
 
+#include <array>
 #include <cmath>
 
 #include "core/error.h"
@@ -37,6 +38,25 @@ Mat6 expm(const Mat6& m) {
 }
 
 }  // namespace
+
+const ExactStep& ExactStep::cached(const SpringDamper& gains, double tau, double dt) {
+  struct Entry {
+    SpringDamper gains;
+    double tau = 0, dt = 0;  // 0: unused (no valid step asks for it)
+    ExactStep step;
+  };
+  constexpr int kSize = 8;
+  thread_local std::array<Entry, kSize> entries;
+  thread_local int next = 0;
+  for (const Entry& e : entries)
+    if (e.dt == dt && e.tau == tau && e.gains.alpha_z == gains.alpha_z &&
+        e.gains.beta_z == gains.beta_z && dt > 0 && tau > 0)
+      return e.step;
+  Entry& slot = entries[next];
+  slot = {gains, tau, dt, ExactStep(gains, tau, dt)};  // an invalid tau or dt throws here
+  next = (next + 1) % kSize;
+  return slot.step;
+}
 
 ExactStep::ExactStep(const SpringDamper& gains, double tau, double dt) : dt_(dt) {
   const double alpha_beta = gains.alpha_z * gains.beta_z;

@@ -15,6 +15,14 @@ struct CollisionReport {
   const char* box = "";   // the name of what it hit (points into the scene or "table")
 };
 
+// An axis-aligned box that holds capsules.
+struct Bounds {
+  Bounds() = default;
+  explicit Bounds(const LinkCapsule& c);
+  void extend(const Bounds& other);
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+};
+
 class CollisionChecker {
  public:
   CollisionChecker(const RobotModel& model, Arm arm, const Scene& scene, const Box& target,
@@ -41,6 +49,8 @@ class CollisionChecker {
 
  private:
   bool advance_target(const Vec3& direction, double hand_radius);
+  // Records in idle_hit_ the first of the idle arm's capsules that `s` comes within arm_margin of.
+  void note_idle_contact(const LinkCapsule& s);
 
   const RobotModel& model_;
   Arm arm_;
@@ -50,6 +60,8 @@ class CollisionChecker {
   std::vector<BoxObstacle> obstacles_;
   bool check_idle_ = false;
   ArmCapsules idle_{};                                // the other arm at home
+  std::array<Bounds, kMaxArmLinks> idle_bounds_{};    // each of its capsules'
+  Bounds idle_all_;                                   // all of them
   std::array<std::string, kMaxArmLinks> idle_names_;  // "the left arm's link 3" ...
   CollisionReport idle_hit_;
   KinematicsWorkspace ws_;

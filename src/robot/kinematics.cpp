@@ -29,11 +29,23 @@ JointVector restart_seed(const ArmModel& arm, int k, double hand_roll) {
   return q;
 }
 
+// The axis error (an atan2, 6 % of an IK) is computed when first asked for, which converged()
+// does only once the position has converged.
 struct Residual {
   Eigen::Matrix<double, 6, 1> r;
   double position_error;
-  double axis_error;
+  Vec3 axis = Vec3::Zero(), wanted = Vec3::Zero();  // the tool axis and the target's
+  bool constrained = false;
   double cost;
+
+  double axis_error() const {
+    if (axis_error_ < 0)
+      axis_error_ = constrained ? std::atan2(axis.cross(wanted).norm(), axis.dot(wanted)) : 0.0;
+    return axis_error_;
+  }
+
+ private:
+  mutable double axis_error_ = -1;
 };
 
 Residual residual(const KinematicsWorkspace& ws, const ToolTarget& target, double weight) {
@@ -43,10 +55,11 @@ Residual residual(const KinematicsWorkspace& ws, const ToolTarget& target, doubl
   if (target.constrain_axis) {
     const Vec3 a = ws.tool_axis();
     res.r.tail<3>() = weight * (target.axis - a);
-    res.axis_error = std::atan2(a.cross(target.axis).norm(), a.dot(target.axis));
+    res.axis = a;
+    res.wanted = target.axis;
+    res.constrained = true;
   } else {
     res.r.tail<3>().setZero();
-    res.axis_error = 0;
   }
   res.cost = res.r.squaredNorm();
   return res;
@@ -54,15 +67,19 @@ Residual residual(const KinematicsWorkspace& ws, const ToolTarget& target, doubl
 
 bool converged(const Residual& res, const IkOptions& options) {
   return res.position_error <= options.position_tolerance &&
-         res.axis_error <= options.axis_tolerance;
+         res.axis_error() <= options.axis_tolerance;
+}
+
+// Column k of the tool point's Jacobian (cm/rad) at the configuration `ws` holds.
+Vec3 tool_point_column(const KinematicsWorkspace& ws, int k) {
+  return ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
 }
 
 // The tool Jacobian at the configuration whose forward kinematics `ws` holds.
 void fill_jacobian(int dof, KinematicsWorkspace& ws) {
   for (int k = dof; k < kMaxArmDof; ++k) ws.jacobian.col(k).setZero();
   for (int k = 0; k < dof; ++k) {
-    ws.jacobian.block<3, 1>(0, k) =
-        ws.joint_axes[k].cross(ws.tool_position - ws.joint_positions[k]);
+    ws.jacobian.block<3, 1>(0, k) = tool_point_column(ws, k);
     ws.jacobian.block<3, 1>(3, k) = ws.joint_axes[k];
   }
 }
@@ -71,10 +88,9 @@ void fill_jacobian(int dof, KinematicsWorkspace& ws) {
 // configuration whose forward kinematics `ws` holds.
 template <int N>
 Eigen::Matrix<double, 6, N> residual_jacobian(const ToolTarget& target, double w,
-                                              KinematicsWorkspace& ws) {
-  fill_jacobian(N, ws);
+                                              const KinematicsWorkspace& ws) {
   Eigen::Matrix<double, 6, N> j;
-  j.template topRows<3>() = ws.jacobian.template topLeftCorner<3, N>();
+  for (int k = 0; k < N; ++k) j.template block<3, 1>(0, k) = tool_point_column(ws, k);
   if (target.constrain_axis) {
     const Vec3 axis = ws.tool_axis();
     for (int k = 0; k < N; ++k) j.template block<3, 1>(3, k) = w * ws.joint_axes[k].cross(axis);
@@ -82,6 +98,34 @@ Eigen::Matrix<double, 6, N> residual_jacobian(const ToolTarget& target, double w
     j.template bottomRows<3>().setZero();
   }
   return j;
+}
+
+// h x = g for a symmetric positive definite h (the damped normal equations), by Cholesky
+// factorization unrolled for N: a seventh of the instructions of Eigen's pivoting LDLT for 6 x 6.
+template <int N>
+Eigen::Matrix<double, N, 1> solve_spd(Eigen::Matrix<double, N, N> h,
+                                      Eigen::Matrix<double, N, 1> x) {
+  for (int j = 0; j < N; ++j) {
+    double d = h(j, j);
+    for (int k = 0; k < j; ++k) d -= h(j, k) * h(j, k);
+    if (!(d > 0)) return Eigen::Matrix<double, N, 1>::Zero();  // rounding: no step, more damping
+    const double inverse = 1 / std::sqrt(d);  // one division a column: they are slow and serial
+    h(j, j) = inverse;                        // the diagonal holds 1 / L(j, j)
+    for (int i = j + 1; i < N; ++i) {
+      double v = h(i, j);
+      for (int k = 0; k < j; ++k) v -= h(i, k) * h(j, k);
+      h(i, j) = v * inverse;
+    }
+  }
+  for (int i = 0; i < N; ++i) {  // L y = g
+    for (int k = 0; k < i; ++k) x[i] -= h(i, k) * x[k];
+    x[i] *= h(i, i);
+  }
+  for (int i = N - 1; i >= 0; --i) {  // L^T x = y
+    for (int k = i + 1; k < N; ++k) x[i] -= h(k, i) * x[k];
+    x[i] *= h(i, i);
+  }
+  return x;
 }
 
 // Levenberg-Marquardt on the residual [p* - p; w (a* - a)], projected onto the joint limits, for
@@ -104,21 +148,26 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
        ++result.iterations) {
     if (!ws_at_q) forward_kinematics(model, arm, q, ws);
     ws_at_q = true;
-    Eigen::Matrix<double, 6, N> j = residual_jacobian<N>(target, w, ws);
-    // Joints held at a limit by the descent direction g = J^T r leave the problem (active set).
-    const Vector descent = j.transpose() * best.r;
+    const Eigen::Matrix<double, 6, N> j = residual_jacobian<N>(target, w, ws);
+    // Joints held at a limit by the descent direction g = J^T r leave the problem (active set):
+    // their rows and columns of J^T J and their g are zero. Written out, J^T J is its upper
+    // triangle mirrored, a third of Eigen's fixed-size product in instructions.
+    Vector g;
+    std::array<bool, N> active;
     for (int k = 0; k < N; ++k) {
-      if ((q[k] <= a.lower[k] && descent[k] < 0) || (q[k] >= a.upper[k] && descent[k] > 0)) {
-        j.col(k).setZero();
-      }
+      g[k] = j.col(k).dot(best.r);
+      active[k] = !((q[k] <= a.lower[k] && g[k] < 0) || (q[k] >= a.upper[k] && g[k] > 0));
+      if (!active[k]) g[k] = 0;
     }
-    const Eigen::Matrix<double, N, N> jtj = j.transpose() * j;
-    const Vector g = j.transpose() * best.r;
+    Eigen::Matrix<double, N, N> jtj;
+    for (int c = 0; c < N; ++c)
+      for (int r = 0; r <= c; ++r)
+        jtj(r, c) = jtj(c, r) = active[r] && active[c] ? j.col(r).dot(j.col(c)) : 0.0;
     bool improved = false;
     while (!improved && lambda < 1e8) {
       Eigen::Matrix<double, N, N> h = jtj;
       h.diagonal().array() += lambda * (1.0 + jtj.diagonal().array());
-      Vector step = h.ldlt().solve(g);
+      Vector step = solve_spd<N>(h, g);
       const double largest = step.cwiseAbs().maxCoeff();
       if (largest > 0.5) step *= 0.5 / largest;  // at most 0.5 rad per joint per iteration
       JointVector trial = q;
@@ -144,7 +193,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
   result.success = converged(best, options);
   result.q = q;
   result.position_error = best.position_error;
-  result.axis_error = best.axis_error;
+  result.axis_error = best.axis_error();
   return result;
 }
 
@@ -199,19 +248,30 @@ bool is_identity_rotation(const Eigen::Isometry3d& x) {
          m(0, 1) == 0 && m(2, 1) == 0 && m(0, 2) == 0 && m(1, 2) == 0;
 }
 
-// r = r * R(axis, angle). About a principal axis (every joint of an arm built from URDF boxes and
-// cylinders) that is two columns turned in their plane, a sixth of the general product.
-void turn(Eigen::Matrix3d& r, const Vec3& axis, double angle) {
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3, k = (i + 2) % 3;
-    if (axis[j] != 0 || axis[k] != 0 || std::abs(axis[i]) != 1) continue;
-    const double c = std::cos(angle), s = axis[i] * std::sin(angle);
-    const Vec3 cj = r.col(j), ck = r.col(k);
-    r.col(j) = c * cj + s * ck;
-    r.col(k) = c * ck - s * cj;
+// The index of the principal axis `axis` lies along (either sign), or -1.
+int principal_axis(const Vec3& axis) {
+  if (axis.y() == 0 && axis.z() == 0 && std::abs(axis.x()) == 1) return 0;
+  if (axis.x() == 0 && axis.z() == 0 && std::abs(axis.y()) == 1) return 1;
+  if (axis.x() == 0 && axis.y() == 0 && std::abs(axis.z()) == 1) return 2;
+  return -1;
+}
+
+// r = r * R(axis, angle), s and c its sine and cosine. About a principal axis (every joint of an
+// arm built from URDF boxes and cylinders) that is two columns turned in their plane, a sixth of
+// the general product.
+void turn(Eigen::Matrix3d& r, const Vec3& axis, int principal, double s, double c) {
+  if (principal < 0) {  // Rodrigues: c I + s [axis]x + (1 - c) axis axis^T
+    Eigen::Matrix3d cross;
+    cross << 0, -axis.z(), axis.y(), axis.z(), 0, -axis.x(), -axis.y(), axis.x(), 0;
+    r = r * (c * Eigen::Matrix3d::Identity() + s * cross + (1 - c) * axis * axis.transpose());
     return;
   }
-  r = r * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  constexpr int kNext[3] = {1, 2, 0}, kAfter[3] = {2, 0, 1};
+  const int j = kNext[principal], k = kAfter[principal];
+  s *= axis[principal];
+  const Vec3 cj = r.col(j), ck = r.col(k);
+  r.col(j) = c * cj + s * ck;
+  r.col(k) = c * ck - s * cj;
 }
 
 }  // namespace
@@ -221,13 +281,19 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
   const ArmModel& a = model.arm(arm);
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();  // orientation of the current frame
   Vec3 p = Vec3::Zero();                            // its origin
+  // The joints' sines and cosines first: independent of each other and of the chain, so that
+  // their polynomials overlap instead of waiting in it.
+  std::array<double, kMaxArmDof> sines, cosines;
+  for (int k = 0; k < a.dof; ++k) sin_cos(q[k], sines[k], cosines[k]);
   for (int k = 0; k < a.dof; ++k) {
     const JointModel& joint = a.joints[k];
     p += r * joint.origin.translation();
     if (!is_identity_rotation(joint.origin)) r = r * joint.origin.linear();
     ws.joint_positions[k] = p;
-    ws.joint_axes[k] = r * joint.axis;
-    turn(r, joint.axis, q[k]);
+    const int principal = principal_axis(joint.axis);
+    ws.joint_axes[k] =
+        principal < 0 ? Vec3(r * joint.axis) : Vec3(joint.axis[principal] * r.col(principal));
+    turn(r, joint.axis, principal, sines[k], cosines[k]);
   }
   ws.tool_position = p + r * a.tool.translation();
   ws.tool_rotation = r * a.tool.linear();
@@ -281,6 +347,52 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
   }
   if (!ws_at_best) forward_kinematics(model, arm, best.q, ws);  // leave the workspace at the answer
   return best;
+}
+
+void sin_cos(double angle, double& s, double& c) {
+  if (!(std::abs(angle) <= 1e5)) {
+    s = std::sin(angle);
+    c = std::cos(angle);
+    return;
+  }
+  // angle = n pi/2 + r, |r| <= pi/4 (Cody-Waite): pi/2 as 33 bits, so that n times them is exact
+  // for |n| < 2^20, and the rest, which carries to about 1e-27.
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kPiOver2High = 1.57079632673412561417e+00;
+  constexpr double kPiOver2Low = 6.07710050650619224932e-11;
+  const double n = std::nearbyint(angle * kTwoOverPi);
+  const double r = (angle - n * kPiOver2High) - n * kPiOver2Low;
+  const double r2 = r * r;
+  // 1/k! for the odd (sin) and even (cos) terms, Horner from the highest.
+  const double sin_r =
+      r + r * r2 *
+              (-1.0 / 6 +
+               r2 * (1.0 / 120 +
+                     r2 * (-1.0 / 5040 +
+                           r2 * (1.0 / 362880 +
+                                 r2 * (-1.0 / 39916800 +
+                                       r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
+  const double cos_r =
+      1 + r2 * (-0.5 +
+                r2 * (1.0 / 24 +
+                      r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
+                                               r2 * (-1.0 / 3628800 +
+                                                     r2 * (1.0 / 479001600 +
+                                                           r2 * (-1.0 / 87178291200 +
+                                                                 r2 * (1.0 / 20922789888000))))))));
+  switch (static_cast<long long>(n) & 3) {
+    case 0:
+      s = sin_r, c = cos_r;
+      break;
+    case 1:
+      s = cos_r, c = -sin_r;
+      break;
+    case 2:
+      s = -sin_r, c = -cos_r;
+      break;
+    default:
+      s = -cos_r, c = sin_r;
+  }
 }
 
 bool within_limits(const RobotModel& model, Arm arm, const JointVector& q) {
