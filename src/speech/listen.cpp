@@ -120,7 +120,7 @@ ListenResult understand(Recognizer& recognizer, const Audio& input, const Listen
   const Levels levels = measure_levels(audio);
   if (is_speech_level(levels, options)) {
     Decoding decoding = recognizer.decode(audio.samples);
-    if (decoding.normalized_gap() <= options.max_normalized_gap)
+    if (options.runner_up && decoding.normalized_gap() <= options.max_normalized_gap)
       find_runner_up(recognizer, audio.samples, decoding);
     return judge(std::move(decoding), levels, options);
   }

@@ -31,6 +31,9 @@ struct ListenOptions {
   double max_normalized_gap = 0.9;  // Decoding::normalized_gap above this: not a grammar sentence
   // A runner-up sentence with another meaning within this many nats of the best: ask.
   double confirm_margin = 8;
+  // Look for the runner-up of an accepted sentence (find_runner_up): about five times the cost of
+  // the decoding itself. Off, `confirm` is never set.
+  bool runner_up = true;
 };
 
 enum class Rejection { none, silence, steady_noise, no_sentence, off_grammar, unparsable };

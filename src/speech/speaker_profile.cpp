@@ -85,7 +85,9 @@ SpeakerProfile calibrate_speaker(Recognizer& recognizer,
   for (const CalibrationRecording& r : recordings) {
     const Audio audio = read_utterance(r.wav);
     const Decoding known = recognizer.decode(audio.samples, dictionary_text(r.text));
-    const ListenResult heard = understand(recognizer, audio, base);
+    ListenOptions hearing = base;  // what is heard, not what it might be confused with
+    hearing.runner_up = false;
+    const ListenResult heard = understand(recognizer, audio, hearing);
     profile.sentences.push_back({r.wav, r.text, heard.text, known.normalized_gap()});
     if (!known.words.empty()) gaps.push_back(known.normalized_gap());
   }

@@ -25,7 +25,8 @@ struct Case {
   ListenResult result;
 };
 
-// Synthesizes (once) and decodes every case on two threads, one recogniser each.
+// Synthesizes (once) and decodes every case on two threads, one recogniser each. Without the
+// runner-up, which these tests do not look at (generalize_test does).
 void decode_all(std::vector<Case>& cases) {
   parallel_for(cases.size(), 2, [&](std::size_t i, int) {
     if (!cases[i].path.empty()) return;
@@ -34,7 +35,9 @@ void decode_all(std::vector<Case>& cases) {
   });
   std::vector<Recognizer> recognizers(2);
   parallel_for(cases.size(), 2, [&](std::size_t i, int thread) {
-    cases[i].result = understand(recognizers[thread], read_utterance(cases[i].path));
+    ListenOptions options;
+    options.runner_up = false;
+    cases[i].result = understand(recognizers[thread], read_utterance(cases[i].path), options);
   });
 }
 
