@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <set>
@@ -47,17 +48,22 @@ std::string unique_name(const std::string& path) {
   return name.str();
 }
 
+// `path`, made by `make` (given the name to write) unless it exists.
+std::string made_once(const std::string& path,
+                      const std::function<void(const std::string&)>& make) {
+  if (!fs::exists(path)) {
+    const std::string tmp = unique_name(path);
+    make(tmp);
+    fs::rename(tmp, path);
+  }
+  return path;
+}
+
 const std::string& room_noise() {  // 30 s of pink noise, made once
-  static const std::string path = [] {
-    const std::string p = scratch_dir() + "/pink_noise.wav";
-    if (!fs::exists(p)) {
-      const std::string tmp = unique_name(p);
-      run({"sox", "-R", "-n", "-r", "22050", "-c", "1", "-b", "16", tmp, "synth", "30",
-           "pinknoise"});
-      fs::rename(tmp, p);
-    }
-    return p;
-  }();
+  static const std::string path = made_once(scratch_dir() + "/pink_noise.wav", [](const std::string&
+                                                                                      tmp) {
+    run({"sox", "-R", "-n", "-r", "22050", "-c", "1", "-b", "16", tmp, "synth", "30", "pinknoise"});
+  });
   return path;
 }
 
@@ -144,22 +150,16 @@ const std::vector<SynthVoice>& held_out_voices() {
 
 std::string spoken_wav(const std::string& text, const SynthVoice& voice, bool noisy) {
   const std::string key = voice.label() + "|" + std::to_string(voice.pitch) + "|" + text;
-  const std::string clean = scratch_dir() + "/" + fnv1a(key) + ".wav";
-  if (!fs::exists(clean)) {
-    const std::string tmp = unique_name(clean);
-    synthesize(text, voice, tmp);
-    fs::rename(tmp, clean);
-  }
+  const std::string clean =
+      made_once(scratch_dir() + "/" + fnv1a(key) + ".wav",
+                [&](const std::string& tmp) { synthesize(text, voice, tmp); });
   if (!noisy) return clean;
-  const std::string out = scratch_dir() + "/" + fnv1a(key) + "-snr15.wav";
-  if (!fs::exists(out)) {
-    const std::string echo = unique_name(out) + ".echo.wav", tmp = unique_name(out);
+  return made_once(scratch_dir() + "/" + fnv1a(key) + "-snr15.wav", [&](const std::string& tmp) {
+    const std::string echo = tmp + ".echo.wav";
     run({"sox", "-R", "-V1", "-v", "0.8", clean, "-b", "16", echo, "reverb", "40", "50", "60"});
     add_noise(echo, 15, tmp);
     fs::remove(echo);
-    fs::rename(tmp, out);
-  }
-  return out;
+  });
 }
 
 std::string scratch_dir() {
@@ -231,24 +231,17 @@ const std::vector<std::string>& off_task_sentences() {
 std::string spoken_wav(const std::string& text, const Voice& voice, bool noisy) {
   const std::string key = voice.name + "|" + std::to_string(voice.words_per_minute) + "|" +
                           std::to_string(voice.pitch) + "|" + text;
-  const std::string clean = scratch_dir() + "/" + fnv1a(key) + ".wav";
-  if (!fs::exists(clean)) {
-    const std::string tmp = unique_name(clean);
-    speak(text, tmp, voice);
-    fs::rename(tmp, clean);
-  }
+  const std::string clean = made_once(scratch_dir() + "/" + fnv1a(key) + ".wav",
+                                      [&](const std::string& tmp) { speak(text, tmp, voice); });
   if (!noisy) return clean;
-  const std::string out = scratch_dir() + "/" + fnv1a(key) + "-noisy.wav";
-  if (!fs::exists(out)) {
+  return made_once(scratch_dir() + "/" + fnv1a(key) + "-noisy.wav", [&](const std::string& tmp) {
     // A small room's echo, then pink noise at -40 dBFS (speech is near -24), cut to length.
-    const std::string echo = unique_name(out) + ".echo.wav", tmp = unique_name(out);
+    const std::string echo = tmp + ".echo.wav";
     run({"sox", "-R", "-V1", "-v", "0.8", clean, "-b", "16", echo, "reverb", "40", "50", "60"});
     run({"sox", "-R", "-V1", "-m", "-v", "1", echo, "-v", "0.05", room_noise(), "-b", "16", tmp,
          "trim", "0", std::to_string(static_cast<double>(fs::file_size(echo) - 44) / 2 / 22050)});
     fs::remove(echo);
-    fs::rename(tmp, out);
-  }
-  return out;
+  });
 }
 
 std::vector<std::string> silence_wavs() {
@@ -264,16 +257,12 @@ std::vector<std::string> silence_wavs() {
        {"synth", "0.04", "brownnoise", "vol", "0.6", "pad", "0.4", "0.2", "repeat", "3"}}};
   std::vector<std::string> paths;
   for (const auto& [name, effects] : recipes) {
-    const std::string path = scratch_dir() + "/" + name + ".wav";
-    if (!fs::exists(path)) {
-      const std::string tmp = unique_name(path);
+    paths.push_back(made_once(scratch_dir() + "/" + name + ".wav", [&](const std::string& tmp) {
       std::vector<std::string> argv = {"sox", "-R", "-n", "-r", "16000",
                                        "-c",  "1",  "-b", "16", tmp};
       argv.insert(argv.end(), effects.begin(), effects.end());
       run(argv);
-      fs::rename(tmp, path);
-    }
-    paths.push_back(path);
+    }));
   }
   return paths;
 }
