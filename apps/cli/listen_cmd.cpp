@@ -38,7 +38,7 @@ void add_listen_command(CLI::App& app) {
     std::string wav, calibrate, out, speaker;
     int rate = kRecognizerRate;
     double end_ms = VadOptions{}.end_ms;
-    bool json = false;
+    bool json = false, no_runner_up = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -54,11 +54,15 @@ void add_listen_command(CLI::App& app) {
                   "Calibrate to the speaker of DIR's recordings (DIR/key.txt or file names)");
   cmd->add_option("--out", options->out, "Where --calibrate writes the profile (DIR/speaker.json)");
   cmd->add_flag("--json", options->json, "Print JSON (one document; one line per utterance for -)");
+  cmd->add_flag("--no-runner-up", options->no_runner_up,
+                "Do not look for a confusable runner-up (no \"did you say\"): about a quarter of "
+                "the time to understand");
   cmd->callback([options] {
     if (options->wav.empty() == options->calibrate.empty())
       throw CLI::ValidationError("listen", "give a WAV file, - or --calibrate DIR");
-    const ListenOptions listen_options =
+    ListenOptions listen_options =
         options->speaker.empty() ? ListenOptions{} : read_speaker_options(options->speaker);
+    listen_options.runner_up = !options->no_runner_up;
     if (!options->calibrate.empty()) {
       const auto recordings = read_calibration_set(options->calibrate);
       const std::string out =

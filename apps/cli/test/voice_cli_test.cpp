@@ -30,6 +30,14 @@ TEST(ListenCli, UnderstandsASpokenCommand) {
   EXPECT_EQ(j["parsed"]["object"], "box");
   const CliRun text = run_cogil("listen " + (dir / "left.wav"));
   EXPECT_NE(text.out.find("pushing left"), std::string::npos) << text.out;
+  // Its one-word neighbour "... to the right" is the runner-up, unless not looked for.
+  EXPECT_FALSE(j["runner_up"].is_null()) << j;
+  const CliRun quick = run_cogil("listen " + (dir / "left.wav") + " --json --no-runner-up");
+  ASSERT_EQ(quick.status, 0) << quick.err;
+  const json q = json::parse(quick.out);
+  EXPECT_EQ(q["parsed"], j["parsed"]);
+  EXPECT_TRUE(q["runner_up"].is_null()) << q;
+  EXPECT_EQ(q["confirm"], false);
 }
 
 TEST(ListenCli, SilenceAndOffTaskSpeechAreNotUnderstood) {

@@ -70,16 +70,19 @@ std::string stream_of(const Audio& command, double silence_s) {
 
 // The delay from a command's end on a live stream to its result: the silence the detector
 // waits for (VadOptions::end_ms, in stream time) plus the wall time of understanding it once
-// the end is detected. The iteration time reported is that delay (goal: under 300 ms).
+// the end is detected. The iteration time reported is that delay (goal: under 300 ms). Argument:
+// 1 looks for the runner-up ("did you say"), 0 does not (`listen --no-runner-up`).
 void BM_LiveResultDelay(benchmark::State& state) {
   Recognizer recognizer;
+  ListenOptions options;
+  options.runner_up = state.range(0) != 0;
   const std::string bytes = stream_of(spoken("push the box to the right"), 1.0);
   double waited_ms = 0, understand_ms = 0;
   for (auto _ : state) {
     std::istringstream in(bytes);
     AudioStream stream(in, "bench");
     double delay_s = 0;
-    listen_live(stream, recognizer, {}, {}, [&](const LiveResult& r) {
+    listen_live(stream, recognizer, options, {}, [&](const LiveResult& r) {
       if (!r.result.understood())
         state.SkipWithError(("not understood: " + r.result.reason).c_str());
       waited_ms = 1000 * (r.closed_s - r.end_s);
@@ -91,7 +94,12 @@ void BM_LiveResultDelay(benchmark::State& state) {
   state.counters["end_wait_ms"] = waited_ms;
   state.counters["understand_ms"] = understand_ms;
 }
-BENCHMARK(BM_LiveResultDelay)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(10);
+BENCHMARK(BM_LiveResultDelay)
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->Iterations(10);
 
 // The detector alone over a minute of audio (an hour is 60 times this).
 void BM_SegmenterMinute(benchmark::State& state) {
