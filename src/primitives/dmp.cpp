@@ -133,6 +133,7 @@ DmpIntegrator::DmpIntegrator(const Dmp& dmp, const Vec3& start, const Vec3& goal
   decay_ = std::exp(-dmp.alpha_x * dt / tau);
   for (int i = 0; i < 4; ++i)  // f before t = 0 continues the same formula
     f_[i] = forcing((i - 1) * dt, std::exp(-dmp.alpha_x * (i - 1) * dt / tau));
+  walk_ = LwrWalk(evaluator_, 3 * dt / tau, dt / tau);
 }
 
 Vec3 DmpIntegrator::forcing(double t, double x) const {
@@ -147,7 +148,7 @@ void DmpIntegrator::step(const Vec3& goal_now) {
   f_[0] = f_[1];
   f_[1] = f_[2];
   f_[2] = f_[3];
-  f_[3] = forcing(t_ + 2 * dt, x_ * decay_ * decay_);
+  f_[3] = (x_ * decay_ * decay_) * scale_.cwiseProduct(walk_.next(evaluator_));
 }
 
 Trajectory rollout(const Dmp& dmp, const RolloutSpec& spec) {

@@ -90,6 +90,7 @@ class DmpIntegrator {
   Vec3 forcing(double t, double x) const;  // f at time t with phase x
 
   LwrEvaluator evaluator_;
+  LwrWalk walk_;  // F at t + 2 dt, step by step
   ExactStep exact_;
   SpringState state_;
   Vec3 goal_, scale_;

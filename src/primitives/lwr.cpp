@@ -83,20 +83,51 @@ LwrEvaluator::LwrEvaluator(const Lwr& model) : model_(&model) {
     terms_.emplace_back(1.0, model.offsets(j, 0), model.offsets(j, 1), model.offsets(j, 2));
 }
 
-Vec3 LwrEvaluator::operator()(double x) const {
-  if (!uniform_) return (*model_)(x);
+int LwrEvaluator::nearest(double x) const {
   const int n = static_cast<int>(terms_.size());
   const double v = (x - c0_) / spacing_;
-  const int nearest = v <= 0 ? 0 : v >= n - 1 ? n - 1 : static_cast<int>(v + 0.5);
+  return v <= 0 ? 0 : v >= n - 1 ? n - 1 : static_cast<int>(v + 0.5);
+}
+
+double LwrEvaluator::up(double x, int nearest) const {
+  return std::exp(a_ * spacing_ * (2 * (x - (c0_ + nearest * spacing_)) - spacing_));
+}
+
+Vec3 LwrEvaluator::sum(int nearest, double up) const {
+  const int n = static_cast<int>(terms_.size());
   // psi relative to the nearest centre's (a common factor cancels in eq 68).
   Eigen::Vector4d sums = terms_[nearest];
-  const double up = std::exp(a_ * spacing_ * (2 * (x - (c0_ + nearest * spacing_)) - spacing_));
   double psi = 1.0, r = up;  // r = psi_{j+1} / psi_j
   for (int j = nearest + 1; j < n; ++j, r *= q_) sums += (psi *= r) * terms_[j];
   psi = 1.0;
   r = q_ / up;  // psi_{j-1} / psi_j: the two first ratios multiply to q
   for (int j = nearest - 1; j >= 0; --j, r *= q_) sums += (psi *= r) * terms_[j];
   return sums.tail<3>() / sums[0];
+}
+
+Vec3 LwrEvaluator::operator()(double x) const {
+  if (!uniform_) return (*model_)(x);
+  const int j = nearest(x);
+  return sum(j, up(x, j));
+}
+
+LwrWalk::LwrWalk(const LwrEvaluator& evaluator, double x0, double dx) : x_(x0), dx_(dx) {
+  if (evaluator.uniform_) growth_ = std::exp(2 * evaluator.a_ * evaluator.spacing_ * dx);
+}
+
+Vec3 LwrWalk::next(const LwrEvaluator& e) {
+  const double x = x_;
+  x_ += dx_;
+  if (!e.uniform_) return (*e.model_)(x);
+  const int j = e.nearest(x);
+  if (j == nearest_ && ++carried_ < kAnchorEvery) {
+    up_ *= growth_;
+  } else {  // taken afresh: the rounding of the products stays bounded, an underflow recovers
+    nearest_ = j;
+    carried_ = 0;
+    up_ = e.up(x, j);
+  }
+  return e.sum(j, up_);
 }
 
 void Lwr::validate(const std::string& where) const {

@@ -53,10 +53,33 @@ class LwrEvaluator {
   static constexpr int kMaxRecurrence = 256;
 
  private:
+  friend class LwrWalk;
+  int nearest(double x) const;
+  double up(double x, int nearest) const;  // psi_{nearest+1} / psi_nearest at x
+  Vec3 sum(int nearest, double up) const;
+
   const Lwr* model_;
   bool uniform_ = false;
   double c0_ = 0, a_ = 0, spacing_ = 0, q_ = 0;  // a = 1 / (2 h^2), q = exp(-2 a spacing^2)
   std::vector<Eigen::Vector4d> terms_;           // (1, w_j): sum psi and sum psi w together
+};
+
+// The evaluator at x0, x0 + dx, x0 + 2 dx, ... (a DMP's steps): between changes of the nearest
+// centre the ratio psi_{j+1} / psi_j at x grows by the constant factor exp(2 a spacing dx), so the
+// exp() of operator() is taken only where the nearest centre changes (once every spacing / dx
+// points) and every kAnchorEvery points. The same values to a few ulps. Every call takes the
+// evaluator it was made with (so that a copy of its owner stays valid).
+class LwrWalk {
+ public:
+  LwrWalk() = default;
+  LwrWalk(const LwrEvaluator& evaluator, double x0, double dx);
+  // The value at the current point, then one step on; never allocates.
+  Vec3 next(const LwrEvaluator& evaluator);
+
+ private:
+  static constexpr int kAnchorEvery = 32;  // points between two exp()s at most
+  double x_ = 0, dx_ = 0, growth_ = 1, up_ = 0;
+  int nearest_ = -1, carried_ = 0;
 };
 
 // `count` centres evenly spaced on [lo, hi]; neighbouring basis functions cross at `overlap`.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "core/error.h"
 
@@ -92,6 +93,34 @@ TEST(Lwr, RecurrenceAgreesWithDirectEvaluation) {
   }
   Lwr uneven = basis_with_centers(BasisKind::gaussian, Eigen::Vector3d(0, 0.1, 0.5));
   EXPECT_FALSE(LwrEvaluator(uneven).uses_recurrence());
+}
+
+// A DMP's steps: the walk from x0 by dx gives what the evaluator gives at each point, also with
+// steps wider than the spacing (the nearest centre jumps), from far before the first centre (its
+// ratio underflows) and on past the last, and on the direct path of a model with slopes.
+TEST(Lwr, WalkAgreesWithTheEvaluatorAtEveryPoint) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> weight(0, 100);
+  for (int n : {2, 10, 31}) {
+    Lwr model = gaussian_basis(n, 0, 1);
+    for (int j = 0; j < n; ++j)
+      model.offsets.row(j) = Vec3(weight(rng), weight(rng), weight(rng)).transpose();
+    const LwrEvaluator evaluator(model);
+    for (const auto& [x0, dx] : std::vector<std::pair<double, double>>{
+             {0.03, 0.01}, {-0.2, 0.0031}, {0.0, 0.3}, {-30.0, 0.05}}) {
+      LwrWalk walk(evaluator, x0, dx);
+      double x = x0;
+      for (int k = 0; k < 800; ++k, x += dx) {
+        const Vec3 at = evaluator(x);
+        ASSERT_LT((walk.next(evaluator) - at).norm(), 1e-11 * (1 + at.norm()))
+            << n << " " << x0 << " " << dx << " " << k;
+      }
+    }
+    model.slopes(0, 0) = 1;
+    const LwrEvaluator direct(model);
+    LwrWalk walk(direct, 0.1, 0.01);
+    EXPECT_EQ(walk.next(direct), model(0.1));
+  }
 }
 
 TEST(Lwr, StaysFiniteFarFromTheCentres) {
