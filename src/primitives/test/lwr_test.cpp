@@ -74,13 +74,19 @@ TEST(Lwr, DerivativeMatchesFiniteDifferences) {
   }
 }
 
+// n Gaussians evenly spaced on [0, 1] with random weights.
+Lwr random_gaussian_model(int n, std::mt19937& rng) {
+  std::normal_distribution<double> weight(0, 100);
+  Lwr model = gaussian_basis(n, 0, 1);
+  for (int j = 0; j < n; ++j)
+    model.offsets.row(j) = Vec3(weight(rng), weight(rng), weight(rng)).transpose();
+  return model;
+}
+
 TEST(Lwr, RecurrenceAgreesWithDirectEvaluation) {
   std::mt19937 rng(5);
-  std::normal_distribution<double> weight(0, 100);
   for (int n : {2, 10, 31}) {
-    Lwr model = gaussian_basis(n, 0, 1);
-    for (int j = 0; j < n; ++j)
-      model.offsets.row(j) = Vec3(weight(rng), weight(rng), weight(rng)).transpose();
+    Lwr model = random_gaussian_model(n, rng);
     const LwrEvaluator fast(model);
     ASSERT_TRUE(fast.uses_recurrence());
     for (double x = -0.5; x <= 3.0; x += 0.0173) {
@@ -100,11 +106,8 @@ TEST(Lwr, RecurrenceAgreesWithDirectEvaluation) {
 // ratio underflows) and on past the last, and on the direct path of a model with slopes.
 TEST(Lwr, WalkAgreesWithTheEvaluatorAtEveryPoint) {
   std::mt19937 rng(7);
-  std::normal_distribution<double> weight(0, 100);
   for (int n : {2, 10, 31}) {
-    Lwr model = gaussian_basis(n, 0, 1);
-    for (int j = 0; j < n; ++j)
-      model.offsets.row(j) = Vec3(weight(rng), weight(rng), weight(rng)).transpose();
+    Lwr model = random_gaussian_model(n, rng);
     const LwrEvaluator evaluator(model);
     for (const auto& [x0, dx] : std::vector<std::pair<double, double>>{
              {0.03, 0.01}, {-0.2, 0.0031}, {0.0, 0.3}, {-30.0, 0.05}}) {
