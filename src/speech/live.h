@@ -18,7 +18,10 @@ struct LiveResult {
 };
 
 // Reads `stream` 10 ms at a time until it ends and calls `on_result` once per utterance, in
-// order, as each ends. Memory stays within the segmenter's bound however long the stream is.
+// order, as each ends. Each utterance is understood from the moment its speaker has paused for
+// VadOptions::tail_ms, on a thread of its own while reading goes on; the result is given when the
+// detector is sure of the end (end_ms), or dropped if the speaker goes on. Memory stays within
+// the segmenter's bound however long the stream is.
 void listen_live(AudioStream& stream, Recognizer& recognizer, const ListenOptions& options,
                  const VadOptions& vad, const std::function<void(const LiveResult&)>& on_result);
 

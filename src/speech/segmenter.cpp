@@ -75,8 +75,10 @@ void Segmenter::frame_done(std::vector<Utterance>& out) {
     if (voiced) {
       last_loud_ = index, quiet_run_ = 0;
       loud_frames_ += loud;
+      tentative_ = false;
     } else {
       ++quiet_run_;
+      tentative_ = quiet_run_ == tail_frames();
     }
     const double seconds = static_cast<double>(current_.size()) / rate_;
     if (quiet_run_ * 10.0 >= options_.end_ms || seconds >= options_.max_seconds)
@@ -85,12 +87,34 @@ void Segmenter::frame_done(std::vector<Utterance>& out) {
   partial_.clear();
 }
 
+int Segmenter::tail_frames() const {
+  return static_cast<int>(std::min(options_.tail_ms, options_.end_ms) / 10);
+}
+
+std::size_t Segmenter::kept_samples() const {
+  const std::size_t beyond = static_cast<std::size_t>(std::max(0, quiet_run_ - tail_frames()));
+  return current_.size() - std::min(current_.size(), beyond * frame_);
+}
+
+std::optional<Utterance> Segmenter::tentative() {
+  if (!open_ || !tentative_ || loud_frames_ * 10.0 < options_.min_speech_ms) return std::nullopt;
+  tentative_ = false;
+  Utterance u;
+  u.audio = {std::vector<std::int16_t>(current_.begin(), current_.begin() + kept_samples()), rate_};
+  const double frame_s = static_cast<double>(frame_) / rate_;
+  u.start_s = static_cast<double>(first_loud_) * frame_s;
+  u.end_s = static_cast<double>(last_loud_ + 1) * frame_s;
+  return u;
+}
+
 std::optional<Utterance> Segmenter::close(double closed_s) {
   open_ = false;
+  tentative_ = false;
   loud_run_ = 0;
   std::optional<Utterance> u;
   if (loud_frames_ * 10.0 >= options_.min_speech_ms) {
     u.emplace();
+    current_.resize(kept_samples());
     u->audio = {std::move(current_), rate_};
     const double frame_s = static_cast<double>(frame_) / rate_;
     u->start_s = static_cast<double>(first_loud_) * frame_s;

@@ -1,9 +1,11 @@
 // Time to understand one spoken command (both recogniser passes, the checks and the parse).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "speech/listen.h"
 #include "speech/live.h"
@@ -68,35 +70,74 @@ std::string stream_of(const Audio& command, double silence_s) {
   return bytes;
 }
 
-// The delay from a command's end on a live stream to its result: the silence the detector
-// waits for (VadOptions::end_ms, in stream time) plus the wall time of understanding it once
-// the end is detected. The iteration time reported is that delay (goal: under 300 ms). Argument:
-// 1 looks for the runner-up ("did you say"), 0 does not (`listen --no-runner-up`).
+// Raw 16 kHz audio handed out as a microphone would: each 10 ms no sooner than its time, counted
+// from the first read (so a reader that keeps up sees the stream in real time).
+class RealTimeStream : public std::streambuf {
+ public:
+  explicit RealTimeStream(std::string bytes) : bytes_(std::move(bytes)) {}
+  std::chrono::steady_clock::time_point wall_time_of(double stream_s) const {
+    return start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                        std::chrono::duration<double>(stream_s));
+  }
+
+ protected:
+  int_type underflow() override {
+    if (at_ >= bytes_.size()) return traits_type::eof();
+    const auto now = std::chrono::steady_clock::now();
+    if (at_ == 0) start_ = now;
+    const std::size_t n = std::min(kChunk, bytes_.size() - at_);
+    std::this_thread::sleep_until(wall_time_of(static_cast<double>(at_ + n) / kBytesPerSecond));
+    char* p = bytes_.data() + at_;
+    setg(p, p, p + n);
+    at_ += n;
+    return traits_type::to_int_type(*p);
+  }
+
+ private:
+  static constexpr std::size_t kBytesPerSecond = 2 * kRecognizerRate, kChunk = 320;
+  std::string bytes_;
+  std::size_t at_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// The delay from a command's end on a live stream to its result, on a stream that arrives in real
+// time: the wall time from the moment the last loud 10 ms of the command arrived to the result
+// (goal: under 300 ms). Understanding starts once the speaker has paused for VadOptions::tail_ms
+// (50 ms) and the result is given when the detector is sure of the end (end_ms, 200 ms), so the
+// delay is the larger of end_ms and tail_ms plus the time to understand. Arguments: runner-up 1
+// looks for it ("did you say"), 0 does not (`listen --no-runner-up`); ahead 0 keeps the whole
+// end_ms of silence in the utterance, so that understanding starts only when the end is sure.
 void BM_LiveResultDelay(benchmark::State& state) {
   Recognizer recognizer;
   ListenOptions options;
   options.runner_up = state.range(0) != 0;
-  const std::string bytes = stream_of(spoken("push the box to the right"), 1.0);
-  double waited_ms = 0, understand_ms = 0;
+  VadOptions vad;
+  if (state.range(1) == 0) vad.tail_ms = vad.end_ms;
+  const std::string bytes = stream_of(spoken("push the box to the right"), 0.4);
+  double understand_ms = 0;
   for (auto _ : state) {
-    std::istringstream in(bytes);
+    RealTimeStream paced(bytes);
+    std::istream in(&paced);
     AudioStream stream(in, "bench");
     double delay_s = 0;
-    listen_live(stream, recognizer, options, {}, [&](const LiveResult& r) {
+    listen_live(stream, recognizer, options, vad, [&](const LiveResult& r) {
       if (!r.result.understood())
         state.SkipWithError(("not understood: " + r.result.reason).c_str());
-      waited_ms = 1000 * (r.closed_s - r.end_s);
+      delay_s = std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                              paced.wall_time_of(r.end_s))
+                    .count();
       understand_ms = r.understand_ms;
-      delay_s = r.closed_s - r.end_s + r.understand_ms / 1000;
     });
     state.SetIterationTime(delay_s);
   }
-  state.counters["end_wait_ms"] = waited_ms;
-  state.counters["understand_ms"] = understand_ms;
+  state.counters["after_end_detected_ms"] = understand_ms;
 }
 BENCHMARK(BM_LiveResultDelay)
-    ->Arg(1)
-    ->Arg(0)
+    ->ArgNames({"runner_up", "ahead"})
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Args({0, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime()
     ->Iterations(10);

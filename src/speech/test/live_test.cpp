@@ -139,6 +139,104 @@ TEST(Live, StreamsThatAreNotAudioOrAtARateOutOfRangeAreBadInput) {
   EXPECT_THROW(AudioStream(eight, "stdin"), InputError);
 }
 
+// Bursts of tone in a quiet room separated by pauses shorter than tail_ms, between tail_ms and
+// end_ms, and longer than end_ms: every utterance the detector closes was announced once by
+// tentative() with the same audio and times, a pause between tail_ms and end_ms is announced but
+// closes nothing (the speaker went on), and each utterance's audio ends tail_ms after its last
+// loud frame.
+TEST(Live, TheDetectorAnnouncesEachEndAtItsTailWithTheAudioItWillClose) {
+  const VadOptions vad;
+  Segmenter segmenter(kRecognizerRate, vad);
+  std::minstd_rand rng(5);
+  std::normal_distribution<double> n(0, 20);
+  std::vector<std::int16_t> stream(kRecognizerRate, 0);  // a second of room first
+  const auto burst = [&](double seconds) {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(seconds * kRecognizerRate); ++i)
+      stream.push_back(static_cast<std::int16_t>(4000 * std::sin(2 * M_PI * 220 * i / 16000.0)));
+  };
+  const auto pause = [&](double seconds) {
+    stream.resize(stream.size() + static_cast<std::size_t>(seconds * kRecognizerRate), 0);
+  };
+  for (double gap : {0.03, 0.12, 0.6, 0.12, 0.03, 0.6}) burst(0.4), pause(gap);
+  for (std::int16_t& v : stream) v = static_cast<std::int16_t>(v + n(rng));
+  std::vector<Utterance> announced, closed;
+  std::vector<std::size_t> announced_before;  // how many were announced when each closed
+  for (std::size_t at = 0; at < stream.size(); at += 160) {
+    const std::span<const std::int16_t> chunk(stream.data() + at,
+                                              std::min<std::size_t>(160, stream.size() - at));
+    for (Utterance& u : segmenter.feed(chunk)) {
+      closed.push_back(std::move(u));
+      announced_before.push_back(announced.size());
+    }
+    if (auto u = segmenter.tentative()) {
+      EXPECT_EQ(u->closed_s, 0);
+      announced.push_back(std::move(*u));
+    }
+  }
+  ASSERT_EQ(closed.size(), 2u);     // three bursts each, the 30 and 120 ms pauses inside
+  ASSERT_EQ(announced.size(), 4u);  // at each 120 ms pause and at each end
+  for (std::size_t i = 0; i < closed.size(); ++i) {
+    const Utterance& a = announced[announced_before[i] - 1];
+    const Utterance& c = closed[i];
+    EXPECT_EQ(a.audio.samples, c.audio.samples) << i;
+    EXPECT_EQ(a.start_s, c.start_s);
+    EXPECT_EQ(a.end_s, c.end_s);
+    EXPECT_NEAR(c.closed_s - c.end_s, vad.end_ms / 1000, 0.011);
+    // pre-roll, the speech, and the tail
+    const double seconds = c.audio.seconds();
+    EXPECT_NEAR(seconds, vad.pre_roll_ms / 1000 + (c.end_s - c.start_s) + vad.tail_ms / 1000, 0.011)
+        << i;
+    // the announcement at the 120 ms pause before it ended within the utterance, then speech
+    const Utterance& dropped = announced[announced_before[i] - 2];
+    EXPECT_EQ(dropped.start_s, c.start_s);
+    EXPECT_LT(dropped.end_s, c.end_s - 0.5);
+  }
+}
+
+// A speaker who pauses between tail_ms and end_ms inside a sentence: the utterance understood
+// ahead at the pause is dropped, and the whole sentence is one result.
+TEST(Live, APauseInsideASentenceDropsWhatWasUnderstoodAheadOfIt) {
+  const SynthVoice voice = calibration_voices()[0];
+  std::vector<std::int16_t> stream(static_cast<std::size_t>(0.8 * kRecognizerRate), 0);
+  const double first_start = 0.8;
+  double second_start = 0;
+  for (const char* part : {"push the box", "to the right"}) {
+    const Audio a = read_utterance(spoken_wav(part, voice, false));
+    // espeak-ng's own silence around the words is cut, so that the pause is the one placed here
+    std::size_t b = 0, e = a.samples.size();
+    while (b < e && std::abs(a.samples[b]) < 300) ++b;
+    while (e > b && std::abs(a.samples[e - 1]) < 300) --e;
+    if (std::string(part) == "to the right") {
+      stream.resize(stream.size() + static_cast<std::size_t>(0.13 * kRecognizerRate), 0);
+      second_start = static_cast<double>(stream.size()) / kRecognizerRate;
+    }
+    stream.insert(stream.end(), a.samples.begin() + b, a.samples.begin() + e);
+  }
+  stream.resize(stream.size() + kRecognizerRate, 0);
+  std::minstd_rand rng(9);
+  add_room(stream, rng);
+  Segmenter detector(kRecognizerRate);  // the pause is one the detector announces
+  std::vector<double> announced_ends;
+  for (std::size_t at = 0; at + 160 <= stream.size(); at += 160) {
+    detector.feed(std::span<const std::int16_t>(stream.data() + at, 160));
+    if (auto u = detector.tentative()) announced_ends.push_back(u->end_s);
+  }
+  ASSERT_EQ(announced_ends.size(), 2u);
+  EXPECT_LT(announced_ends[0], second_start);
+  std::istringstream in(raw_bytes(stream));
+  AudioStream audio(in, "test stream");
+  Recognizer recognizer;
+  std::vector<LiveResult> results;
+  listen_live(audio, recognizer, {}, {}, [&](const LiveResult& r) { results.push_back(r); });
+  for (const LiveResult& r : results)
+    std::printf("result %.2f-%.2f s: \"%s\" %s\n", r.start_s, r.end_s, r.result.text.c_str(),
+                r.result.reason.c_str());
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_LT(results[0].start_s, first_start + 0.05);
+  EXPECT_GT(results[0].end_s, second_start + 0.3);
+  EXPECT_EQ(results[0].result.text, "push the box to the right");
+}
+
 // An hour of audio straight into the detector: a quiet room with a 1.2 s burst shaped like a
 // word every 6 s, and one 90 s stretch of speech-like sound without a pause (a 220 Hz tone,
 // 150 ms on, 50 ms off). Decoding an hour would take many minutes
