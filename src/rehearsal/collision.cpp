@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cogil {
 namespace {
@@ -59,11 +60,16 @@ void Bounds::extend(const Bounds& other) {
 
 namespace {
 
-// The bounding boxes are farther apart than `margin` along some axis, so the capsules' gap is
-// larger than `margin` (the broad phase before capsule_gap).
-bool apart(const Bounds& x, const Bounds& y, double margin) {
-  return ((x.lo - y.hi).cwiseMax(y.lo - x.hi).array() > margin).any();
+// How far apart the bounding boxes are along the axis where they are farthest apart (<= 0: they
+// overlap): a lower bound of the gap between the capsules they hold (the broad phase before
+// capsule_gap).
+double separation(const Bounds& x, const Bounds& y) {
+  return (x.lo - y.hi).cwiseMax(y.lo - x.hi).maxCoeff();
 }
+
+// Rounding in the gaps and the ends' motion: a link is left out only when it clears arm_margin by
+// more than its motion and this.
+constexpr double kClearanceSlack = 1e-9;
 
 }  // namespace
 
@@ -101,15 +107,27 @@ bool CollisionChecker::advance_target(const Vec3& d, double hand_radius) {
   return true;
 }
 
-void CollisionChecker::note_idle_contact(const LinkCapsule& s) {
+void CollisionChecker::note_idle_contact(std::size_t i, const LinkCapsule& s) {
+  IdleClearance& known = idle_clearance_[i];
+  const double margin = options_.arm_margin;
+  const double moved =
+      std::sqrt(std::max((s.a - known.a).squaredNorm(), (s.b - known.b).squaredNorm()));
+  if (known.gap - moved - kClearanceSlack >= margin) return;
   const Bounds bounds(s);
-  if (apart(bounds, idle_all_, options_.arm_margin)) return;
-  for (std::size_t i = 0; i < idle_.size(); ++i)
-    if (!apart(bounds, idle_bounds_[i], options_.arm_margin) &&
-        capsule_gap(s, idle_[i]) < options_.arm_margin) {
-      idle_hit_ = {s.link, idle_names_[i].c_str()};
-      return;
+  double gap = separation(bounds, idle_all_);
+  if (gap <= margin) {
+    gap = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < idle_.size(); ++j) {
+      const double apart = separation(bounds, idle_bounds_[j]);
+      const double g = apart > margin ? apart : capsule_gap(s, idle_[j]);
+      if (g < margin) {
+        idle_hit_ = {s.link, idle_names_[j].c_str()};
+        return;
+      }
+      gap = std::min(gap, g);
     }
+  }
+  known = {s.a, s.b, gap};
 }
 
 Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& d,
@@ -139,7 +157,7 @@ Verdict CollisionChecker::check_current(bool pushing, const Vec3& d, CollisionRe
         return hit(Verdict::collision_obstacle, s.link, scene_.obstacles[i].name.c_str());
     if (std::min(s.a.z(), s.b.z()) - s.radius < scene_.table_z && s.a.x() > 0)
       return hit(Verdict::collision_obstacle, s.link, "table");
-    if (check_idle_ && !idle_hit_.link[0]) note_idle_contact(s);
+    if (check_idle_ && !idle_hit_.link[0]) note_idle_contact(&s - &segments[0], s);
     if (in_hand || (is_hand && (hand_touches || glancing))) continue;
     const double margin = is_hand && pushing ? s.radius - options_.contact_tolerance : s.radius;
     if (capsule_hits(moved, margin, s.a, s.b))

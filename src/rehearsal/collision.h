@@ -49,8 +49,9 @@ class CollisionChecker {
 
  private:
   bool advance_target(const Vec3& direction, double hand_radius);
-  // Records in idle_hit_ the first of the idle arm's capsules that `s` comes within arm_margin of.
-  void note_idle_contact(const LinkCapsule& s);
+  // Records in idle_hit_ the first of the idle arm's capsules that `s`, link `i` of this arm,
+  // comes within arm_margin of.
+  void note_idle_contact(std::size_t i, const LinkCapsule& s);
 
   const RobotModel& model_;
   Arm arm_;
@@ -64,6 +65,14 @@ class CollisionChecker {
   Bounds idle_all_;                                   // all of them
   std::array<std::string, kMaxArmLinks> idle_names_;  // "the left arm's link 3" ...
   CollisionReport idle_hit_;
+  // A lower bound of each link's gap to the idle arm, and the link's ends when it was taken. The
+  // gap shrinks by no more than the ends move, so while the bound exceeds arm_margin by more than
+  // that, the link cannot be within arm_margin and the check is left out (its outcome the same).
+  struct IdleClearance {
+    Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+    double gap = -1e300;
+  };
+  std::array<IdleClearance, kMaxArmLinks> idle_clearance_{};
   KinematicsWorkspace ws_;
   Vec3 displacement_ = Vec3::Zero();
 };
