@@ -78,7 +78,7 @@ void Segmenter::frame_done(std::vector<Utterance>& out) {
       tentative_ = false;
     } else {
       ++quiet_run_;
-      tentative_ = quiet_run_ == tail_frames();
+      if (quiet_run_ == tail_frames()) tentative_ = true;  // until taken, or speech goes on
     }
     const double seconds = static_cast<double>(current_.size()) / rate_;
     if (quiet_run_ * 10.0 >= options_.end_ms || seconds >= options_.max_seconds)
