@@ -99,9 +99,14 @@ std::size_t Segmenter::kept_samples() const {
 std::optional<Utterance> Segmenter::tentative() {
   if (!open_ || !tentative_ || loud_frames_ * 10.0 < options_.min_speech_ms) return std::nullopt;
   tentative_ = false;
-  Utterance u;
+  Utterance u = timed();
   u.audio = {std::vector<std::int16_t>(current_.begin(), current_.begin() + kept_samples()), rate_};
+  return u;
+}
+
+Utterance Segmenter::timed() const {
   const double frame_s = static_cast<double>(frame_) / rate_;
+  Utterance u;
   u.start_s = static_cast<double>(first_loud_) * frame_s;
   u.end_s = static_cast<double>(last_loud_ + 1) * frame_s;
   return u;
@@ -113,12 +118,9 @@ std::optional<Utterance> Segmenter::close(double closed_s) {
   loud_run_ = 0;
   std::optional<Utterance> u;
   if (loud_frames_ * 10.0 >= options_.min_speech_ms) {
-    u.emplace();
+    u = timed();
     current_.resize(kept_samples());
     u->audio = {std::move(current_), rate_};
-    const double frame_s = static_cast<double>(frame_) / rate_;
-    u->start_s = static_cast<double>(first_loud_) * frame_s;
-    u->end_s = static_cast<double>(last_loud_ + 1) * frame_s;
     u->closed_s = closed_s;
   }
   current_ = {};

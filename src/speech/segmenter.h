@@ -62,6 +62,7 @@ class Segmenter {
   std::optional<Utterance> close(double closed_s);
   int tail_frames() const;
   std::size_t kept_samples() const;  // of current_, up to tail_ms after the last loud frame
+  Utterance timed() const;           // the open utterance's start_s and end_s, no audio
 
   int rate_;
   VadOptions options_;
@@ -70,7 +71,7 @@ class Segmenter {
   std::deque<std::int16_t> pre_roll_;
   std::vector<std::int16_t> current_;  // the open utterance
   bool open_ = false;
-  bool tentative_ = false;  // the pause under way has just lasted tail_ms
+  bool tentative_ = false;  // the pause under way has lasted tail_ms, not yet announced
   int loud_run_ = 0, quiet_run_ = 0, loud_frames_ = 0;
   std::int64_t frames_seen_ = 0, first_loud_ = 0, last_loud_ = 0;
   static constexpr std::size_t kHistoryFrames = 300;

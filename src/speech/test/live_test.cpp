@@ -139,6 +139,28 @@ TEST(Live, StreamsThatAreNotAudioOrAtARateOutOfRangeAreBadInput) {
   EXPECT_THROW(AudioStream(eight, "stdin"), InputError);
 }
 
+// What the detector announces (Segmenter::tentative) and closes over `stream`, fed 10 ms at a
+// time as listen_live feeds it.
+struct Detected {
+  std::vector<Utterance> announced, closed;
+  std::vector<std::size_t> announced_before;  // how many were announced when each closed
+};
+
+Detected detect(const std::vector<std::int16_t>& stream, const VadOptions& vad) {
+  Segmenter segmenter(kRecognizerRate, vad);
+  Detected d;
+  for (std::size_t at = 0; at < stream.size(); at += 160) {
+    const std::span<const std::int16_t> chunk(stream.data() + at,
+                                              std::min<std::size_t>(160, stream.size() - at));
+    for (Utterance& u : segmenter.feed(chunk)) {
+      d.closed.push_back(std::move(u));
+      d.announced_before.push_back(d.announced.size());
+    }
+    if (auto u = segmenter.tentative()) d.announced.push_back(std::move(*u));
+  }
+  return d;
+}
+
 // Bursts of tone in a quiet room separated by pauses shorter than tail_ms, between tail_ms and
 // end_ms, and longer than end_ms: every utterance the detector closes was announced once by
 // tentative() with the same audio and times, a pause between tail_ms and end_ms is announced but
@@ -146,7 +168,6 @@ TEST(Live, StreamsThatAreNotAudioOrAtARateOutOfRangeAreBadInput) {
 // loud frame.
 TEST(Live, TheDetectorAnnouncesEachEndAtItsTailWithTheAudioItWillClose) {
   const VadOptions vad;
-  Segmenter segmenter(kRecognizerRate, vad);
   std::minstd_rand rng(5);
   std::normal_distribution<double> n(0, 20);
   std::vector<std::int16_t> stream(kRecognizerRate, 0);  // a second of room first
@@ -159,22 +180,10 @@ TEST(Live, TheDetectorAnnouncesEachEndAtItsTailWithTheAudioItWillClose) {
   };
   for (double gap : {0.03, 0.12, 0.6, 0.12, 0.03, 0.6}) burst(0.4), pause(gap);
   for (std::int16_t& v : stream) v = static_cast<std::int16_t>(v + n(rng));
-  std::vector<Utterance> announced, closed;
-  std::vector<std::size_t> announced_before;  // how many were announced when each closed
-  for (std::size_t at = 0; at < stream.size(); at += 160) {
-    const std::span<const std::int16_t> chunk(stream.data() + at,
-                                              std::min<std::size_t>(160, stream.size() - at));
-    for (Utterance& u : segmenter.feed(chunk)) {
-      closed.push_back(std::move(u));
-      announced_before.push_back(announced.size());
-    }
-    if (auto u = segmenter.tentative()) {
-      EXPECT_EQ(u->closed_s, 0);
-      announced.push_back(std::move(*u));
-    }
-  }
+  const auto [announced, closed, announced_before] = detect(stream, vad);
   ASSERT_EQ(closed.size(), 2u);     // three bursts each, the 30 and 120 ms pauses inside
   ASSERT_EQ(announced.size(), 4u);  // at each 120 ms pause and at each end
+  for (const Utterance& a : announced) EXPECT_EQ(a.closed_s, 0);
   for (std::size_t i = 0; i < closed.size(); ++i) {
     const Utterance& a = announced[announced_before[i] - 1];
     const Utterance& c = closed[i];
@@ -215,14 +224,9 @@ TEST(Live, APauseInsideASentenceDropsWhatWasUnderstoodAheadOfIt) {
   stream.resize(stream.size() + kRecognizerRate, 0);
   std::minstd_rand rng(9);
   add_room(stream, rng);
-  Segmenter detector(kRecognizerRate);  // the pause is one the detector announces
-  std::vector<double> announced_ends;
-  for (std::size_t at = 0; at + 160 <= stream.size(); at += 160) {
-    detector.feed(std::span<const std::int16_t>(stream.data() + at, 160));
-    if (auto u = detector.tentative()) announced_ends.push_back(u->end_s);
-  }
-  ASSERT_EQ(announced_ends.size(), 2u);
-  EXPECT_LT(announced_ends[0], second_start);
+  const Detected detected = detect(stream, {});  // the pause is one the detector announces
+  ASSERT_EQ(detected.announced.size(), 2u);
+  EXPECT_LT(detected.announced[0].end_s, second_start);
   std::istringstream in(raw_bytes(stream));
   AudioStream audio(in, "test stream");
   Recognizer recognizer;
