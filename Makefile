@@ -11,6 +11,7 @@
 PACKAGES := cmake g++ make libeigen3-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev \
             libgtest-dev libbenchmark-dev libtinyxml2-dev libmujoco-dev libqhull-dev \
             pkg-config pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev espeak-ng sox flite \
+            pocketsphinx sphinxbase-utils sphinxtrain \
             libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libcpp-httplib-dev \
             chromium ccache nodejs \
             libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev \

@@ -76,8 +76,16 @@ void add_dialogue_command(CLI::App& app) {
     }
     if (!options->audio.empty() && stream)
       throw CLI::ValidationError("--audio", "--audio and --cues do not go together");
-    const ListenOptions listen_options =
-        options->speaker.empty() ? ListenOptions{} : read_speaker_options(options->speaker);
+    const Speaker speaker = options->speaker.empty() ? Speaker{} : read_speaker(options->speaker);
+    const ListenOptions& listen_options = speaker.listen;
+    // The speaker's adapted model, made when first needed (unadapted: listen()'s shared one).
+    std::optional<Recognizer> adapted;
+    const auto listen_to = [&](const std::string& wav) {
+      if (speaker.recognizer.mllr.empty()) return listen(wav, listen_options);
+      const Audio audio = read_utterance(wav);
+      if (!adapted) adapted.emplace(speaker.recognizer);
+      return understand(*adapted, audio, listen_options);
+    };
     std::optional<DialogueWorld> world;
     if (!options->scene.empty())  // a bad scene is bad input at once
       world = DialogueWorld{read_scene(options->scene), options->scene,
@@ -140,7 +148,7 @@ void add_dialogue_command(CLI::App& app) {
       }
       AudioStream audio(options->audio == "-" ? std::cin : file,
                         options->audio == "-" ? "stdin" : options->audio, options->rate);
-      Recognizer recognizer;
+      Recognizer recognizer(speaker.recognizer);
       listen_live(audio, recognizer, listen_options, {}, [&](const LiveResult& live) {
         Json turn = {{"human", "(speech " + std::to_string(live.start_s) + "-" +
                                    std::to_string(live.end_s) + " s)"}};
@@ -163,7 +171,7 @@ void add_dialogue_command(CLI::App& app) {
       if (is_wav(line)) {
         ListenResult heard;
         try {
-          heard = listen(line, listen_options);
+          heard = listen_to(line);
         } catch (const InputError& e) {
           heard.reason = e.what();
         }

@@ -38,7 +38,7 @@ void add_listen_command(CLI::App& app) {
     std::string wav, calibrate, out, speaker;
     int rate = kRecognizerRate;
     double end_ms = VadOptions{}.end_ms;
-    bool json = false, no_runner_up = false;
+    bool json = false, no_runner_up = false, adapt = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -53,6 +53,9 @@ void add_listen_command(CLI::App& app) {
   cmd->add_option("--calibrate", options->calibrate,
                   "Calibrate to the speaker of DIR's recordings (DIR/key.txt or file names)");
   cmd->add_option("--out", options->out, "Where --calibrate writes the profile (DIR/speaker.json)");
+  cmd->add_flag("--adapt", options->adapt,
+                "With --calibrate: also adapt the acoustic model to the speaker (MLLR, by "
+                "SphinxTrain's bw and mllr_solve)");
   cmd->add_flag("--json", options->json, "Print JSON (one document; one line per utterance for -)");
   cmd->add_flag("--no-runner-up", options->no_runner_up,
                 "Do not look for a confusable runner-up (no \"did you say\"): about a quarter of "
@@ -60,8 +63,10 @@ void add_listen_command(CLI::App& app) {
   cmd->callback([options] {
     if (options->wav.empty() == options->calibrate.empty())
       throw CLI::ValidationError("listen", "give a WAV file, - or --calibrate DIR");
-    ListenOptions listen_options =
-        options->speaker.empty() ? ListenOptions{} : read_speaker_options(options->speaker);
+    if (options->adapt && options->calibrate.empty())
+      throw CLI::ValidationError("--adapt", "goes with --calibrate DIR");
+    const Speaker speaker = options->speaker.empty() ? Speaker{} : read_speaker(options->speaker);
+    ListenOptions listen_options = speaker.listen;
     listen_options.runner_up = !options->no_runner_up;
     if (!options->calibrate.empty()) {
       const auto recordings = read_calibration_set(options->calibrate);
@@ -70,21 +75,32 @@ void add_listen_command(CLI::App& app) {
               ? (std::filesystem::path(options->calibrate) / "speaker.json").string()
               : options->out;
       Recognizer recognizer;
-      const SpeakerProfile profile = calibrate_speaker(recognizer, recordings, listen_options);
+      const SpeakerProfile profile = calibrate_speaker(
+          recognizer, recordings, listen_options,
+          options->adapt ? std::optional<MllrOptions>(MllrOptions{}) : std::nullopt);
       write_speaker_profile(out, profile);
       if (options->json) return print_json(to_json(profile));
       std::cout << "calibrated on " << recordings.size() << " recordings: max_normalized_gap "
                 << profile.options.max_normalized_gap << " (was "
-                << listen_options.max_normalized_gap << "), written to " << out << "\n";
+                << listen_options.max_normalized_gap << ")"
+                << (profile.mllr.empty() ? "" : ", acoustic model adapted (MLLR)")
+                << ", written to " << out << "\n";
       return;
     }
     if (options->wav != "-") {
-      const ListenResult result = listen(options->wav, listen_options);
+      ListenResult result;
+      if (speaker.recognizer.mllr.empty()) {
+        result = listen(options->wav, listen_options);
+      } else {
+        const Audio audio = read_utterance(options->wav);  // bad input before the model loads
+        Recognizer adapted(speaker.recognizer);
+        result = understand(adapted, audio, listen_options);
+      }
       if (options->json) return print_json(to_json(result));
       return print_text(result);
     }
     AudioStream stream(std::cin, "stdin", options->rate);
-    Recognizer recognizer;
+    Recognizer recognizer(speaker.recognizer);
     VadOptions vad;
     vad.end_ms = options->end_ms;
     listen_live(stream, recognizer, listen_options, vad, [&](const LiveResult& live) {

@@ -89,6 +89,13 @@ int phone_count(std::string_view line) {  // "the(2) DH IY" -> 2
   return std::max(n, 1);
 }
 
+// A file name of this process in the temporary folder, new on every call.
+fs::path temporary_path(const std::string& extension) {
+  static std::atomic<int> counter{0};
+  return fs::temp_directory_path() /
+         ("cogil-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + extension);
+}
+
 // The grammar's words (every pronunciation) in a temporary dictionary: PocketSphinx then loads
 // 60 entries instead of 135 000. Throws naming the first word the full dictionary lacks. Fills
 // `phones` with the number of phones of each entry.
@@ -109,9 +116,7 @@ fs::path small_dictionary(const fs::path& full_dict, const std::vector<std::stri
     if (!found.count(w))
       throw std::runtime_error("the dictionary " + full_dict.string() + " does not know '" + w +
                                "'");
-  static std::atomic<int> counter{0};
-  const fs::path path = fs::temp_directory_path() / ("cogil-" + std::to_string(getpid()) + "-" +
-                                                     std::to_string(counter++) + ".dict");
+  const fs::path path = temporary_path(".dict");
   std::ofstream out(path);
   if (!(out << text)) throw std::runtime_error("cannot write " + path.string());
   return path;
@@ -235,6 +240,13 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
   std::vector<std::string> args = {"-hmm",   hmm.string(), "-dict",  dict_path,
                                    "-logfn", "/dev/null",  "-beam",  "1e-60",
                                    "-wbeam", "1e-40",      "-pbeam", "1e-60"};
+  std::optional<TemporaryFile> mllr;  // PocketSphinx reads it when each decoder is made
+  if (!options.mllr.empty()) {
+    mllr.emplace(temporary_path(".mllr"));
+    if (!(std::ofstream(mllr->path) << options.mllr))
+      throw std::runtime_error("cannot write " + mllr->path.string());
+    args.insert(args.end(), {"-mllr", mllr->path.string()});
+  }
   for (std::size_t i = 0; i + 1 < options.extra_args.size(); i += 2) {  // replace or add
     const auto it = std::find(args.begin(), args.end(), options.extra_args[i]);
     if (it != args.end()) {
@@ -311,7 +323,7 @@ Decoding Recognizer::decode(std::span<const std::int16_t> samples, const std::st
     for (const Segment& s : words)
       if (is_word(s.word))
         d.words.push_back({s.word, s.first, s.last, s.score, score_within(phones, s.first, s.last),
-                           phone_count_of(s.entry)});
+                           phone_count_of(s.entry), s.entry});
   }
   d.decode_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

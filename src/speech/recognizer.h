@@ -21,6 +21,8 @@ struct RecognizerOptions {
   std::string model_dir = default_model_dir();
   std::string jsgf;                     // empty: command_jsgf()
   std::vector<std::string> extra_args;  // more PocketSphinx options: {"-beam", "1e-40"}
+  // A speaker's MLLR transform of the model's means (estimate_mllr, adaptation.h); "": none.
+  std::string mllr;
   // When the grammar pass finds no sentence, it is decoded again with its beams this many times
   // wider (1: no retry). choose() uses these beams too.
   double retry_widening = 1e20;
@@ -33,6 +35,7 @@ struct WordScore {
   double grammar_score = 0;             // of the word's phones on the grammar's path
   double phone_loop_score = 0;          // of the phone loop's best phones over the same frames
   int phones = 1;                       // in the pronunciation the grammar's path took
+  std::string entry;                    // that pronunciation's dictionary entry: "the(2)"
   int frames() const { return last_frame - first_frame + 1; }
   double gap_per_frame() const { return (phone_loop_score - grammar_score) / frames(); }
 };

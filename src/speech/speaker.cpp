@@ -13,7 +13,8 @@ extern char** environ;
 
 namespace cogil {
 
-int run_program(const std::vector<std::string>& argv, const std::string& input) {
+int run_program(const std::vector<std::string>& argv, const std::string& input,
+                const std::string& output) {
   if (argv.empty()) return -1;
   int pipe_fds[2];
   // Close-on-exec, so that children started at the same time from other threads do not hold
@@ -23,6 +24,11 @@ int run_program(const std::vector<std::string>& argv, const std::string& input) 
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, pipe_fds[0], STDIN_FILENO);
   posix_spawn_file_actions_addclose(&actions, pipe_fds[1]);
+  if (!output.empty()) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, output.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  }
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);

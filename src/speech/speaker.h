@@ -16,8 +16,10 @@ struct Voice {
 // Throws std::runtime_error when espeak-ng is missing or fails.
 void speak(const std::string& text, const std::string& wav_path, const Voice& voice = {});
 
-// Runs a program (looked up on PATH, no shell) with `input` on its stdin; returns its exit
-// status, or -1 when it could not be started or was killed.
-int run_program(const std::vector<std::string>& argv, const std::string& input = "");
+// Runs a program (looked up on PATH, no shell) with `input` on its stdin, and with its stdout
+// and stderr written to `output` when one is given; returns its exit status, or -1 when it
+// could not be started or was killed.
+int run_program(const std::vector<std::string>& argv, const std::string& input = "",
+                const std::string& output = "");
 
 }  // namespace cogil

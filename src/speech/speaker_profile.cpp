@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -27,6 +28,25 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+// PocketSphinx's MLLR file: the number of classes and of feature streams, then for each class and
+// stream its length n, an n x n matrix, a shift and a variance scale of n each. Throws InputError
+// at `field` for anything else: PocketSphinx would read past it.
+std::string mllr_transform(const JsonField& field) {
+  const std::string text = field.string();
+  std::istringstream in(text);
+  const auto next = [&](double& v) { return static_cast<bool>(in >> v) && std::isfinite(v); };
+  double classes = 0, streams = 0, n = 0, v = 0;
+  bool ok = next(classes) && next(streams) && classes >= 1 && classes <= 64 && streams >= 1 &&
+            streams <= 8 && classes == std::floor(classes) && streams == std::floor(streams);
+  for (int i = 0; ok && i < classes * streams; ++i) {
+    ok = next(n) && n >= 1 && n <= 128 && n == std::floor(n);
+    for (int k = 0; ok && k < n * n + 2 * n; ++k) ok = next(v);
+  }
+  if (!ok || (in >> v))
+    field.fail("is not an MLLR transform (classes, streams, then a matrix, shift and scale each)");
+  return text;
 }
 
 }  // namespace
@@ -76,18 +96,48 @@ std::vector<CalibrationRecording> read_calibration_set(const std::string& dir) {
   return set;
 }
 
+namespace {
+
+// The known sentence's pronunciations as aligned, for adaptation.
+AdaptationSentence aligned(const Audio& audio, const Decoding& known) {
+  AdaptationSentence s{audio.samples, {}};
+  for (const WordScore& w : known.words) s.entries.push_back(w.entry);
+  return s;
+}
+
+}  // namespace
+
 SpeakerProfile calibrate_speaker(Recognizer& recognizer,
                                  const std::vector<CalibrationRecording>& recordings,
-                                 const ListenOptions& base) {
+                                 const ListenOptions& base,
+                                 const std::optional<MllrOptions>& adapt) {
   SpeakerProfile profile;
   profile.options = base;
+  std::vector<Audio> audio;
+  for (const CalibrationRecording& r : recordings) audio.push_back(read_utterance(r.wav));
+  std::optional<Recognizer> adapted;
+  if (adapt) {
+    std::vector<AdaptationSentence> sentences;
+    for (std::size_t i = 0; i < recordings.size(); ++i) {
+      const Decoding known =
+          recognizer.decode(audio[i].samples, dictionary_text(recordings[i].text));
+      if (!known.words.empty()) sentences.push_back(aligned(audio[i], known));
+    }
+    if (sentences.empty())
+      throw_input_error(fs::path(recordings.front().wav).parent_path().string(), "", "",
+                        "has no recording that aligns to its sentence: nothing to adapt to");
+    RecognizerOptions options;
+    options.mllr = profile.mllr = estimate_mllr(options.model_dir, sentences, *adapt);
+    adapted.emplace(options);
+  }
+  Recognizer& measuring = adapted ? *adapted : recognizer;
   std::vector<double> gaps;
-  for (const CalibrationRecording& r : recordings) {
-    const Audio audio = read_utterance(r.wav);
-    const Decoding known = recognizer.decode(audio.samples, dictionary_text(r.text));
+  for (std::size_t i = 0; i < recordings.size(); ++i) {
+    const CalibrationRecording& r = recordings[i];
+    const Decoding known = measuring.decode(audio[i].samples, dictionary_text(r.text));
     ListenOptions hearing = base;  // what is heard, not what it might be confused with
     hearing.runner_up = false;
-    const ListenResult heard = understand(recognizer, audio, hearing);
+    const ListenResult heard = understand(measuring, audio[i], hearing);
     profile.sentences.push_back({r.wav, r.text, heard.text, known.normalized_gap()});
     if (!known.words.empty()) gaps.push_back(known.normalized_gap());
   }
@@ -106,10 +156,12 @@ Json to_json(const SpeakerProfile& p) {
                          {"text", s.text},
                          {"heard", s.heard},
                          {"normalized_gap", s.normalized_gap}});
-  return {{"max_normalized_gap", p.options.max_normalized_gap},
-          {"confirm_margin", p.options.confirm_margin},
-          {"normalized_gap_median", p.normalized_gap_median},
-          {"sentences", sentences}};
+  Json json = {{"max_normalized_gap", p.options.max_normalized_gap},
+               {"confirm_margin", p.options.confirm_margin},
+               {"normalized_gap_median", p.normalized_gap_median},
+               {"sentences", sentences}};
+  if (!p.mllr.empty()) json["mllr"] = p.mllr;
+  return json;
 }
 
 void write_speaker_profile(const std::string& path, const SpeakerProfile& profile) {
@@ -118,17 +170,19 @@ void write_speaker_profile(const std::string& path, const SpeakerProfile& profil
     throw_input_error(path, "", "", "cannot be written");
 }
 
-ListenOptions read_speaker_options(const std::string& path) {
+Speaker read_speaker(const std::string& path) {
   const Json json = read_json_file(path);
   const JsonField root(json, path);
-  ListenOptions options;
+  Speaker speaker;
+  ListenOptions& options = speaker.listen;
   options.max_normalized_gap = root.at("max_normalized_gap").number();
   options.confirm_margin = root.at("confirm_margin").non_negative();
   if (options.max_normalized_gap > ListenOptions{}.max_normalized_gap + kMaxGapRaise)
     root.at("max_normalized_gap")
         .fail("is above the largest a calibration sets (" +
               std::to_string(ListenOptions{}.max_normalized_gap + kMaxGapRaise) + ")");
-  return options;
+  if (json.contains("mllr")) speaker.recognizer.mllr = mllr_transform(root.at("mllr"));
+  return speaker;
 }
 
 }  // namespace cogil

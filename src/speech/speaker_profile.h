@@ -1,12 +1,15 @@
 // speech: calibration to one speaker (`cogil listen --calibrate DIR`): a few recordings of known
-// sentences move the acceptance thresholds to where that speaker's sentences lie, and the
-// result is kept in a small JSON file that `listen` and `dialogue` read (--speaker FILE).
+// sentences move the acceptance thresholds to where that speaker's sentences lie and, with
+// --adapt, adapt the acoustic model to the speaker (MLLR, adaptation.h); the result is kept in a
+// small JSON file that `listen` and `dialogue` read (--speaker FILE).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/json_field.h"
+#include "speech/adaptation.h"
 #include "speech/listen.h"
 
 namespace cogil {
@@ -30,16 +33,20 @@ struct CalibratedSentence {
 
 struct SpeakerProfile {
   ListenOptions options;
+  std::string mllr;  // the speaker's MLLR transform; "" when the model was not adapted
   double normalized_gap_median = 0;  // over the speaker's known sentences
   std::vector<CalibratedSentence> sentences;
 };
 
 // The speaker's thresholds: each recording's normalized gap with the grammar held to its known
 // sentence; max_normalized_gap becomes the median plus kGapSpread, never below `base`'s nor more
-// than kMaxGapRaise above it; confirm_margin stays.
+// than kMaxGapRaise above it; confirm_margin stays. With `adapt`, the model is first adapted to
+// the recordings (their pronunciations as `recognizer` aligns them), and the gaps are measured
+// with the adapted model, which `listen` then uses. Throws std::runtime_error when adapting fails.
 SpeakerProfile calibrate_speaker(Recognizer& recognizer,
                                  const std::vector<CalibrationRecording>& recordings,
-                                 const ListenOptions& base = {});
+                                 const ListenOptions& base = {},
+                                 const std::optional<MllrOptions>& adapt = std::nullopt);
 
 // How far above a voice's median normalized gap its commands reach: the 95th percentile of the
 // calibration voices' commands less their voice's median (1.21; the 99th is 1.63, but off-task
@@ -52,6 +59,13 @@ inline constexpr double kMaxGapRaise = 1.0;
 Json to_json(const SpeakerProfile& profile);
 // Writes / reads the profile file. Reading throws InputError naming the file and the field.
 void write_speaker_profile(const std::string& path, const SpeakerProfile& profile);
-ListenOptions read_speaker_options(const std::string& path);
+
+// What a profile file gives `listen` and `dialogue`: the thresholds and the recogniser's options
+// (the speaker's MLLR transform, if any).
+struct Speaker {
+  ListenOptions listen;
+  RecognizerOptions recognizer;
+};
+Speaker read_speaker(const std::string& path);
 
 }  // namespace cogil

@@ -174,6 +174,55 @@ TEST(ListenCli, CalibrationWritesAProfileThatListenAndTheDialogueUse) {
   EXPECT_EQ(bad.status, 2) << bad.err;
 }
 
+// Calibration with --adapt stores the speaker's MLLR transform in the profile; listen and the
+// dialogue load the adapted model from it. A profile whose transform is not one, and --adapt
+// without --calibrate, are bad input.
+TEST(ListenCli, AdaptedCalibrationStoresATransformThatListenAndTheDialogueLoad) {
+  TempDir dir("listen_adapt");
+  std::filesystem::create_directories(dir / "me");
+  const Voice me{"en-us+m3", 200, 45};
+  for (const char* text : {"push the box to the right", "grasp the toy", "reach the ball",
+                           "release the box", "shake the box while avoid obstacles"}) {
+    std::string name = text;
+    std::replace(name.begin(), name.end(), ' ', '_');
+    speak(text, dir / ("me/" + name + ".wav"), me);
+  }
+  const CliRun cal = run_cogil("listen --calibrate " + (dir / "me") + " --adapt --json");
+  ASSERT_EQ(cal.status, 0) << cal.err;
+  const json profile = json::parse(cal.out);
+  ASSERT_TRUE(profile.contains("mllr")) << cal.out;
+  EXPECT_EQ(profile["mllr"].get<std::string>().rfind("1\n3\n13\n", 0), 0u) << profile["mllr"];
+  speak("push the box to the left", dir / "left.wav", me);
+  const CliRun heard = run_cogil("listen " + (dir / "left.wav") + " --speaker " +
+                                 (dir / "me/speaker.json") + " --json");
+  ASSERT_EQ(heard.status, 0) << heard.err;
+  EXPECT_EQ(json::parse(heard.out)["parsed"]["goal"], "pushing left") << heard.out;
+  const std::string db = table4_library(dir);
+  write_file(dir / "script.txt", dir / "left.wav" + "\n");
+  const CliRun talk = run_with_input(
+      "dialogue --library " + db + " --speaker " + (dir / "me/speaker.json") + " --json",
+      dir / "script.txt");
+  ASSERT_EQ(talk.status, 0) << talk.err;
+  const json turns = json::parse(talk.out)["turns"];
+  ASSERT_EQ(turns.size(), 1u) << talk.out;
+  EXPECT_NE(turns[0]["robot"].get<std::string>().find("pushing left"), std::string::npos)
+      << turns[0];
+
+  json bad = profile;
+  bad["mllr"] = "1\n3\n13\n1 2 3\n";
+  write_file(dir / "bad.json", bad.dump());
+  for (const std::string& args :
+       {"listen " + (dir / "left.wav") + " --speaker " + (dir / "bad.json"),
+        "listen " + (dir / "left.wav") + " --adapt"}) {
+    const CliRun r = run_cogil(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+  const CliRun r = run_cogil("listen " + (dir / "left.wav") + " --speaker " + (dir / "bad.json"));
+  EXPECT_NE(r.err.find("mllr"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+}
+
 // Appendix E by voice: the teacher's sentences are WAV files, the demonstrations are files, the
 // robot answers in WAV files of its own.
 TEST(DialogueCli, LearnsFromASpokenDialogueAndSpeaksItsAnswers) {
