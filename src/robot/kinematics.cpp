@@ -241,21 +241,6 @@ IkResult prefer_home(const RobotModel& model, Arm arm, const ToolTarget& target,
 
 namespace {
 
-// Exactly the identity (Eigen's isIdentity, not inlined, was 12 % of a rehearsal).
-bool is_identity_rotation(const Eigen::Isometry3d& x) {
-  const auto& m = x.matrix();
-  return m(0, 0) == 1 && m(1, 1) == 1 && m(2, 2) == 1 && m(1, 0) == 0 && m(2, 0) == 0 &&
-         m(0, 1) == 0 && m(2, 1) == 0 && m(0, 2) == 0 && m(1, 2) == 0;
-}
-
-// The index of the principal axis `axis` lies along (either sign), or -1.
-int principal_axis(const Vec3& axis) {
-  if (axis.y() == 0 && axis.z() == 0 && std::abs(axis.x()) == 1) return 0;
-  if (axis.x() == 0 && axis.z() == 0 && std::abs(axis.y()) == 1) return 1;
-  if (axis.x() == 0 && axis.y() == 0 && std::abs(axis.z()) == 1) return 2;
-  return -1;
-}
-
 // r = r * R(axis, angle), s and c its sine and cosine. About a principal axis (every joint of an
 // arm built from URDF boxes and cylinders) that is two columns turned in their plane, a sixth of
 // the general product.
@@ -288,9 +273,9 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
   for (int k = 0; k < a.dof; ++k) {
     const JointModel& joint = a.joints[k];
     p += r * joint.origin.translation();
-    if (!is_identity_rotation(joint.origin)) r = r * joint.origin.linear();
+    if (joint.origin_turns) r = r * joint.origin.linear();
     ws.joint_positions[k] = p;
-    const int principal = principal_axis(joint.axis);
+    const int principal = joint.principal_axis;
     ws.joint_axes[k] =
         principal < 0 ? Vec3(r * joint.axis) : Vec3(joint.axis[principal] * r.col(principal));
     turn(r, joint.axis, principal, sines[k], cosines[k]);
@@ -360,7 +345,10 @@ void sin_cos(double angle, double& s, double& c) {
   constexpr double kTwoOverPi = 0.63661977236758134308;
   constexpr double kPiOver2High = 1.57079632673412561417e+00;
   constexpr double kPiOver2Low = 6.07710050650619224932e-11;
-  const double n = std::nearbyint(angle * kTwoOverPi);
+  // Rounded to the nearest integer (ties to even) by adding and taking away 1.5 * 2^52, exact
+  // for |x| < 2^51: std::nearbyint is a call into libm without SSE4.1 (895 calls a plan).
+  constexpr double kRound = 6755399441055744.0;
+  const double n = (angle * kTwoOverPi + kRound) - kRound;
   const double r = (angle - n * kPiOver2High) - n * kPiOver2Low;
   const double r2 = r * r;
   // 1/k! for the odd (sin) and even (cos) terms, Horner from the highest.

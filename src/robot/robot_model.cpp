@@ -1,5 +1,6 @@
 #include "robot/robot_model.h"
 
+#include <cmath>
 #include <cstdlib>
 
 #include "core/error.h"
@@ -18,6 +19,13 @@ constexpr double kHomeDrop = 16.0;
 void derive(ArmModel& arm) {
   const Eigen::Isometry3d x2 = arm.joints[0].origin * arm.joints[1].origin;
   arm.shoulder = x2.translation();
+  for (JointModel& j : arm.joints) {
+    j.principal_axis = -1;
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(j.axis[i]) == 1 && j.axis[(i + 1) % 3] == 0 && j.axis[(i + 2) % 3] == 0)
+        j.principal_axis = i;
+    j.origin_turns = j.origin.linear() != Eigen::Matrix3d::Identity();
+  }
 }
 
 }  // namespace

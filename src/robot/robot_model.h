@@ -62,6 +62,11 @@ struct JointModel {
   double upper = 0;           // rad
   double velocity = 0;        // rad/s, from <limit velocity>
   double effort = 0;          // N m, from <limit effort>
+  // Derived when the RobotModel is made, for forward kinematics; the defaults take its general
+  // path. The index of the coordinate axis `axis` lies along (either sign), else -1; whether
+  // `origin` turns the frame at all.
+  int principal_axis = -1;
+  bool origin_turns = true;
 };
 
 // One link of an arm as the rehearsal's capsule (eqs 78-80): the segment from joint `from`'s
