@@ -38,7 +38,7 @@ void add_listen_command(CLI::App& app) {
     std::string wav, calibrate, out, speaker;
     int rate = kRecognizerRate;
     double end_ms = VadOptions{}.end_ms;
-    bool json = false, no_runner_up = false, adapt = false;
+    bool json = false, no_runner_up = false, adapt = false, adapt_full = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -54,8 +54,11 @@ void add_listen_command(CLI::App& app) {
                   "Calibrate to the speaker of DIR's recordings (DIR/key.txt or file names)");
   cmd->add_option("--out", options->out, "Where --calibrate writes the profile (DIR/speaker.json)");
   cmd->add_flag("--adapt", options->adapt,
-                "With --calibrate: also adapt the acoustic model to the speaker (MLLR, by "
-                "SphinxTrain's bw and mllr_solve)");
+                "With --calibrate: also adapt the acoustic model to the speaker (MLLR, a shift of "
+                "its means, by SphinxTrain's bw and mllr_solve)");
+  cmd->add_flag("--adapt-full", options->adapt_full,
+                "With --calibrate: adapt with a full MLLR matrix instead of the shift (more gain "
+                "and more loss on unfamiliar voices)");
   cmd->add_flag("--json", options->json, "Print JSON (one document; one line per utterance for -)");
   cmd->add_flag("--no-runner-up", options->no_runner_up,
                 "Do not look for a confusable runner-up (no \"did you say\"): about a quarter of "
@@ -63,8 +66,9 @@ void add_listen_command(CLI::App& app) {
   cmd->callback([options] {
     if (options->wav.empty() == options->calibrate.empty())
       throw CLI::ValidationError("listen", "give a WAV file, - or --calibrate DIR");
-    if (options->adapt && options->calibrate.empty())
-      throw CLI::ValidationError("--adapt", "goes with --calibrate DIR");
+    if ((options->adapt || options->adapt_full) && options->calibrate.empty())
+      throw CLI::ValidationError(options->adapt ? "--adapt" : "--adapt-full",
+                                 "goes with --calibrate DIR");
     const Speaker speaker = options->speaker.empty() ? Speaker{} : read_speaker(options->speaker);
     ListenOptions listen_options = speaker.listen;
     listen_options.runner_up = !options->no_runner_up;
@@ -75,9 +79,11 @@ void add_listen_command(CLI::App& app) {
               ? (std::filesystem::path(options->calibrate) / "speaker.json").string()
               : options->out;
       Recognizer recognizer;
-      const SpeakerProfile profile = calibrate_speaker(
-          recognizer, recordings, listen_options,
-          options->adapt ? std::optional<MllrOptions>(MllrOptions{}) : std::nullopt);
+      const SpeakerProfile profile =
+          calibrate_speaker(recognizer, recordings, listen_options,
+                            options->adapt || options->adapt_full
+                                ? std::optional<MllrOptions>(MllrOptions{options->adapt_full})
+                                : std::nullopt);
       write_speaker_profile(out, profile);
       if (options->json) return print_json(to_json(profile));
       std::cout << "calibrated on " << recordings.size() << " recordings: max_normalized_gap "

@@ -18,8 +18,10 @@ struct AdaptationSentence {
 };
 
 struct MllrOptions {
-  // A full matrix and a shift per feature stream (13 x 14 numbers each); false: the shift only.
-  bool full = true;
+  // A full matrix and a shift per feature stream (13 x 14 numbers each), or the shift alone (13):
+  // on the calibration voices the full matrix lost 5 of 670 commands and the shift none, so the
+  // shift is the default (README "Speech").
+  bool full = false;
 };
 
 // The programs estimate_mllr runs (SphinxTrain's in its library folder, the rest on PATH); ""

@@ -213,7 +213,8 @@ TEST(ListenCli, AdaptedCalibrationStoresATransformThatListenAndTheDialogueLoad) 
   write_file(dir / "bad.json", bad.dump());
   for (const std::string& args :
        {"listen " + (dir / "left.wav") + " --speaker " + (dir / "bad.json"),
-        "listen " + (dir / "left.wav") + " --adapt"}) {
+        "listen " + (dir / "left.wav") + " --adapt",
+        "listen " + (dir / "left.wav") + " --adapt-full"}) {
     const CliRun r = run_cogil(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;

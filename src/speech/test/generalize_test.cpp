@@ -33,8 +33,10 @@ bool right(const ListenResult& r, const Command& want) {
 
 // Decodes every recording once (two threads, a recogniser each); the decisions are taken later.
 // With `runner_up`, also the runner-up where understand() would look for it.
-void decode_all(std::vector<Heard>& all, bool runner_up = true) {
-  std::vector<Recognizer> recognizers(2);
+void decode_all(std::vector<Heard>& all, bool runner_up = true,
+                const RecognizerOptions& options = {}) {
+  std::vector<Recognizer> recognizers;
+  for (int t = 0; t < 2; ++t) recognizers.emplace_back(options);
   parallel_for(all.size(), 2, [&](std::size_t i, int t) {
     const Audio a = read_utterance(all[i].path);
     all[i].levels = measure_levels(a);
@@ -169,6 +171,36 @@ TEST(Generalize, CalibrationOnFiveSentencesSetsTheThresholdFromThemAndLosesNothi
   EXPECT_NEAR(profile.options.max_normalized_gap,
               std::clamp(gaps[2] + kGapSpread, base, base + kMaxGapRaise), 1e-12);
   EXPECT_GE(after.understood, before.understood);
+  EXPECT_LE(after.accepted, after.off_task / 10);
+}
+
+// Adapting the acoustic model to five known sentences of a held-out voice (MLLR, a shift of the
+// means of each feature stream) raises its accuracy on the rest of its commands, clean and noisy,
+// while its off-task speech stays out. Over all nine held-out voices the shift gained 9 commands
+// of 1206 and lost 1-2 on three voices; a full matrix gained 14 and lost up to 11 (README
+// "Speech"). This voice gained 6.
+TEST(Generalize, AdaptingTheModelToFiveSentencesRaisesAHeldOutVoicesAccuracy) {
+  const SynthVoice voice = held_out_voices()[1];  // espeak-ng en-gb at 130 words a minute
+  const std::vector<Sentence> commands = covering_sentences();
+  std::vector<CalibrationRecording> five;
+  for (std::size_t i = 0; i < 5; ++i)
+    five.push_back({spoken_wav(commands[i * 7].text, voice, false), commands[i * 7].text});
+  std::vector<Sentence> rest;
+  for (std::size_t i = 0; i < commands.size(); ++i)
+    if (i % 7 != 0 || i >= 35) rest.push_back(commands[i]);
+  std::vector<Heard> plain = recordings(voice, rest, 20), adapted = plain;
+  decode_all(plain, false);
+  Recognizer recognizer;
+  const SpeakerProfile profile = calibrate_speaker(recognizer, five, {}, MllrOptions{});
+  ASSERT_FALSE(profile.mllr.empty());
+  RecognizerOptions options;
+  options.mllr = profile.mllr;
+  decode_all(adapted, false, options);
+  const Tally before = tally(plain, {}), after = tally(adapted, profile.options);
+  std::printf("%s adapted to five sentences: commands %d -> %d of %d, off-task %d -> %d of %d\n",
+              voice.label().c_str(), before.understood, after.understood, before.commands,
+              before.accepted, after.accepted, before.off_task);
+  EXPECT_GT(after.understood, before.understood);
   EXPECT_LE(after.accepted, after.off_task / 10);
 }
 
