@@ -113,6 +113,7 @@ SpeakerProfile calibrate_speaker(Recognizer& recognizer,
                                  const std::optional<MllrOptions>& adapt) {
   SpeakerProfile profile;
   profile.options = base;
+  if (recordings.empty()) return profile;  // nothing to measure: the defaults stay
   std::vector<Audio> audio;
   for (const CalibrationRecording& r : recordings) audio.push_back(read_utterance(r.wav));
   std::optional<Recognizer> adapted;
