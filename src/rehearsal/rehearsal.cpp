@@ -92,8 +92,12 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
   const WorkspaceParameters workspace = model.workspace(arm);
   const ArmReach reach = arm_reach(model, arm);
   const BehaviorMotion* push = nullptr;
-  for (const BehaviorMotion& m : motion)
+  std::size_t via_points = 0;
+  for (const BehaviorMotion& m : motion) {
     if (m.pushes_target && !push) push = &m;
+    via_points += m.trajectory.size();
+  }
+  out.joint_path.reserve(via_points);
   JointVector q = a.home;
   ArmPoints previous{};  // of q, once a via point is passed
   bool ws_at_q = false;  // the workspace holds q's forward kinematics

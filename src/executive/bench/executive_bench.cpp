@@ -3,13 +3,45 @@
 // rehearsal alone.
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
 #include "core/files.h"
 #include "core/json_field.h"
 #include "executive/executive.h"
 #include "robot/test/robot_test_util.h"
 
+// Every heap allocation of this program is counted, so that a benchmark can report how many
+// one iteration makes (issue 18: none on the per-command path is the goal).
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+// GCC 12 takes the free() of a replaced operator new's block for a mismatch.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+#pragma GCC diagnostic pop
+
 namespace cogil {
 namespace {
+
+// Allocations per iteration since `before`, as the benchmark's counter "allocations".
+void count_allocations(benchmark::State& state, long before) {
+  state.counters["allocations"] =
+      static_cast<double>(allocations.load() - before) / static_cast<double>(state.iterations());
+}
 
 std::vector<Behavior> behaviors() {
   std::vector<Behavior> all(2);
@@ -34,10 +66,12 @@ void BM_PlanOneGoal(benchmark::State& state) {
   scene.objects.push_back({"box", Vec3(40, 0, -46), Vec3(18, 18, 12), "yellow"});
   const Command command = parse_command("push the box to the right");
   Plan plan;
+  const long before = allocations.load();
   for (auto _ : state) {
     plan = plan_task(all, {}, {}, test::isac(), scene, "scene.json", command);
     benchmark::DoNotOptimize(plan);
   }
+  count_allocations(state, before);
   if (plan.decision != Decision::right) state.SkipWithError(to_string(plan.decision));
 }
 BENCHMARK(BM_PlanOneGoal)->Unit(benchmark::kMicrosecond);
