@@ -90,9 +90,11 @@ template <int N>
 Eigen::Matrix<double, 6, N> residual_jacobian(const ToolTarget& target, double w,
                                               const KinematicsWorkspace& ws) {
   Eigen::Matrix<double, 6, N> j;
+#pragma GCC unroll 8
   for (int k = 0; k < N; ++k) j.template block<3, 1>(0, k) = tool_point_column(ws, k);
   if (target.constrain_axis) {
     const Vec3 axis = ws.tool_axis();
+#pragma GCC unroll 8
     for (int k = 0; k < N; ++k) j.template block<3, 1>(3, k) = w * ws.joint_axes[k].cross(axis);
   } else {
     j.template bottomRows<3>().setZero();
@@ -105,23 +107,31 @@ Eigen::Matrix<double, 6, N> residual_jacobian(const ToolTarget& target, double w
 template <int N>
 Eigen::Matrix<double, N, 1> solve_spd(Eigen::Matrix<double, N, N> h,
                                       Eigen::Matrix<double, N, 1> x) {
+#pragma GCC unroll 8
   for (int j = 0; j < N; ++j) {
     double d = h(j, j);
+#pragma GCC unroll 8
     for (int k = 0; k < j; ++k) d -= h(j, k) * h(j, k);
     if (!(d > 0)) return Eigen::Matrix<double, N, 1>::Zero();  // rounding: no step, more damping
     const double inverse = 1 / std::sqrt(d);  // one division a column: they are slow and serial
     h(j, j) = inverse;                        // the diagonal holds 1 / L(j, j)
+#pragma GCC unroll 8
     for (int i = j + 1; i < N; ++i) {
       double v = h(i, j);
+#pragma GCC unroll 8
       for (int k = 0; k < j; ++k) v -= h(i, k) * h(j, k);
       h(i, j) = v * inverse;
     }
   }
+#pragma GCC unroll 8
   for (int i = 0; i < N; ++i) {  // L y = g
+#pragma GCC unroll 8
     for (int k = 0; k < i; ++k) x[i] -= h(i, k) * x[k];
     x[i] *= h(i, i);
   }
+#pragma GCC unroll 8
   for (int i = N - 1; i >= 0; --i) {  // L^T x = y
+#pragma GCC unroll 8
     for (int k = i + 1; k < N; ++k) x[i] -= h(k, i) * x[k];
     x[i] *= h(i, i);
   }
@@ -154,13 +164,16 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
     // triangle mirrored, a third of Eigen's fixed-size product in instructions.
     Vector g;
     std::array<bool, N> active;
+#pragma GCC unroll 8
     for (int k = 0; k < N; ++k) {
       g[k] = j.col(k).dot(best.r);
       active[k] = !((q[k] <= a.lower[k] && g[k] < 0) || (q[k] >= a.upper[k] && g[k] > 0));
       if (!active[k]) g[k] = 0;
     }
     Eigen::Matrix<double, N, N> jtj;
+#pragma GCC unroll 8
     for (int c = 0; c < N; ++c)
+#pragma GCC unroll 8
       for (int r = 0; r <= c; ++r)
         jtj(r, c) = jtj(c, r) = active[r] && active[c] ? j.col(r).dot(j.col(c)) : 0.0;
     bool improved = false;
@@ -261,16 +274,70 @@ void turn(Eigen::Matrix3d& r, const Vec3& axis, int principal, double s, double 
 
 }  // namespace
 
-void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
-                        KinematicsWorkspace& ws) {
-  const ArmModel& a = model.arm(arm);
+namespace {
+
+// sin_cos (kinematics.h), inlined where forward kinematics calls it six times.
+[[gnu::always_inline]] inline void sin_cos_kernel(double angle, double& s, double& c) {
+  if (!(std::abs(angle) <= 1e5)) {
+    s = std::sin(angle);
+    c = std::cos(angle);
+    return;
+  }
+  // angle = n pi/2 + r, |r| <= pi/4 (Cody-Waite): pi/2 as 33 bits, so that n times them is exact
+  // for |n| < 2^20, and the rest, which carries to about 1e-27.
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kPiOver2High = 1.57079632673412561417e+00;
+  constexpr double kPiOver2Low = 6.07710050650619224932e-11;
+  // Rounded to the nearest integer (ties to even) by adding and taking away 1.5 * 2^52, exact
+  // for |x| < 2^51: std::nearbyint is a call into libm without SSE4.1 (895 calls a plan).
+  constexpr double kRound = 6755399441055744.0;
+  const double n = (angle * kTwoOverPi + kRound) - kRound;
+  const double r = (angle - n * kPiOver2High) - n * kPiOver2Low;
+  const double r2 = r * r;
+  // 1/k! for the odd (sin) and even (cos) terms, Horner from the highest.
+  const double sin_r =
+      r + r * r2 *
+              (-1.0 / 6 +
+               r2 * (1.0 / 120 +
+                     r2 * (-1.0 / 5040 +
+                           r2 * (1.0 / 362880 +
+                                 r2 * (-1.0 / 39916800 +
+                                       r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
+  const double cos_r =
+      1 + r2 * (-0.5 +
+                r2 * (1.0 / 24 +
+                      r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
+                                               r2 * (-1.0 / 3628800 +
+                                                     r2 * (1.0 / 479001600 +
+                                                           r2 * (-1.0 / 87178291200 +
+                                                                 r2 * (1.0 / 20922789888000))))))));
+  switch (static_cast<long long>(n) & 3) {
+    case 0:
+      s = sin_r, c = cos_r;
+      break;
+    case 1:
+      s = cos_r, c = -sin_r;
+      break;
+    case 2:
+      s = -sin_r, c = -cos_r;
+      break;
+    default:
+      s = -cos_r, c = sin_r;
+  }
+}
+
+// The chain of eq 77 for an arm of N joints, unrolled.
+template <int N>
+void chain(const ArmModel& a, const JointVector& q, KinematicsWorkspace& ws) {
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();  // orientation of the current frame
   Vec3 p = Vec3::Zero();                            // its origin
   // The joints' sines and cosines first: independent of each other and of the chain, so that
   // their polynomials overlap instead of waiting in it.
-  std::array<double, kMaxArmDof> sines, cosines;
-  for (int k = 0; k < a.dof; ++k) sin_cos(q[k], sines[k], cosines[k]);
-  for (int k = 0; k < a.dof; ++k) {
+  std::array<double, N> sines, cosines;
+#pragma GCC unroll 8
+  for (int k = 0; k < N; ++k) sin_cos_kernel(q[k], sines[k], cosines[k]);
+#pragma GCC unroll 8
+  for (int k = 0; k < N; ++k) {
     const JointModel& joint = a.joints[k];
     p += r * joint.origin.translation();
     if (joint.origin_turns) r = r * joint.origin.linear();
@@ -282,6 +349,15 @@ void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
   }
   ws.tool_position = p + r * a.tool.translation();
   ws.tool_rotation = r * a.tool.linear();
+}
+
+}  // namespace
+
+void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
+                        KinematicsWorkspace& ws) {
+  const ArmModel& a = model.arm(arm);
+  if (a.dof == 7) return chain<7>(a, q, ws);
+  chain<6>(a, q, ws);  // an arm has six or seven joints (robot_model.h)
 }
 
 const ArmJacobian& tool_jacobian(const RobotModel& model, Arm arm, const JointVector& q,
@@ -335,52 +411,7 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
 }
 
 void sin_cos(double angle, double& s, double& c) {
-  if (!(std::abs(angle) <= 1e5)) {
-    s = std::sin(angle);
-    c = std::cos(angle);
-    return;
-  }
-  // angle = n pi/2 + r, |r| <= pi/4 (Cody-Waite): pi/2 as 33 bits, so that n times them is exact
-  // for |n| < 2^20, and the rest, which carries to about 1e-27.
-  constexpr double kTwoOverPi = 0.63661977236758134308;
-  constexpr double kPiOver2High = 1.57079632673412561417e+00;
-  constexpr double kPiOver2Low = 6.07710050650619224932e-11;
-  // Rounded to the nearest integer (ties to even) by adding and taking away 1.5 * 2^52, exact
-  // for |x| < 2^51: std::nearbyint is a call into libm without SSE4.1 (895 calls a plan).
-  constexpr double kRound = 6755399441055744.0;
-  const double n = (angle * kTwoOverPi + kRound) - kRound;
-  const double r = (angle - n * kPiOver2High) - n * kPiOver2Low;
-  const double r2 = r * r;
-  // 1/k! for the odd (sin) and even (cos) terms, Horner from the highest.
-  const double sin_r =
-      r + r * r2 *
-              (-1.0 / 6 +
-               r2 * (1.0 / 120 +
-                     r2 * (-1.0 / 5040 +
-                           r2 * (1.0 / 362880 +
-                                 r2 * (-1.0 / 39916800 +
-                                       r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
-  const double cos_r =
-      1 + r2 * (-0.5 +
-                r2 * (1.0 / 24 +
-                      r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
-                                               r2 * (-1.0 / 3628800 +
-                                                     r2 * (1.0 / 479001600 +
-                                                           r2 * (-1.0 / 87178291200 +
-                                                                 r2 * (1.0 / 20922789888000))))))));
-  switch (static_cast<long long>(n) & 3) {
-    case 0:
-      s = sin_r, c = cos_r;
-      break;
-    case 1:
-      s = cos_r, c = -sin_r;
-      break;
-    case 2:
-      s = -sin_r, c = -cos_r;
-      break;
-    default:
-      s = -cos_r, c = sin_r;
-  }
+  sin_cos_kernel(angle, s, c);
 }
 
 bool within_limits(const RobotModel& model, Arm arm, const JointVector& q) {
