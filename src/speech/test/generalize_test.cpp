@@ -129,25 +129,26 @@ TEST(Generalize, CalibrationAndHeldOutVoicesPerVoice) {
   EXPECT_EQ(q.accepted, 0);
 }
 
-// Calibration on five known sentences of a held-out voice: each is aligned to its text and
-// measured, the threshold is their median normalized gap plus the spread (never below the default
-// nor more than kMaxGapRaise above it), and with it the rest of the voice's commands are understood
-// at least as well as before while its off-task speech stays out. Measured on eight held-out
-// voices, the median sat 1.2 or more below the default threshold on every one, so the threshold
-// stayed and no voice's accuracy rose (README "Speech"): the goal that calibration raise
-// accuracy is not met by this calibration.
-TEST(Generalize, CalibrationOnFiveSentencesSetsTheThresholdFromThemAndLosesNothing) {
-  const SynthVoice voice = held_out_voices()[2];  // espeak-ng en-us+f3 at 150 words a minute
-  std::vector<Sentence> commands = covering_sentences();
+// Calibration on five known sentences of a held-out voice (every seventh covering sentence,
+// clean; the voice's other commands, clean and noisy, and 20 off-task sentences measure it).
+// The threshold alone: each sentence is aligned to its text and measured, the threshold is their
+// median normalized gap plus the spread (never below the default nor more than kMaxGapRaise above
+// it), and with it the rest of the voice's commands are understood at least as well as before
+// while its off-task speech stays out; on eight held-out voices the median sat 1.2 or more below
+// the default threshold, so the threshold stayed and no voice's accuracy rose (README "Speech").
+// Adapting the acoustic model as well (MLLR, a shift of the means of each feature stream) raises
+// the voice's accuracy: over all nine held-out voices the shift gained 9 commands of 1206 and
+// lost 1-2 on three voices; a full matrix gained 14 and lost up to 11. This voice gained 6.
+TEST(Generalize, CalibrationOnFiveSentencesSetsTheThresholdAndAdaptingRaisesAccuracy) {
+  const SynthVoice voice = held_out_voices()[1];  // espeak-ng en-gb at 130 words a minute
+  const std::vector<Sentence> commands = covering_sentences();
   std::vector<CalibrationRecording> five;
-  for (std::size_t i = 0; i < 5; ++i) {
-    const Sentence s = commands[i * 7];
-    five.push_back({spoken_wav(s.text, voice, false), s.text});
-  }
+  for (std::size_t i = 0; i < 5; ++i)
+    five.push_back({spoken_wav(commands[i * 7].text, voice, false), commands[i * 7].text});
   std::vector<Sentence> rest;
   for (std::size_t i = 0; i < commands.size(); ++i)
     if (i % 7 != 0 || i >= 35) rest.push_back(commands[i]);
-  std::vector<Heard> all = recordings(voice, rest, 20);
+  std::vector<Heard> all = recordings(voice, rest, 20), adapted_all = all;
   decode_all(all, false);
   Recognizer recognizer;
   const SpeakerProfile profile = calibrate_speaker(recognizer, five);
@@ -159,6 +160,7 @@ TEST(Generalize, CalibrationOnFiveSentencesSetsTheThresholdFromThemAndLosesNothi
       profile.options.max_normalized_gap, before.understood, after.understood, before.commands,
       before.accepted, after.accepted, before.off_task);
   ASSERT_EQ(profile.sentences.size(), 5u);
+  EXPECT_TRUE(profile.mllr.empty());
   std::vector<double> gaps;
   for (const CalibratedSentence& s : profile.sentences) {
     EXPECT_FALSE(s.text.empty());
@@ -172,36 +174,18 @@ TEST(Generalize, CalibrationOnFiveSentencesSetsTheThresholdFromThemAndLosesNothi
               std::clamp(gaps[2] + kGapSpread, base, base + kMaxGapRaise), 1e-12);
   EXPECT_GE(after.understood, before.understood);
   EXPECT_LE(after.accepted, after.off_task / 10);
-}
 
-// Adapting the acoustic model to five known sentences of a held-out voice (MLLR, a shift of the
-// means of each feature stream) raises its accuracy on the rest of its commands, clean and noisy,
-// while its off-task speech stays out. Over all nine held-out voices the shift gained 9 commands
-// of 1206 and lost 1-2 on three voices; a full matrix gained 14 and lost up to 11 (README
-// "Speech"). This voice gained 6.
-TEST(Generalize, AdaptingTheModelToFiveSentencesRaisesAHeldOutVoicesAccuracy) {
-  const SynthVoice voice = held_out_voices()[1];  // espeak-ng en-gb at 130 words a minute
-  const std::vector<Sentence> commands = covering_sentences();
-  std::vector<CalibrationRecording> five;
-  for (std::size_t i = 0; i < 5; ++i)
-    five.push_back({spoken_wav(commands[i * 7].text, voice, false), commands[i * 7].text});
-  std::vector<Sentence> rest;
-  for (std::size_t i = 0; i < commands.size(); ++i)
-    if (i % 7 != 0 || i >= 35) rest.push_back(commands[i]);
-  std::vector<Heard> plain = recordings(voice, rest, 20), adapted = plain;
-  decode_all(plain, false);
-  Recognizer recognizer;
-  const SpeakerProfile profile = calibrate_speaker(recognizer, five, {}, MllrOptions{});
-  ASSERT_FALSE(profile.mllr.empty());
+  const SpeakerProfile adapted = calibrate_speaker(recognizer, five, {}, MllrOptions{});
+  ASSERT_FALSE(adapted.mllr.empty());
   RecognizerOptions options;
-  options.mllr = profile.mllr;
-  decode_all(adapted, false, options);
-  const Tally before = tally(plain, {}), after = tally(adapted, profile.options);
-  std::printf("%s adapted to five sentences: commands %d -> %d of %d, off-task %d -> %d of %d\n",
-              voice.label().c_str(), before.understood, after.understood, before.commands,
-              before.accepted, after.accepted, before.off_task);
-  EXPECT_GT(after.understood, before.understood);
-  EXPECT_LE(after.accepted, after.off_task / 10);
+  options.mllr = adapted.mllr;
+  decode_all(adapted_all, false, options);
+  const Tally raised = tally(adapted_all, adapted.options);
+  std::printf("%s adapted to the five: commands %d -> %d of %d, off-task %d -> %d of %d\n",
+              voice.label().c_str(), before.understood, raised.understood, before.commands,
+              before.accepted, raised.accepted, before.off_task);
+  EXPECT_GT(raised.understood, before.understood);
+  EXPECT_LE(raised.accepted, raised.off_task / 10);
 }
 
 // Sentences that differ in one short word: the runner-up reported is a sentence of another
