@@ -276,8 +276,8 @@ void turn(Eigen::Matrix3d& r, const Vec3& axis, int principal, double s, double 
 
 namespace {
 
-// sin_cos (kinematics.h), inlined where forward kinematics calls it six times.
-[[gnu::always_inline]] inline void sin_cos_kernel(double angle, double& s, double& c) {
+// sin_cos (kinematics.h), defined here so that the chain below can inline it.
+inline void sin_cos_kernel(double angle, double& s, double& c) {
   if (!(std::abs(angle) <= 1e5)) {
     s = std::sin(angle);
     c = std::cos(angle);
@@ -334,9 +334,7 @@ void chain(const ArmModel& a, const JointVector& q, KinematicsWorkspace& ws) {
   // The joints' sines and cosines first: independent of each other and of the chain, so that
   // their polynomials overlap instead of waiting in it.
   std::array<double, N> sines, cosines;
-#pragma GCC unroll 8
   for (int k = 0; k < N; ++k) sin_cos_kernel(q[k], sines[k], cosines[k]);
-#pragma GCC unroll 8
   for (int k = 0; k < N; ++k) {
     const JointModel& joint = a.joints[k];
     p += r * joint.origin.translation();
