@@ -128,18 +128,26 @@ TEST(ListenCli, BadStreamsAndCalibrationSetsExitWithStatusTwoAndOneLine) {
   EXPECT_FALSE(std::filesystem::exists(dir / "nokey/speaker.json"));
 }
 
+// A calibration folder: each sentence spoken by `voice` into a file named after it
+// ("grasp_the_toy.wav").
+void record_named(const std::string& folder, const Voice& voice,
+                  const std::vector<std::string>& sentences) {
+  std::filesystem::create_directories(folder);
+  for (const std::string& text : sentences) {
+    std::string name = text;
+    std::replace(name.begin(), name.end(), ' ', '_');
+    speak(text, folder + "/" + name + ".wav", voice);
+  }
+}
+
 // Calibration from file names writes a profile that listen then reads; a profile whose
 // confirm_margin is wide makes the dialogue ask back before it acts, and "yes" acts.
 TEST(ListenCli, CalibrationWritesAProfileThatListenAndTheDialogueUse) {
   TempDir dir("listen_calibrate");
-  std::filesystem::create_directories(dir / "me");
   const Voice me{"en-us+f3", 150, 60};
-  for (const char* text : {"push the box to the right", "grasp the toy", "reach the ball",
-                           "release the box", "i am ready"}) {
-    std::string name = text;
-    std::replace(name.begin(), name.end(), ' ', '_');
-    speak(text, dir / ("me/" + name + ".wav"), me);
-  }
+  record_named(dir / "me", me,
+               {"push the box to the right", "grasp the toy", "reach the ball", "release the box",
+                "i am ready"});
   const CliRun cal = run_cogil("listen --calibrate " + (dir / "me") + " --json");
   ASSERT_EQ(cal.status, 0) << cal.err;
   const json profile = json::parse(cal.out);
@@ -179,14 +187,10 @@ TEST(ListenCli, CalibrationWritesAProfileThatListenAndTheDialogueUse) {
 // without --calibrate, are bad input.
 TEST(ListenCli, AdaptedCalibrationStoresATransformThatListenAndTheDialogueLoad) {
   TempDir dir("listen_adapt");
-  std::filesystem::create_directories(dir / "me");
   const Voice me{"en-us+m3", 200, 45};
-  for (const char* text : {"push the box to the right", "grasp the toy", "reach the ball",
-                           "release the box", "shake the box while avoid obstacles"}) {
-    std::string name = text;
-    std::replace(name.begin(), name.end(), ' ', '_');
-    speak(text, dir / ("me/" + name + ".wav"), me);
-  }
+  record_named(dir / "me", me,
+               {"push the box to the right", "grasp the toy", "reach the ball", "release the box",
+                "shake the box while avoid obstacles"});
   const CliRun cal = run_cogil("listen --calibrate " + (dir / "me") + " --adapt --json");
   ASSERT_EQ(cal.status, 0) << cal.err;
   const json profile = json::parse(cal.out);
