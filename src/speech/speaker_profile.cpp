@@ -30,6 +30,13 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
+// The known sentence's pronunciations as aligned, for adaptation.
+AdaptationSentence aligned(const Audio& audio, const Decoding& known) {
+  AdaptationSentence s{audio.samples, {}};
+  for (const WordScore& w : known.words) s.entries.push_back(w.entry);
+  return s;
+}
+
 // PocketSphinx's MLLR file: the number of classes and of feature streams, then for each class and
 // stream its length n, an n x n matrix, a shift and a variance scale of n each. Throws InputError
 // at `field` for anything else: PocketSphinx would read past it.
@@ -95,17 +102,6 @@ std::vector<CalibrationRecording> read_calibration_set(const std::string& dir) {
   }
   return set;
 }
-
-namespace {
-
-// The known sentence's pronunciations as aligned, for adaptation.
-AdaptationSentence aligned(const Audio& audio, const Decoding& known) {
-  AdaptationSentence s{audio.samples, {}};
-  for (const WordScore& w : known.words) s.entries.push_back(w.entry);
-  return s;
-}
-
-}  // namespace
 
 SpeakerProfile calibrate_speaker(Recognizer& recognizer,
                                  const std::vector<CalibrationRecording>& recordings,
