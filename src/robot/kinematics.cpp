@@ -272,10 +272,6 @@ void turn(Eigen::Matrix3d& r, const Vec3& axis, int principal, double s, double 
   r.col(k) = c * ck - s * cj;
 }
 
-}  // namespace
-
-namespace {
-
 // sin_cos (kinematics.h), defined here so that the chain below can inline it.
 inline void sin_cos_kernel(double angle, double& s, double& c) {
   if (!(std::abs(angle) <= 1e5)) {
@@ -326,7 +322,7 @@ inline void sin_cos_kernel(double angle, double& s, double& c) {
   }
 }
 
-// The chain of eq 77 for an arm of N joints, unrolled.
+// The chain of eq 77 for an arm of N joints (a trip count the compiler knows).
 template <int N>
 void chain(const ArmModel& a, const JointVector& q, KinematicsWorkspace& ws) {
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();  // orientation of the current frame
