@@ -103,12 +103,30 @@ void add_bench_command(CLI::App& app) {
     const std::vector<DemonstrationFile> reaching =
         set_files(bundled_set(read_demo_sets(data_path("demos")), "reaching"));
     const double teach = median_us([&] { learn_behavior("reaching", reaching, {}); }, 15);
+    // Table 5's DMP (eqs 71-72): 100 steps of a 3-D rollout with 10 basis functions, learned from
+    // the first reaching demonstration.
+    Trajectory demonstrated;
+    for (const Sample& s : reaching.front().demonstration.samples)
+      demonstrated.push_back(s.t, s.hand, s.grip);
+    DmpOptions dmp_options;
+    dmp_options.basis_count = 10;
+    const Dmp dmp = learn_dmp(demonstrated, dmp_options);
+    RolloutSpec spec = demonstrated_spec(dmp);
+    spec.dt = spec.tau / 100;
+    const double dmp_us = median_us([&] { rollout(dmp, spec); }, 201);
     // The vision module on a 640 x 480 frame of this scene: ray-cast view, and eqs 11-18.
     const Camera camera = default_camera();
     RgbdFrame frame;
     const double render_us = median_us([&] { frame = render(scene, camera); }, 5);
     const double perceive_us = median_us([&] { perceive(frame, camera); }, 11);
-    const double dissertation_ms = 24.5251;
+    // Table 24's average row (data/experiments/table24.json, as printed), in ms.
+    const Json table24 = read_json_file(data_path("experiments/table24.json")).at("table24");
+    std::vector<double> printed;
+    for (const Json& row : table24.at("rows"))
+      if (row.at("label") == "Average") printed = row.at("values").get<std::vector<double>>();
+    double dissertation_ms = 0;
+    for (double v : printed) dissertation_ms += v;
+    const auto ratio = [&](double ours_us, double theirs_ms) { return theirs_ms * 1000 / ours_us; };
     const Json report = {{"bsg_us", bsg},
                          {"bg_right_us", bg[0]},
                          {"bg_left_us", bg[1]},
@@ -124,7 +142,24 @@ void add_bench_command(CLI::App& app) {
                          {"teach_16_reaching_ms", teach / 1000},
                          {"render_640x480_ms", render_us / 1000},
                          {"perceive_640x480_ms", perceive_us / 1000},
-                         {"speedup_vs_dissertation", dissertation_ms * 1000 / plan}};
+                         {"dmp_rollout_us", dmp_us},
+                         {"speedup_vs_dissertation", ratio(plan, dissertation_ms)},
+                         // How many times faster than Table 24's figure for the same stage; the
+                         // 3B sweep against 128 of its plans.
+                         {"ratio_to_dissertation",
+                          {{"bsg", ratio(bsg, printed[0])},
+                           {"bg_right", ratio(bg[0], printed[1])},
+                           {"bg_left", ratio(bg[1], printed[2])},
+                           {"irs_right", ratio(irs[0], printed[3])},
+                           {"irs_left", ratio(irs[1], printed[4])},
+                           {"plan", ratio(plan, dissertation_ms)},
+                           {"experiment_3b_all_cases", ratio(all_3b, 128 * dissertation_ms)}}},
+                         // dmpbbo's rollout of the same DMP, from issue 18's side-by-side
+                         // measurement on this machine class (4.8 us was 16x its Euler loop and
+                         // 78x its RK4): dmpbbo is not packaged in Debian, so not re-run here.
+                         {"ratio_to_peer",
+                          {{"dmp_rollout_vs_dmpbbo_euler", 4.8 * 16 / dmp_us},
+                           {"dmp_rollout_vs_dmpbbo_rk4", 4.8 * 78 / dmp_us}}}};
     if (*json) return print_json(report);
     for (auto& [k, v] : report.items()) std::cout << k << ": " << v << "\n";
   });

@@ -208,6 +208,18 @@ TEST(BenchCli, ReportsEveryStage) {
     ASSERT_TRUE(j.contains(key)) << key;
     EXPECT_GT(j[key].get<double>(), 0) << key;
   }
+  EXPECT_GT(j.at("dmp_rollout_us").get<double>(), 0);
+  // Each ratio is Table 24's average for the stage over ours (BGRA 11.6873 ms, IRSLA 0.7900 ms,
+  // the plan against the row's sum 24.5251 ms).
+  const json& ratio = j.at("ratio_to_dissertation");
+  EXPECT_NEAR(ratio.at("bg_right").get<double>() * j.at("bg_right_us").get<double>(), 11687.3, 0.1);
+  EXPECT_NEAR(ratio.at("irs_left").get<double>() * j.at("irs_left_us").get<double>(), 790.0, 0.01);
+  EXPECT_NEAR(ratio.at("plan").get<double>() * j.at("plan_us").get<double>(), 24525.1, 0.1);
+  EXPECT_NEAR(ratio.at("experiment_3b_all_cases").get<double>() *
+                  j.at("experiment_3b_all_cases_ms").get<double>(),
+              128 * 24.5251, 1e-3);
+  EXPECT_GT(j.at("ratio_to_peer").at("dmp_rollout_vs_dmpbbo_rk4").get<double>(),
+            j.at("ratio_to_peer").at("dmp_rollout_vs_dmpbbo_euler").get<double>());
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ Trajectory demo() {
   return t;
 }
 
-// 100 steps of a 3-D DMP with 10 basis functions (dmpbbo: 42 us Euler, 208 us RK4).
+// 100 steps of a 3-D DMP with 10 basis functions (issue 18: dmpbbo about 77 us Euler, 374 us RK4).
 void BM_DmpRollout100Steps(benchmark::State& state) {
   const Dmp dmp = learn_dmp(demo(), with_basis(10));
   RolloutSpec spec = demonstrated_spec(dmp);
