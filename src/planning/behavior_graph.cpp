@@ -1,9 +1,8 @@
 #include "planning/behavior_graph.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
-#include <queue>
-#include <set>
 #include <stdexcept>
 
 namespace cogil {
@@ -16,24 +15,52 @@ BehaviorGraph::BehaviorGraph(const std::vector<Behavior>& behaviors) {
   std::stable_sort(by_name_.begin(), by_name_.end(),
                    [&](std::size_t x, std::size_t y) { return nodes_[x].name < nodes_[y].name; });
   bool has_start = false, has_end = false;
+  std::vector<char> inner(nodes_.size(), 1);  // neither "starting" nor "ending"
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const GraphNode& b = nodes_[i];
-    if (b.name == kStarting) {
+    if (nodes_[i].name == kStarting) {
       starting_ = i;
       has_start = true;
-      continue;
-    }
-    if (b.name == kEnding) {
+      inner[i] = 0;
+    } else if (nodes_[i].name == kEnding) {
       ending_ = i;
       has_end = true;
-      continue;
+      inner[i] = 0;
     }
-    by_pre_[b.pre].push_back(i);
-    auto [it, inserted] = cheapest_.try_emplace({b.pre, b.post}, i);
-    if (!inserted && b.cost < nodes_[it->second].cost) it->second = i;
   }
   if (!has_start || !has_end)
     throw std::invalid_argument("a behavior graph needs the 'starting' and 'ending' behaviors");
+  const auto add_value = [&](Condition value) {  // values_ stays sorted; they are few
+    const auto it = std::lower_bound(values_.begin(), values_.end(), value);
+    if (it == values_.end() || *it != value) values_.insert(it, value);
+  };
+  add_value(nodes_[starting_].post);
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (inner[i]) {
+      add_value(nodes_[i].pre);
+      add_value(nodes_[i].post);
+    }
+  const std::size_t v = values_.size();
+  std::vector<std::size_t> pre_slot(nodes_.size(), npos);
+  entering_begin_.assign(v + 1, 0);
+  cheapest_.assign(v * v, npos);
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (inner[i]) {
+      pre_slot[i] = slot(nodes_[i].pre);
+      ++entering_begin_[pre_slot[i] + 1];
+      std::size_t& best = cheapest_[pre_slot[i] * v + slot(nodes_[i].post)];
+      if (best == npos || nodes_[i].cost < nodes_[best].cost) best = i;
+    }
+  for (std::size_t k = 0; k < v; ++k) entering_begin_[k + 1] += entering_begin_[k];
+  entering_.resize(entering_begin_[v]);
+  std::vector<std::size_t> filled(entering_begin_.begin(), entering_begin_.end() - 1);
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (inner[i]) entering_[filled[pre_slot[i]]++] = i;
+}
+
+std::size_t BehaviorGraph::slot(Condition value) const {
+  const auto it = std::lower_bound(values_.begin(), values_.end(), value);
+  return it == values_.end() || *it != value ? npos
+                                             : static_cast<std::size_t>(it - values_.begin());
 }
 
 std::optional<std::size_t> BehaviorGraph::index_of(const std::string& name) const {
@@ -55,10 +82,10 @@ std::vector<std::size_t> BehaviorGraph::successors(std::size_t from) const {
   std::vector<std::size_t> out;
   if (from == ending_) return out;
   auto add = [&](Condition pre) {
-    const auto it = by_pre_.find(pre);
-    if (it == by_pre_.end()) return;
-    for (std::size_t i : it->second)
-      if (i != from) out.push_back(i);
+    const std::size_t k = slot(pre);
+    if (k == npos) return;
+    for (std::size_t j = entering_begin_[k]; j < entering_begin_[k + 1]; ++j)
+      if (entering_[j] != from) out.push_back(entering_[j]);
   };
   add(Condition::unnecessary);
   if (nodes_[from].post != Condition::unnecessary) add(nodes_[from].post);
@@ -75,18 +102,21 @@ std::vector<std::pair<std::size_t, std::size_t>> BehaviorGraph::edges() const {
 
 namespace {
 
-// A pre-condition that nothing reachable provides, found by walking back from `value`.
+// A pre-condition that nothing reachable provides, found by walking back from `value`; `reached`
+// and `visited` are indexed by the graph's value slots.
 std::optional<Condition> unprovided(const BehaviorGraph& graph, Condition value,
-                                    const std::set<Condition>& reached,
-                                    std::set<Condition>& visited) {
-  if (!visited.insert(value).second) return std::nullopt;
+                                    const std::vector<char>& reached, std::vector<char>& visited) {
+  const std::size_t post = graph.slot(value);
+  if (post == BehaviorGraph::npos) return value;
+  if (visited[post]) return std::nullopt;
+  visited[post] = 1;
   bool provided = false;
-  for (const auto& [pre_post, index] : graph.cheapest()) {
-    if (pre_post.second != value) continue;
+  for (std::size_t pre = 0; pre < graph.values().size(); ++pre) {
+    if (graph.cheapest(pre, post) == BehaviorGraph::npos) continue;
     provided = true;
-    const Condition pre = pre_post.first;
-    if (pre == Condition::unnecessary || reached.count(pre)) continue;
-    if (auto deeper = unprovided(graph, pre, reached, visited)) return deeper;
+    const Condition before = graph.values()[pre];
+    if (before == Condition::unnecessary || reached[pre]) continue;
+    if (auto deeper = unprovided(graph, before, reached, visited)) return deeper;
   }
   if (!provided) return value;
   return std::nullopt;
@@ -109,52 +139,59 @@ SequenceResult find_sequence(const BehaviorGraph& graph, const std::string& goal
   }
   const GraphNode& target = nodes[*goal_index];
 
-  // Dijkstra over post-result values: state v means "the last behavior provided v".
+  // Dijkstra over post-result values: state v means "the last behavior provided v". The states
+  // are few (the distinct feature values), so the next one is found by a scan, the cheapest
+  // first and of equal costs the lowest value.
+  const std::vector<Condition>& values = graph.values();
+  const std::size_t v = values.size();
   struct Arrival {
     double cost = std::numeric_limits<double>::infinity();
-    std::optional<Condition> from;  // previous state, none at the start
-    std::size_t through = 0;        // the behavior entered to get here
+    std::size_t from = BehaviorGraph::npos;  // previous state, none at the start
+    std::size_t through = 0;                 // the behavior entered to get here
   };
-  std::map<Condition, Arrival> best;
-  using Item = std::pair<double, Condition>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  const Condition start = nodes[graph.starting()].post;
-  best[start].cost = 0;
-  open.push({0, start});
-  std::set<Condition> done;
-  std::optional<Condition> last;
-  while (!open.empty()) {
-    const auto [cost, state] = open.top();
-    open.pop();
-    if (!done.insert(state).second) continue;
-    if (accepts(state, target.pre)) {
+  std::vector<Arrival> best(v);
+  std::vector<char> done(v, 0);
+  best[graph.slot(nodes[graph.starting()].post)].cost = 0;
+  std::size_t last = BehaviorGraph::npos;
+  for (;;) {
+    std::size_t state = BehaviorGraph::npos;
+    for (std::size_t k = 0; k < v; ++k)
+      if (!done[k] && std::isfinite(best[k].cost) &&
+          (state == BehaviorGraph::npos || best[k].cost < best[state].cost))
+        state = k;
+    if (state == BehaviorGraph::npos) break;
+    done[state] = 1;
+    if (accepts(values[state], target.pre)) {
       last = state;
       break;
     }
-    for (const auto& [pre_post, index] : graph.cheapest()) {
-      if (!accepts(state, pre_post.first)) continue;
-      const Condition next = pre_post.second;
-      const double c = cost + nodes[index].cost;
-      Arrival& a = best[next];
-      if (c < a.cost) {
-        a = {c, state, index};
-        open.push({c, next});
+    for (std::size_t pre = 0; pre < v; ++pre) {
+      if (!accepts(values[state], values[pre])) continue;
+      for (std::size_t post = 0; post < v; ++post) {
+        const std::size_t index = graph.cheapest(pre, post);
+        if (index == BehaviorGraph::npos) continue;
+        const double c = best[state].cost + nodes[index].cost;
+        if (c < best[post].cost) best[post] = {c, state, index};
       }
     }
   }
-  if (!last) {
-    std::set<Condition> visited;
+  if (last == BehaviorGraph::npos) {
+    std::vector<char> visited(v, 0);
     const auto value = unprovided(graph, target.pre, done, visited).value_or(target.pre);
     result.reason = "no behavior provides pre-condition " + std::to_string(to_int(value)) + " (" +
                     describe(value) + ") on the way to '" + goal + "'";
     return result;
   }
-  std::vector<std::string> reversed = {kEnding, goal};
-  for (Condition s = *last; best[s].from; s = *best[s].from)
-    reversed.push_back(nodes[best[s].through].name);
-  reversed.push_back(kStarting);
-  result.sequence.assign(reversed.rbegin(), reversed.rend());
-  result.cost = best[*last].cost + target.cost;
+  std::size_t hops = 3;
+  for (std::size_t s = last; best[s].from != BehaviorGraph::npos; s = best[s].from) ++hops;
+  result.sequence.resize(hops);
+  result.sequence.front() = kStarting;
+  result.sequence[hops - 2] = goal;
+  result.sequence.back() = kEnding;
+  std::size_t k = hops - 3;
+  for (std::size_t s = last; best[s].from != BehaviorGraph::npos; s = best[s].from)
+    result.sequence[k--] = nodes[best[s].through].name;
+  result.cost = best[last].cost + target.cost;
   return result;
 }
 

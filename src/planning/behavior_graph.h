@@ -1,10 +1,8 @@
 // planning: the behavior graph of Fig. 43 and the behavior sequence search of eq 65 (Dijkstra).
 #pragma once
 
-#include <map>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -44,16 +42,26 @@ class BehaviorGraph {
   std::vector<std::size_t> successors(std::size_t from) const;
   std::vector<std::pair<std::size_t, std::size_t>> edges() const;
 
-  // The cheapest behavior for each (pre, post) pair: the condensed graph Dijkstra runs on.
-  const std::map<std::pair<Condition, Condition>, std::size_t>& cheapest() const {
-    return cheapest_;
+  // The distinct feature values of the graph's states: "starting"'s post-result and every other
+  // behavior's pre-condition and post-result, ascending.
+  const std::vector<Condition>& values() const { return values_; }
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  std::size_t slot(Condition value) const;  // its index in values(), or npos
+  // The cheapest behavior from values()[pre] to values()[post] (the first of equal costs), or
+  // npos: the condensed graph Dijkstra runs on.
+  std::size_t cheapest(std::size_t pre, std::size_t post) const {
+    return cheapest_[pre * values_.size() + post];
   }
 
  private:
   std::vector<GraphNode> nodes_;
   std::vector<std::size_t> by_name_;  // node indices in the order of their names
-  std::map<Condition, std::vector<std::size_t>> by_pre_;  // behaviors a sequence may enter
-  std::map<std::pair<Condition, Condition>, std::size_t> cheapest_;
+  std::vector<Condition> values_;
+  // The behaviors a sequence may enter, grouped by their pre-condition's slot (library order
+  // within a group): group k is entering_[entering_begin_[k] .. entering_begin_[k + 1]).
+  std::vector<std::size_t> entering_;
+  std::vector<std::size_t> entering_begin_;
+  std::vector<std::size_t> cheapest_;  // values_.size()^2, row by pre-condition
   std::size_t starting_ = 0;
   std::size_t ending_ = 0;
 };
