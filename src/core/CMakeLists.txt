@@ -1,4 +1,5 @@
 cogil_module(core SOURCES error.cpp types.cpp features.cpp json_field.cpp files.cpp parallel.cpp
+             read_file.cpp
              DEPS Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(cogil_core PRIVATE COGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # data_path()
 # Test support: the source and build folders (core/test/paths.h), linked into every test.

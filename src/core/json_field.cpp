@@ -3,22 +3,18 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/read_file.h"
 
 namespace cogil {
 
 Json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw_input_error(path, "", "", "cannot be opened");
-  std::stringstream text;
-  text << in.rdbuf();
-  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos)
+  const std::string text = read_file_contents(path);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw_input_error(path, "", "", "is empty");
   try {
-    return Json::parse(text.str());
+    return Json::parse(text);
   } catch (const Json::parse_error& e) {
     std::string why = e.what();
     const auto colon = why.find("parse error");

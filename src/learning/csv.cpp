@@ -4,12 +4,12 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/read_file.h"
 
 namespace cogil {
 namespace {
@@ -108,11 +108,8 @@ Demonstration read_demonstration_csv(const std::string& csv_path, const std::str
     const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
     meta = (has_ext ? csv_path.substr(0, dot) : csv_path) + ".json";
   }
-  std::ifstream in(csv_path);
-  if (!in) throw_input_error(csv_path, "", "", "cannot be opened");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_demonstration_csv(text.str(), csv_path, read_json_file(meta), meta);
+  return parse_demonstration_csv(read_file_contents(csv_path), csv_path, read_json_file(meta),
+                                 meta);
 }
 
 }  // namespace cogil

@@ -5,13 +5,12 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <vector>
 
 #include "core/error.h"
 #include "core/json_field.h"
+#include "core/read_file.h"
 #include "robot/robot_model.h"
 
 namespace cogil {
@@ -390,14 +389,6 @@ ArmDescription arm_description(const JsonField& f) {
   return d;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw_input_error(path, "", "", "cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 RobotModel parse_robot_model(std::string_view urdf, const std::string& where,
@@ -422,9 +413,9 @@ RobotModel read_robot_description(const std::string& path) {
   const std::filesystem::path file(d.urdf);
   const std::string urdf_path =
       file.is_absolute() ? d.urdf : (std::filesystem::path(path).parent_path() / file).string();
-  std::ifstream probe(urdf_path);
-  if (!probe) urdf.fail("names a file that cannot be opened (" + urdf_path + ")");
-  RobotModel model = parse_urdf(read_text(urdf_path), urdf_path, d, path);
+  const std::optional<std::string> text = file_contents(urdf_path);
+  if (!text) urdf.fail("names a file that cannot be opened (" + urdf_path + ")");
+  RobotModel model = parse_urdf(*text, urdf_path, d, path);
   // The description's own limits and home, checked against each other.
   for (Arm a : kArms) {
     const ArmModel& arm = model.arm(a);
@@ -445,7 +436,7 @@ RobotModel read_robot_description(const std::string& path) {
 
 RobotModel read_robot_model(const std::string& path) {
   if (std::filesystem::path(path).extension() == ".json") return read_robot_description(path);
-  return parse_robot_model(read_text(path), path);
+  return parse_robot_model(read_file_contents(path), path);
 }
 
 }  // namespace cogil

@@ -1,12 +1,11 @@
 #include "server/dashboard.h"
 
 #include <chrono>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/read_file.h"
 #include "executive/plan_report.h"
 #include "memory/behavior_report.h"
 #include "perception/render.h"
@@ -50,10 +49,7 @@ Reply graph_reply(const DashboardOptions& o, const std::map<std::string, std::st
 }
 
 Reply urdf_reply(const DashboardOptions& o) {
-  std::ifstream in(dashboard_robot(o).urdf(), std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return {200, "application/xml", text.str()};
+  return {200, "application/xml", file_contents(dashboard_robot(o).urdf()).value_or("")};
 }
 
 }  // namespace

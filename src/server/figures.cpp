@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <vector>
+
+#include "core/read_file.h"
 
 namespace cogil {
 
@@ -36,11 +36,9 @@ Reply figure_file(const std::string& folder, const std::string& name) {
   const Json missing = {{"error", "no such figure: " + name}};
   if (folder.empty() || !type || file.filename() != file || name.front() == '.')
     return {404, "application/json", missing.dump()};
-  std::ifstream in(std::filesystem::path(folder) / file, std::ios::binary);
-  if (!in) return {404, "application/json", missing.dump()};
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return {200, type, bytes.str()};
+  std::optional<std::string> bytes = file_contents(std::filesystem::path(folder) / file);
+  if (!bytes) return {404, "application/json", missing.dump()};
+  return {200, type, std::move(*bytes)};
 }
 
 }  // namespace cogil

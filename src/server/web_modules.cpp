@@ -1,8 +1,8 @@
 #include "server/web_modules.h"
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
+
+#include "core/read_file.h"
 
 namespace cogil {
 
@@ -27,11 +27,9 @@ bool plain_path(const std::string& file) {
 Reply web_module(const std::string& root, const std::string& file) {
   const Json missing = {{"error", "no such module: " + file}};
   if (!plain_path(file)) return {404, "application/json", missing.dump()};
-  std::ifstream in(root + "/" + file, std::ios::binary);
-  if (!in) return {404, "application/json", missing.dump()};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return {200, "text/javascript; charset=utf-8", text.str()};
+  std::optional<std::string> text = file_contents(root + "/" + file);
+  if (!text) return {404, "application/json", missing.dump()};
+  return {200, "text/javascript; charset=utf-8", std::move(*text)};
 }
 
 }  // namespace cogil

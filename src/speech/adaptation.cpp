@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/read_file.h"
 #include "speech/speaker.h"
 #include "speech/wav.h"
 
@@ -33,13 +34,6 @@ bool on_path(const std::string& program) {
   return false;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 struct WorkDir {
   fs::path path;
   WorkDir() {
@@ -58,7 +52,7 @@ struct WorkDir {
 // Runs one step; on failure throws with the program's name and the last line of its log.
 void step(const std::vector<std::string>& argv, const fs::path& log) {
   if (run_program(argv, "", log.string()) == 0) return;
-  std::istringstream lines(read_text(log));
+  std::istringstream lines(file_contents(log).value_or(""));
   std::string last, line;
   while (std::getline(lines, line))
     if (!line.empty()) last = line;
@@ -69,7 +63,7 @@ void step(const std::vector<std::string>& argv, const fs::path& log) {
 // The model's feat.params as option -> value ("-feat" -> "1s_c_d_dd").
 std::map<std::string, std::string> feature_parameters(const fs::path& file) {
   std::map<std::string, std::string> params;
-  std::istringstream in(read_text(file));
+  std::istringstream in(file_contents(file).value_or(""));
   for (std::string name, value; in >> name >> value;) params[name] = value;
   return params;
 }
@@ -79,7 +73,7 @@ std::string dictionary_lines(const fs::path& dict, const std::vector<AdaptationS
   std::map<std::string, std::string> wanted;
   for (const AdaptationSentence& s : all)
     for (const std::string& e : s.entries) wanted[e];
-  std::istringstream in(read_text(dict));
+  std::istringstream in(file_contents(dict).value_or(""));
   for (std::string line; std::getline(in, line);) {
     const auto it = wanted.find(line.substr(0, line.find_first_of(" \t")));
     if (it != wanted.end()) it->second = line;
@@ -223,7 +217,7 @@ std::string estimate_mllr(const std::string& model_dir,
                                     (w / "mllr_matrix").string()};
   if (!options.full) solve.insert(solve.end(), {"-mllrmult", "no"});
   step(solve, w / "mllr.log");
-  const std::string matrix = read_text(w / "mllr_matrix");
+  const std::string matrix = file_contents(w / "mllr_matrix").value_or("");
   if (matrix.empty()) throw std::runtime_error("mllr_solve wrote no transform");
   return matrix;
 }

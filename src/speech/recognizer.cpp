@@ -17,6 +17,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/read_file.h"
 #include "speech/jsgf.h"
 
 namespace cogil {
@@ -49,12 +50,10 @@ std::string_view base_word(std::string_view entry) {  // "the(2) DH IY" -> "the"
 }
 
 std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  std::optional<std::string> text = file_contents(path);
+  if (!text)
     throw std::runtime_error("cannot read " + path.string() + " (install pocketsphinx-en-us)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return std::move(*text);
 }
 
 // Calls `entry(base word, whole line)` for every line of a CMUdict-format dictionary.

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/read_file.h"
 
 namespace cogil {
 namespace {
@@ -27,6 +28,27 @@ std::string input_error(F&& f) {
     return e.what();
   }
   return "";
+}
+
+// Every byte comes back (NUL, CR, no final newline); a missing file and a folder give nothing, and
+// read_file_contents names the file.
+TEST(ReadFile, GivesEveryByteOrNothing) {
+  std::string bytes = "a";
+  bytes += '\0';
+  bytes +=
+      "b\r\n\xff\x01"
+      "end";
+  const std::string path = temp_file("bytes.bin", bytes);
+  EXPECT_EQ(file_contents(path), bytes);
+  EXPECT_EQ(read_file_contents(path), bytes);
+  EXPECT_EQ(file_contents(temp_file("empty.txt", "")), "");
+  const std::string missing = path + ".missing";
+  EXPECT_FALSE(file_contents(missing));
+  EXPECT_FALSE(file_contents(std::filesystem::temp_directory_path()));
+  const std::string why = input_error([&] { read_file_contents(missing); });
+  EXPECT_NE(why.find(missing), std::string::npos) << why;
+  EXPECT_NE(why.find("cannot be opened"), std::string::npos) << why;
+  std::filesystem::remove(path);
 }
 
 Json box_scene() {
