@@ -24,7 +24,7 @@ void Dmp::validate(const std::string& where) const {
     throw_input_error(where, "start/goal/amplitude", "", "are not all finite");
   if (forcing.kind != BasisKind::gaussian)
     throw_input_error(where, "forcing.kind", to_string(forcing.kind), "is not gaussian");
-  forcing.validate(where + ": forcing");
+  forcing.validate(where, "forcing");
 }
 
 Dmp attractor(const SpringDamper& gains, double tau) {

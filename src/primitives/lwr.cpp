@@ -130,21 +130,24 @@ Vec3 LwrWalk::next(const LwrEvaluator& e) {
   return e.sum(j, up_);
 }
 
-void Lwr::validate(const std::string& where) const {
+void Lwr::validate(const std::string& where, std::string_view part) const {
   const auto n = static_cast<Eigen::Index>(centers.size());
-  const std::string expected = "entries, expected " + std::to_string(n);
-  if (widths.size() != n)
-    throw_input_error(where, "widths", std::to_string(widths.size()), expected);
-  if (offsets.rows() != n)
-    throw_input_error(where, "offsets", std::to_string(offsets.rows()), expected);
-  if (slopes.rows() != n)
-    throw_input_error(where, "slopes", std::to_string(slopes.rows()), expected);
+  const auto fail = [&](const std::string& field, const std::string& value,
+                        const std::string& why) {
+    throw_input_error(part.empty() ? where : where + ": " + std::string(part), field, value, why);
+  };
+  const auto wrong_count = [&](const char* field, Eigen::Index count) {
+    fail(field, std::to_string(count), "entries, expected " + std::to_string(n));
+  };
+  if (widths.size() != n) wrong_count("widths", widths.size());
+  if (offsets.rows() != n) wrong_count("offsets", offsets.rows());
+  if (slopes.rows() != n) wrong_count("slopes", slopes.rows());
   for (Eigen::Index j = 0; j < n; ++j)
     if (!(widths[j] > 0) || !std::isfinite(widths[j]))
-      throw_input_error(where, "widths[" + std::to_string(j) + "]", std::to_string(widths[j]),
-                        "is not a positive width");
+      fail("widths[" + std::to_string(j) + "]", std::to_string(widths[j]),
+           "is not a positive width");
   if (!centers.allFinite() || !offsets.allFinite() || !slopes.allFinite())
-    throw_input_error(where, "centers/offsets/slopes", "", "are not all finite");
+    fail("centers/offsets/slopes", "", "are not all finite");
 }
 
 Lwr basis_with_centers(BasisKind kind, const Eigen::VectorXd& centers, double overlap) {

@@ -36,8 +36,9 @@ struct Lwr {
   Vec3 operator()(double x) const;
   // Value and its derivative with respect to x. Never allocates.
   void evaluate(double x, Vec3& value, Vec3& derivative) const;
-  // InputError naming `where` and the field unless sizes agree and widths are positive.
-  void validate(const std::string& where) const;
+  // InputError naming `where` (and `part` of it, "where: part") and the field unless sizes agree
+  // and widths are positive. Builds no string unless it throws.
+  void validate(const std::string& where, std::string_view part = {}) const;
 };
 
 // The value of a model like Lwr::operator(); for Gaussians with evenly spaced centres and one

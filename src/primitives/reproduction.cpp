@@ -12,7 +12,7 @@ void Reproduction::validate(const std::string& where) const {
     throw_input_error(where, "duration", std::to_string(duration), "is not positive");
   if (position.kind != BasisKind::gaussian)
     throw_input_error(where, "position.kind", to_string(position.kind), "is not gaussian");
-  position.validate(where + ": position");
+  position.validate(where, "position");
 }
 
 Reproduction learn_reproduction(std::span<const Trajectory> demonstrations,

@@ -21,7 +21,7 @@ void RhythmicDmp::validate(const std::string& where) const {
     throw_input_error(where, "anchor/start_offset/start_z", "", "are not all finite");
   if (forcing.kind != BasisKind::von_mises)
     throw_input_error(where, "forcing.kind", to_string(forcing.kind), "is not von_mises");
-  forcing.validate(where + ": forcing");
+  forcing.validate(where, "forcing");
 }
 
 RhythmicDmp learn_rhythmic_dmp(const Trajectory& one_cycle, const RhythmicOptions& options) {

@@ -79,11 +79,11 @@ CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene
   for (const Box& o : scene.obstacles) obstacles_.push_back(box_obstacle(o));
   if (!options.check_idle_arm) return;
   const Arm idle = arm == Arm::right ? Arm::left : Arm::right;
+  idle_arm_ = idle;
   forward_kinematics(model, idle, model.arm(idle).home, ws_);
   idle_ = link_capsules(model.arm(idle), ws_);
   if (idle_.size() > 0) idle_all_ = Bounds(idle_[0]);
   for (std::size_t i = 0; i < idle_.size(); ++i) {
-    idle_names_[i] = std::string("the ") + to_string(idle) + " arm's " + idle_[i].link;
     idle_bounds_[i] = Bounds(idle_[i]);
     idle_all_.extend(idle_bounds_[i]);
   }
@@ -121,7 +121,8 @@ void CollisionChecker::note_idle_contact(std::size_t i, const LinkCapsule& s) {
       const double apart = separation(bounds, idle_bounds_[j]);
       const double g = apart > margin ? apart : capsule_gap(s, idle_[j]);
       if (g < margin) {
-        idle_hit_ = {s.link, idle_names_[j].c_str()};
+        idle_name_ = std::string("the ") + to_string(idle_arm_) + " arm's " + idle_[j].link;
+        idle_hit_ = {s.link, idle_name_.c_str()};
         return;
       }
       gap = std::min(gap, g);

@@ -60,10 +60,11 @@ class CollisionChecker {
   const RehearsalOptions& options_;
   std::vector<BoxObstacle> obstacles_;
   bool check_idle_ = false;
-  ArmCapsules idle_{};                                // the other arm at home
-  std::array<Bounds, kMaxArmLinks> idle_bounds_{};    // each of its capsules'
-  Bounds idle_all_;                                   // all of them
-  std::array<std::string, kMaxArmLinks> idle_names_;  // "the left arm's link 3" ...
+  ArmCapsules idle_{};                              // the other arm at home
+  std::array<Bounds, kMaxArmLinks> idle_bounds_{};  // each of its capsules'
+  Bounds idle_all_;                                 // all of them
+  Arm idle_arm_ = Arm::left;
+  std::string idle_name_;  // the idle arm's link that was met, "the left arm's link 3"
   CollisionReport idle_hit_;
   // A lower bound of each link's gap to the idle arm, and the link's ends when it was taken. The
   // gap shrinks by no more than the ends move, so while the bound exceeds arm_margin by more than
