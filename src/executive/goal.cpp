@@ -17,6 +17,7 @@ const Box& find_target(const Scene& scene, const std::string& scene_file, const 
 std::vector<Behavior> sequence_behaviors(const std::vector<Behavior>& all,
                                          const SequenceResult& sequence) {
   std::vector<Behavior> out;
+  out.reserve(sequence.sequence.size());
   for (const std::string& name : sequence.sequence)
     for (const Behavior& b : all)
       if (b.name == name) out.push_back(b);

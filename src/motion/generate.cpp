@@ -69,6 +69,7 @@ Trajectory attract(const Vec3& from, const Vec3& to, const Task& task, double gr
 
 void append(Trajectory& to, const Trajectory& more) {
   const double t0 = to.empty() ? 0 : to.times.back();
+  to.reserve(to.size() + more.size());
   for (std::size_t i = to.empty() ? 0 : 1; i < more.size(); ++i)
     to.push_back(t0 + more.times[i] - more.times.front(), more.points[i], more.gripper[i]);
 }
@@ -115,9 +116,11 @@ Trajectory rhythmic(const RhythmicDmp& dmp, int cycles, const Vec3& from, const 
 std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequence, const Task& task,
                                             const Vec3& start_hand) {
   std::vector<const Behavior*> steps;
+  steps.reserve(sequence.size());
   for (const Behavior& b : sequence)
     if (!b.is_terminal()) steps.push_back(&b);
   std::vector<BehaviorMotion> motions;
+  motions.reserve(steps.size());
   Vec3 hand = start_hand;
   double grip = 0;
   for (std::size_t i = 0; i < steps.size(); ++i) {
