@@ -14,37 +14,38 @@ BehaviorGraph::BehaviorGraph(const std::vector<Behavior>& behaviors) {
   for (std::size_t i = 0; i < nodes_.size(); ++i) by_name_[i] = i;
   std::stable_sort(by_name_.begin(), by_name_.end(),
                    [&](std::size_t x, std::size_t y) { return nodes_[x].name < nodes_[y].name; });
+  // Each node's pre-condition slot; npos for "starting" and "ending", which no sequence enters.
+  std::vector<std::size_t> pre_slot(nodes_.size(), 0);
   bool has_start = false, has_end = false;
-  std::vector<char> inner(nodes_.size(), 1);  // neither "starting" nor "ending"
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     if (nodes_[i].name == kStarting) {
       starting_ = i;
       has_start = true;
-      inner[i] = 0;
+      pre_slot[i] = npos;
     } else if (nodes_[i].name == kEnding) {
       ending_ = i;
       has_end = true;
-      inner[i] = 0;
+      pre_slot[i] = npos;
     }
   }
   if (!has_start || !has_end)
     throw std::invalid_argument("a behavior graph needs the 'starting' and 'ending' behaviors");
+  values_.reserve(8);                            // Table 1 has six
   const auto add_value = [&](Condition value) {  // values_ stays sorted; they are few
     const auto it = std::lower_bound(values_.begin(), values_.end(), value);
     if (it == values_.end() || *it != value) values_.insert(it, value);
   };
   add_value(nodes_[starting_].post);
   for (std::size_t i = 0; i < nodes_.size(); ++i)
-    if (inner[i]) {
+    if (pre_slot[i] != npos) {
       add_value(nodes_[i].pre);
       add_value(nodes_[i].post);
     }
   const std::size_t v = values_.size();
-  std::vector<std::size_t> pre_slot(nodes_.size(), npos);
   entering_begin_.assign(v + 1, 0);
   cheapest_.assign(v * v, npos);
   for (std::size_t i = 0; i < nodes_.size(); ++i)
-    if (inner[i]) {
+    if (pre_slot[i] != npos) {
       pre_slot[i] = slot(nodes_[i].pre);
       ++entering_begin_[pre_slot[i] + 1];
       std::size_t& best = cheapest_[pre_slot[i] * v + slot(nodes_[i].post)];
@@ -52,9 +53,11 @@ BehaviorGraph::BehaviorGraph(const std::vector<Behavior>& behaviors) {
     }
   for (std::size_t k = 0; k < v; ++k) entering_begin_[k + 1] += entering_begin_[k];
   entering_.resize(entering_begin_[v]);
-  std::vector<std::size_t> filled(entering_begin_.begin(), entering_begin_.end() - 1);
+  // Placing each node moves its group's start on by one, to the next group's; shifted back after.
   for (std::size_t i = 0; i < nodes_.size(); ++i)
-    if (inner[i]) entering_[filled[pre_slot[i]]++] = i;
+    if (pre_slot[i] != npos) entering_[entering_begin_[pre_slot[i]]++] = i;
+  for (std::size_t k = v; k > 0; --k) entering_begin_[k] = entering_begin_[k - 1];
+  entering_begin_[0] = 0;
 }
 
 std::size_t BehaviorGraph::slot(Condition value) const {
