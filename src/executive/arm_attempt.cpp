@@ -42,7 +42,7 @@ std::string ArmPlanner::over_threshold(Arm arm) const {
   return why;
 }
 
-std::vector<BehaviorMotion> ArmPlanner::generate_for(Arm arm, const std::vector<Behavior>& part,
+std::vector<BehaviorMotion> ArmPlanner::generate_for(Arm arm, const BehaviorSequence& part,
                                                      const Task& task, bool compensate,
                                                      bool avoid) const {
   Task t = task;
@@ -58,7 +58,7 @@ std::vector<BehaviorMotion> ArmPlanner::generate_for(Arm arm, const std::vector<
 // Eq 30 corrects the body, not the internal model: with an error stored the rehearsal judges the
 // motion the corrected body is expected to make, the uncompensated one, and its joint path is that
 // motion's, so the executor solves the compensated via points itself.
-Attempt ArmPlanner::try_arm(Arm arm, const std::vector<Behavior>& part, const Task& task,
+Attempt ArmPlanner::try_arm(Arm arm, const BehaviorSequence& part, const Task& task,
                             const Scene& scene, bool avoid) const {
   const auto tell = [&](const char* stage, const std::string& detail) {
     if (options_.on_stage) options_.on_stage(stage, detail);
@@ -77,7 +77,7 @@ Attempt ArmPlanner::try_arm(Arm arm, const std::vector<Behavior>& part, const Ta
   return Attempt{strategy_of(arm), std::move(r), std::move(motion)};
 }
 
-Attempt ArmPlanner::attempt(Arm arm, const std::vector<Behavior>& part, const Task& task,
+Attempt ArmPlanner::attempt(Arm arm, const BehaviorSequence& part, const Task& task,
                             const Scene& scene) const {
   Attempt first = try_arm(arm, part, task, scene, false);
   if (first.rehearsal.verdict != Verdict::collision_obstacle) return first;

@@ -24,14 +24,14 @@ class ArmPlanner {
 
   // The arm's motion for `part` of `task` in `scene` and its rehearsal. `avoid` generates the
   // reaches with the potential field (what "while avoiding obstacles" asks for).
-  Attempt try_arm(Arm arm, const std::vector<Behavior>& part, const Task& task, const Scene& scene,
+  Attempt try_arm(Arm arm, const BehaviorSequence& part, const Task& task, const Scene& scene,
                   bool avoid) const;
 
   // try_arm, and whenever its motion hits an obstacle ISAC avoids it before giving the arm up
   // (the dissertation's text: trajectories that avoid a detected obstacle): the potential field,
   // then the global planner's way for the reach, each rehearsed again. A failed attempt keeps the
   // first motion's verdict.
-  Attempt attempt(Arm arm, const std::vector<Behavior>& part, const Task& task,
+  Attempt attempt(Arm arm, const BehaviorSequence& part, const Task& task,
                   const Scene& scene) const;
 
   // The joint path the body will follow for an attempt, on the executor's clock: the rehearsal's
@@ -41,8 +41,8 @@ class ArmPlanner {
 
  private:
   const Compensation& compensation(Arm arm) const { return arm == Arm::right ? right_ : left_; }
-  std::vector<BehaviorMotion> generate_for(Arm arm, const std::vector<Behavior>& part,
-                                           const Task& task, bool compensate, bool avoid) const;
+  std::vector<BehaviorMotion> generate_for(Arm arm, const BehaviorSequence& part, const Task& task,
+                                           bool compensate, bool avoid) const;
 
   const RobotModel& robot_;
   const Compensation& right_;

@@ -34,11 +34,11 @@ const char* to_string(Strategy strategy) {
   return "unknown";
 }
 
-std::vector<std::vector<Behavior>> arm_chains(const std::vector<Behavior>& sequence) {
-  std::vector<std::vector<Behavior>> out;
-  for (const Behavior& b : sequence) {
-    if (b.is_terminal()) continue;
-    if (out.empty() || b.pre == Condition::unnecessary) out.emplace_back();
+std::vector<BehaviorSequence> arm_chains(const BehaviorSequence& sequence) {
+  std::vector<BehaviorSequence> out;
+  for (const Behavior* b : sequence) {
+    if (b->is_terminal()) continue;
+    if (out.empty() || b->pre == Condition::unnecessary) out.emplace_back();
     out.back().push_back(b);
   }
   return out;
@@ -62,7 +62,7 @@ Plan plan_task(const std::vector<Behavior>& behaviors, const Compensation& right
     ask_to_be_taught(plan, command, plan.sequence);
     return plan;
   }
-  const std::vector<Behavior> sequence = sequence_behaviors(behaviors, plan.sequence);
+  const BehaviorSequence sequence = sequence_behaviors(behaviors, plan.sequence);
   const Task task = goal_task(options, command, target, scene);
   const ArmPlanner planner(robot, right, left, options);
 

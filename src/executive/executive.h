@@ -94,7 +94,7 @@ struct PlanOptions {
 // needs the post-result of the one before it by the same arm, so the sequence falls into chains
 // that must each stay on one arm; a new chain may move to the other arm. ("starting" and
 // "ending" are left out.)
-std::vector<std::vector<Behavior>> arm_chains(const std::vector<Behavior>& sequence);
+std::vector<BehaviorSequence> arm_chains(const BehaviorSequence& sequence);
 
 // Plans `command` in `scene` (named `scene_file` in errors) with the library's behaviors.
 // InputError when the command names an object the scene lacks. A command with two goals (eq 57's

@@ -14,13 +14,13 @@ const Box& find_target(const Scene& scene, const std::string& scene_file, const 
                     "is not in the scene (it has: " + (names.empty() ? "nothing" : names) + ")");
 }
 
-std::vector<Behavior> sequence_behaviors(const std::vector<Behavior>& all,
-                                         const SequenceResult& sequence) {
-  std::vector<Behavior> out;
+BehaviorSequence sequence_behaviors(const std::vector<Behavior>& all,
+                                    const SequenceResult& sequence) {
+  BehaviorSequence out;
   out.reserve(sequence.sequence.size());
   for (const std::string& name : sequence.sequence)
     for (const Behavior& b : all)
-      if (b.name == name) out.push_back(b);
+      if (b.name == name) out.push_back(&b);
   return out;
 }
 

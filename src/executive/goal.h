@@ -14,8 +14,8 @@ namespace cogil {
 const Box& find_target(const Scene& scene, const std::string& scene_file, const Command& command);
 
 // The behaviors of the sequence, in its order.
-std::vector<Behavior> sequence_behaviors(const std::vector<Behavior>& all,
-                                         const SequenceResult& sequence);
+BehaviorSequence sequence_behaviors(const std::vector<Behavior>& all,
+                                    const SequenceResult& sequence);
 
 // "would collide with the obstacle (link 3 against post) at via point 12 of reaching" ...
 std::string what(const Rehearsal& r);

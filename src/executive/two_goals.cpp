@@ -39,7 +39,7 @@ Plan plan_two_goals(const std::vector<Behavior>& behaviors, const Compensation& 
                           "'); two goals need two objects, one for each arm");
   const BehaviorGraph graph(behaviors);
   std::array<SequenceResult, 2> sequences;
-  std::array<std::vector<Behavior>, 2> parts;
+  std::array<BehaviorSequence, 2> parts;
   std::array<Task, 2> tasks;
   std::array<Scene, 2> scenes{scene, scene};
   for (int g = 0; g < 2; ++g) {

@@ -114,11 +114,19 @@ Trajectory rhythmic(const RhythmicDmp& dmp, int cycles, const Vec3& from, const 
 }  // namespace
 
 std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequence, const Task& task,
-                                            const Vec3& start_hand) {
-  std::vector<const Behavior*> steps;
+                                            const Vec3& hand) {
+  BehaviorSequence steps;
   steps.reserve(sequence.size());
-  for (const Behavior& b : sequence)
-    if (!b.is_terminal()) steps.push_back(&b);
+  for (const Behavior& b : sequence) steps.push_back(&b);
+  return generate_motion(steps, task, hand);
+}
+
+std::vector<BehaviorMotion> generate_motion(const BehaviorSequence& sequence, const Task& task,
+                                            const Vec3& start_hand) {
+  BehaviorSequence steps;
+  steps.reserve(sequence.size());
+  for (const Behavior* b : sequence)
+    if (!b->is_terminal()) steps.push_back(b);
   std::vector<BehaviorMotion> motions;
   motions.reserve(steps.size());
   Vec3 hand = start_hand;

@@ -61,8 +61,14 @@ Vec3 push_contact(const Task& task, const Vec3& direction);
 // when the command gives none, the way its demonstrations moved. Zero when it does not push.
 Vec3 push_direction(const Behavior& behavior, const Task& task);
 
+// A behavior sequence as the executive plans it: the library's own behaviors, not copies of them
+// (their learned models), which must outlive it.
+using BehaviorSequence = std::vector<const Behavior*>;
+
 // The motion of `sequence` (its "starting" and "ending" are skipped) for a hand starting at
 // `hand`. Learned models stored with a behavior are used where its method needs them.
+std::vector<BehaviorMotion> generate_motion(const BehaviorSequence& sequence, const Task& task,
+                                            const Vec3& hand);
 std::vector<BehaviorMotion> generate_motion(const std::vector<Behavior>& sequence, const Task& task,
                                             const Vec3& hand);
 

@@ -76,6 +76,36 @@ void BM_PlanOneGoal(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanOneGoal)->Unit(benchmark::kMicrosecond);
 
+// The same plan with a learned reach: "reaching" holds a DMP (and its JSON, as a taught library
+// stores it), as a library filled by `cogil teach` does.
+void BM_PlanOneGoalLearnedReach(benchmark::State& state) {
+  auto all = table4_library();
+  Trajectory demo;
+  for (int k = 0; k <= 100; ++k) {
+    const double s = k / 100.0, m = s * s * (3 - 2 * s);
+    demo.push_back(s, Vec3(20, -30, -20) + m * Vec3(20, 30, -20), 0);
+  }
+  for (Behavior& b : all)
+    if (b.name == "reaching") {
+      b.models.dmp = learn_dmp(demo);
+      b.original_model = to_json(*b.models.dmp).dump();
+      b.source = "observation";
+      b.created = "2026-12-18T00:00:00Z";
+    }
+  Scene scene;
+  scene.objects.push_back({"box", Vec3(40, 0, -46), Vec3(18, 18, 12), "yellow"});
+  const Command command = parse_command("push the box to the right");
+  Plan plan;
+  const long before = allocations.load();
+  for (auto _ : state) {
+    plan = plan_task(all, {}, {}, test::isac(), scene, "scene.json", command);
+    benchmark::DoNotOptimize(plan);
+  }
+  count_allocations(state, before);
+  if (plan.decision != Decision::right) state.SkipWithError(to_string(plan.decision));
+}
+BENCHMARK(BM_PlanOneGoalLearnedReach)->Unit(benchmark::kMicrosecond);
+
 // `cogil bench`'s experiment_3b_all_cases_ms: the 128 scenes of Experiment 3B (a box and an
 // obstacle each), planned one after another on one thread.
 void BM_Experiment3BAllCases(benchmark::State& state) {

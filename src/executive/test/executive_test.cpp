@@ -95,11 +95,16 @@ TEST(Executive, ArmChainsFollowPreConditions) {
     x.post = *condition_from_int(post);
     return x;
   };
-  const auto chains = arm_chains({b("starting", 0, 0), b("reaching", 0, 1), b("grasping", 1, 3),
-                                  b("moving", 0, 1), b("pushing left", 1, 1), b("ending", 999, 0)});
+  const std::vector<Behavior> sequence = {b("starting", 0, 0),     b("reaching", 0, 1),
+                                          b("grasping", 1, 3),     b("moving", 0, 1),
+                                          b("pushing left", 1, 1), b("ending", 999, 0)};
+  BehaviorSequence in_order;
+  for (const Behavior& x : sequence) in_order.push_back(&x);
+  const auto chains = arm_chains(in_order);
   ASSERT_EQ(chains.size(), 2u);
   EXPECT_EQ(chains[0].size(), 2u);
-  EXPECT_EQ(chains[1].front().name, "moving");
+  EXPECT_EQ(chains[1].front()->name, "moving");
+  EXPECT_EQ(chains[1].front(), &sequence[3]);  // the caller's behaviors, not copies
 }
 
 TEST(Executive, CompensatorShiftsTheGoals) {
