@@ -59,9 +59,8 @@ Scene two_objects() {
   return scene;
 }
 
-// `cogil bench`'s plan_us: a push of a box in front of the robot, which the right arm passes.
-void BM_PlanOneGoal(benchmark::State& state) {
-  const auto all = table4_library();
+// A push of a box in front of the robot, which the right arm passes, planned on `all`.
+void plan_push_right(benchmark::State& state, const std::vector<Behavior>& all) {
   Scene scene;
   scene.objects.push_back({"box", Vec3(40, 0, -46), Vec3(18, 18, 12), "yellow"});
   const Command command = parse_command("push the box to the right");
@@ -73,6 +72,11 @@ void BM_PlanOneGoal(benchmark::State& state) {
   }
   count_allocations(state, before);
   if (plan.decision != Decision::right) state.SkipWithError(to_string(plan.decision));
+}
+
+// `cogil bench`'s plan_us.
+void BM_PlanOneGoal(benchmark::State& state) {
+  plan_push_right(state, table4_library());
 }
 BENCHMARK(BM_PlanOneGoal)->Unit(benchmark::kMicrosecond);
 
@@ -92,17 +96,7 @@ void BM_PlanOneGoalLearnedReach(benchmark::State& state) {
       b.source = "observation";
       b.created = "2026-12-18T00:00:00Z";
     }
-  Scene scene;
-  scene.objects.push_back({"box", Vec3(40, 0, -46), Vec3(18, 18, 12), "yellow"});
-  const Command command = parse_command("push the box to the right");
-  Plan plan;
-  const long before = allocations.load();
-  for (auto _ : state) {
-    plan = plan_task(all, {}, {}, test::isac(), scene, "scene.json", command);
-    benchmark::DoNotOptimize(plan);
-  }
-  count_allocations(state, before);
-  if (plan.decision != Decision::right) state.SkipWithError(to_string(plan.decision));
+  plan_push_right(state, all);
 }
 BENCHMARK(BM_PlanOneGoalLearnedReach)->Unit(benchmark::kMicrosecond);
 
