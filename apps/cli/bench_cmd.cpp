@@ -105,12 +105,9 @@ void add_bench_command(CLI::App& app) {
     const double teach = median_us([&] { learn_behavior("reaching", reaching, {}); }, 15);
     // Table 5's DMP (eqs 71-72): 100 steps of a 3-D rollout with 10 basis functions, learned from
     // the first reaching demonstration.
-    Trajectory demonstrated;
-    for (const Sample& s : reaching.front().demonstration.samples)
-      demonstrated.push_back(s.t, s.hand, s.grip);
     DmpOptions dmp_options;
     dmp_options.basis_count = 10;
-    const Dmp dmp = learn_dmp(demonstrated, dmp_options);
+    const Dmp dmp = learn_dmp(trajectory_of(reaching.front().demonstration), dmp_options);
     RolloutSpec spec = demonstrated_spec(dmp);
     spec.dt = spec.tau / 100;
     const double dmp_us = median_us([&] { rollout(dmp, spec); }, 201);
