@@ -44,7 +44,7 @@ void add_dialogue_command(CLI::App& app) {
   struct Options {
     std::string library, scene, speak, skeleton, frames, cues, arm = "right", speaker, audio;
     int rate = kRecognizerRate;
-    bool json = false;
+    bool json = false, no_accents = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -62,6 +62,8 @@ void add_dialogue_command(CLI::App& app) {
                   "Turns spoken on an audio stream: - for stdin (WAV or raw, as cogil listen -)");
   cmd->add_option("--rate", options->rate, "Sample rate of a raw --audio stream, Hz");
   cmd->add_flag("--json", options->json, "Print one JSON document at the end");
+  cmd->add_flag("--no-accents", options->no_accents,
+                "Hear only the dictionary's own pronunciations (as cogil listen --no-accents)");
   cmd->callback([options] {
     if (options->skeleton.empty() != options->cues.empty())
       throw CLI::ValidationError("--skeleton", "--skeleton and --cues go together");
@@ -76,12 +78,13 @@ void add_dialogue_command(CLI::App& app) {
     }
     if (!options->audio.empty() && stream)
       throw CLI::ValidationError("--audio", "--audio and --cues do not go together");
-    const Speaker speaker = options->speaker.empty() ? Speaker{} : read_speaker(options->speaker);
+    Speaker speaker = options->speaker.empty() ? Speaker{} : read_speaker(options->speaker);
+    if (options->no_accents) speaker.recognizer.accents = false;
     const ListenOptions& listen_options = speaker.listen;
     // The speaker's adapted model, made when first needed (unadapted: listen()'s shared one).
     std::optional<Recognizer> adapted;
     const auto listen_to = [&](const std::string& wav) {
-      if (speaker.recognizer.mllr.empty()) return listen(wav, listen_options);
+      if (speaker.default_recognizer()) return listen(wav, listen_options);
       const Audio audio = read_utterance(wav);
       if (!adapted) adapted.emplace(speaker.recognizer);
       return understand(*adapted, audio, listen_options);

@@ -38,7 +38,7 @@ void add_listen_command(CLI::App& app) {
     std::string wav, calibrate, out, speaker;
     int rate = kRecognizerRate;
     double end_ms = VadOptions{}.end_ms;
-    bool json = false, no_runner_up = false, adapt = false, adapt_full = false;
+    bool json = false, no_runner_up = false, adapt = false, adapt_full = false, no_accents = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -63,13 +63,17 @@ void add_listen_command(CLI::App& app) {
   cmd->add_flag("--no-runner-up", options->no_runner_up,
                 "Do not look for a confusable runner-up (no \"did you say\"): about a quarter of "
                 "the time to understand");
+  cmd->add_flag("--no-accents", options->no_accents,
+                "Only the dictionary's own (General American) pronunciations, without the "
+                "variants of other accents of English");
   cmd->callback([options] {
     if (options->wav.empty() == options->calibrate.empty())
       throw CLI::ValidationError("listen", "give a WAV file, - or --calibrate DIR");
     if ((options->adapt || options->adapt_full) && options->calibrate.empty())
       throw CLI::ValidationError(options->adapt ? "--adapt" : "--adapt-full",
                                  "goes with --calibrate DIR");
-    const Speaker speaker = options->speaker.empty() ? Speaker{} : read_speaker(options->speaker);
+    Speaker speaker = options->speaker.empty() ? Speaker{} : read_speaker(options->speaker);
+    if (options->no_accents) speaker.recognizer.accents = false;
     ListenOptions listen_options = speaker.listen;
     listen_options.runner_up = !options->no_runner_up;
     if (!options->calibrate.empty()) {
@@ -78,7 +82,9 @@ void add_listen_command(CLI::App& app) {
           options->out.empty()
               ? (std::filesystem::path(options->calibrate) / "speaker.json").string()
               : options->out;
-      Recognizer recognizer;
+      RecognizerOptions unadapted;  // calibration starts from the model itself
+      unadapted.accents = speaker.recognizer.accents;
+      Recognizer recognizer(unadapted);
       const SpeakerProfile profile =
           calibrate_speaker(recognizer, recordings, listen_options,
                             options->adapt || options->adapt_full
@@ -95,7 +101,7 @@ void add_listen_command(CLI::App& app) {
     }
     if (options->wav != "-") {
       ListenResult result;
-      if (speaker.recognizer.mllr.empty()) {
+      if (speaker.default_recognizer()) {
         result = listen(options->wav, listen_options);
       } else {
         const Audio audio = read_utterance(options->wav);  // bad input before the model loads

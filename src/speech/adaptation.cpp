@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/read_file.h"
+#include "speech/pronunciation.h"
 #include "speech/speaker.h"
 #include "speech/wav.h"
 
@@ -68,12 +69,17 @@ std::map<std::string, std::string> feature_parameters(const fs::path& file) {
   return params;
 }
 
-// The lines of the full dictionary for `entries` ("the(2) DH IY").
+// The lines for `entries` ("the(2) DH IY") as the recogniser's dictionary has them: the full
+// dictionary's and the accent variants after them (grammar_dictionary).
 std::string dictionary_lines(const fs::path& dict, const std::vector<AdaptationSentence>& all) {
   std::map<std::string, std::string> wanted;
+  std::vector<std::string> words;
   for (const AdaptationSentence& s : all)
-    for (const std::string& e : s.entries) wanted[e];
-  std::istringstream in(file_contents(dict).value_or(""));
+    for (const std::string& e : s.entries) {
+      wanted[e];
+      words.push_back(e.substr(0, e.find('(', 1)));
+    }
+  std::istringstream in(grammar_dictionary(file_contents(dict).value_or(""), words, true));
   for (std::string line; std::getline(in, line);) {
     const auto it = wanted.find(line.substr(0, line.find_first_of(" \t")));
     if (it != wanted.end()) it->second = line;

@@ -19,6 +19,7 @@
 
 #include "core/read_file.h"
 #include "speech/jsgf.h"
+#include "speech/pronunciation.h"
 
 namespace cogil {
 namespace {
@@ -95,21 +96,17 @@ fs::path temporary_path(const std::string& extension) {
          ("cogil-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + extension);
 }
 
-// The grammar's words (every pronunciation) in a temporary dictionary: PocketSphinx then loads
-// 60 entries instead of 135 000. Throws naming the first word the full dictionary lacks. Fills
-// `phones` with the number of phones of each entry.
+// The grammar's words (every pronunciation, and with `accents` the variants of
+// grammar_dictionary) in a temporary dictionary: PocketSphinx then loads a few hundred entries
+// instead of 135 000. Throws naming the first word the full dictionary lacks. Fills `phones` with
+// the number of phones of each entry.
 fs::path small_dictionary(const fs::path& full_dict, const std::vector<std::string>& words,
-                          std::unordered_map<std::string, int>& phones) {
-  const std::unordered_set<std::string_view> wanted(words.begin(), words.end());
+                          bool accents, std::unordered_map<std::string, int>& phones) {
+  const std::string text = grammar_dictionary(read_file(full_dict), words, accents);
   std::unordered_set<std::string_view> found;
-  std::string text;
-  const std::string full = read_file(full_dict);
-  for_each_entry(full, [&](std::string_view word, std::string_view line) {
-    if (wanted.count(word)) {
-      found.insert(word);
-      (text += line) += '\n';
-      phones[std::string(line.substr(0, line.find_first_of(" \t")))] = phone_count(line);
-    }
+  for_each_entry(text, [&](std::string_view word, std::string_view line) {
+    found.insert(word);
+    phones[std::string(line.substr(0, line.find_first_of(" \t")))] = phone_count(line);
   });
   for (const std::string& w : words)
     if (!found.count(w))
@@ -211,6 +208,7 @@ struct Recognizer::Decoder {
   // choose_both() runs both at once.
   ps_decoder_t* choice[2] = {nullptr, nullptr};
   bool retry = true;
+  bool accents = true;
   std::unordered_map<std::string, int> phone_counts;  // dictionary entry -> its phones
   ~Decoder() {
     if (grammar) ps_free(grammar);
@@ -222,6 +220,7 @@ struct Recognizer::Decoder {
 };
 
 Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<Decoder>()) {
+  decoder_->accents = options.accents;
   const fs::path dir = options.model_dir;
   const fs::path hmm = dir / "en-us", full_dict = dir / "cmudict-en-us.dict";
   if (!fs::exists(hmm / "mdef"))
@@ -230,7 +229,8 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
   std::optional<TemporaryFile> dict;
   if (options.jsgf.empty()) {
     options.jsgf = command_jsgf();
-    dict.emplace(small_dictionary(full_dict, grammar_words(), decoder_->phone_counts));
+    dict.emplace(
+        small_dictionary(full_dict, grammar_words(), options.accents, decoder_->phone_counts));
   }
   const std::string dict_path = dict ? dict->path.string() : full_dict.string();
   // Beams wider than PocketSphinx's defaults (1e-48, 7e-29, 1e-48): with those, a long sentence
@@ -287,6 +287,10 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
 }
 
 Recognizer::~Recognizer() = default;
+
+bool Recognizer::accents() const {
+  return decoder_->accents;
+}
 Recognizer::Recognizer(Recognizer&&) noexcept = default;
 Recognizer& Recognizer::operator=(Recognizer&&) noexcept = default;
 

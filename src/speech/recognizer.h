@@ -26,6 +26,9 @@ struct RecognizerOptions {
   // When the grammar pass finds no sentence, it is decoded again with its beams this many times
   // wider (1: no retry). choose() uses these beams too.
   double retry_widening = 1e20;
+  // The grammar's words also in the pronunciations of other accents (pronunciation.h); only
+  // for the default grammar (`jsgf` empty).
+  bool accents = true;
 };
 
 // One word of the grammar's best sentence. Scores are acoustic log-likelihoods in nats.
@@ -102,6 +105,8 @@ class Recognizer {
   std::pair<std::optional<Choice>, std::optional<Choice>> choose_both(
       std::span<const std::int16_t> samples_16k, const std::vector<std::string>& first,
       const std::vector<std::string>& second);
+
+  bool accents() const;  // RecognizerOptions::accents it was made with
 
  private:
   struct Decoder;

@@ -109,6 +109,7 @@ SpeakerProfile calibrate_speaker(Recognizer& recognizer,
                                  const std::optional<MllrOptions>& adapt) {
   SpeakerProfile profile;
   profile.options = base;
+  profile.accents = recognizer.accents();
   if (recordings.empty()) return profile;  // nothing to measure: the defaults stay
   std::vector<Audio> audio;
   for (const CalibrationRecording& r : recordings) audio.push_back(read_utterance(r.wav));
@@ -124,6 +125,7 @@ SpeakerProfile calibrate_speaker(Recognizer& recognizer,
       throw_input_error(fs::path(recordings.front().wav).parent_path().string(), "", "",
                         "has no recording that aligns to its sentence: nothing to adapt to");
     RecognizerOptions options;
+    options.accents = recognizer.accents();
     options.mllr = profile.mllr = estimate_mllr(options.model_dir, sentences, *adapt);
     adapted.emplace(options);
   }
@@ -156,6 +158,7 @@ Json to_json(const SpeakerProfile& p) {
   Json json = {{"max_normalized_gap", p.options.max_normalized_gap},
                {"confirm_margin", p.options.confirm_margin},
                {"normalized_gap_median", p.normalized_gap_median},
+               {"accents", p.accents},
                {"sentences", sentences}};
   if (!p.mllr.empty()) json["mllr"] = p.mllr;
   return json;
@@ -178,6 +181,7 @@ Speaker read_speaker(const std::string& path) {
     root.at("max_normalized_gap")
         .fail("is above the largest a calibration sets (" +
               std::to_string(ListenOptions{}.max_normalized_gap + kMaxGapRaise) + ")");
+  if (json.contains("accents")) speaker.recognizer.accents = root.at("accents").boolean();
   if (json.contains("mllr")) speaker.recognizer.mllr = mllr_transform(root.at("mllr"));
   return speaker;
 }

@@ -33,7 +33,8 @@ struct CalibratedSentence {
 
 struct SpeakerProfile {
   ListenOptions options;
-  std::string mllr;  // the speaker's MLLR transform; "" when the model was not adapted
+  std::string mllr;     // the speaker's MLLR transform; "" when the model was not adapted
+  bool accents = true;  // measured with the accent variants' dictionary (RecognizerOptions)
   double normalized_gap_median = 0;  // over the speaker's known sentences
   std::vector<CalibratedSentence> sentences;
 };
@@ -65,6 +66,8 @@ void write_speaker_profile(const std::string& path, const SpeakerProfile& profil
 struct Speaker {
   ListenOptions listen;
   RecognizerOptions recognizer;
+  // listen()'s shared recogniser serves this speaker: no transform, the default dictionary.
+  bool default_recognizer() const { return recognizer.mllr.empty() && recognizer.accents; }
 };
 Speaker read_speaker(const std::string& path);
 

@@ -159,6 +159,26 @@ TEST(ListenCli, CalibrationWritesAProfileThatListenAndTheDialogueUse) {
                                  (dir / "me/speaker.json") + " --json");
   ASSERT_EQ(heard.status, 0) << heard.err;
   EXPECT_EQ(json::parse(heard.out)["parsed"]["goal"], "pushing left") << heard.out;
+  // The profile says whether the accent variants were heard; without them (the profile's
+  // "accents": false, or --no-accents) the command is still understood.
+  EXPECT_EQ(profile["accents"], true);
+  json plain = profile;
+  plain["accents"] = false;
+  write_file(dir / "plain.json", plain.dump());
+  for (const std::string& args :
+       {"listen " + (dir / "left.wav") + " --speaker " + (dir / "plain.json") + " --json",
+        "listen " + (dir / "left.wav") + " --no-accents --no-runner-up --json"}) {
+    const CliRun r = run_cogil(args);
+    ASSERT_EQ(r.status, 0) << args << ": " << r.err;
+    EXPECT_EQ(json::parse(r.out)["parsed"]["goal"], "pushing left") << args << ": " << r.out;
+  }
+  plain["accents"] = "yes";
+  write_file(dir / "bad_accents.json", plain.dump());
+  const CliRun no_bool =
+      run_cogil("listen " + (dir / "left.wav") + " --speaker " + (dir / "bad_accents.json"));
+  EXPECT_EQ(no_bool.status, 2) << no_bool.err;
+  EXPECT_EQ(std::count(no_bool.err.begin(), no_bool.err.end(), '\n'), 1) << no_bool.err;
+  EXPECT_NE(no_bool.err.find("accents"), std::string::npos) << no_bool.err;
 
   json wide = profile;
   wide["confirm_margin"] = 1e6;

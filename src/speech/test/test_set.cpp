@@ -148,6 +148,16 @@ const std::vector<SynthVoice>& held_out_voices() {
   return voices;
 }
 
+const std::vector<SynthVoice>& accent_voices() {
+  using S = SynthVoice::Synthesizer;
+  static const std::vector<SynthVoice> voices = {
+      {S::espeak, "en-us+m1", 160, 50},       {S::espeak, "en-us+f2", 145, 65},
+      {S::espeak, "en-us-nyc", 165, 50},      {S::espeak, "en-gb-scotland", 140, 45},
+      {S::espeak, "en-gb-x-rp", 155, 50},     {S::espeak, "en-gb-x-gbclan", 150, 55},
+      {S::espeak, "en-gb-x-gbcwmd", 145, 40}, {S::espeak, "en-029", 150, 50}};
+  return voices;
+}
+
 std::string spoken_wav(const std::string& text, const SynthVoice& voice, bool noisy) {
   const std::string key = voice.label() + "|" + std::to_string(voice.pitch) + "|" + text;
   const std::string clean =

@@ -38,6 +38,10 @@ struct SynthVoice {
 // The voices the acceptance thresholds are calibrated on, and voices and speeds they never see.
 const std::vector<SynthVoice>& calibration_voices();
 const std::vector<SynthVoice>& held_out_voices();
+// A third set, used by nothing that chose a threshold or a rule: espeak-ng's accents of England,
+// Scotland, the Caribbean and New York and two more American voices (README "Speech", accent
+// variants).
+const std::vector<SynthVoice>& accent_voices();
 
 // The WAV of `text` in `voice` at 22050 Hz, clean or with a small room's echo and pink noise at
 // 15 dB SNR (measured over the speech's loud frames), synthesized on first use.
