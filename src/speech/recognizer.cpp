@@ -287,12 +287,12 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
 }
 
 Recognizer::~Recognizer() = default;
+Recognizer::Recognizer(Recognizer&&) noexcept = default;
+Recognizer& Recognizer::operator=(Recognizer&&) noexcept = default;
 
 bool Recognizer::accents() const {
   return decoder_->accents;
 }
-Recognizer::Recognizer(Recognizer&&) noexcept = default;
-Recognizer& Recognizer::operator=(Recognizer&&) noexcept = default;
 
 Decoding Recognizer::decode(std::span<const std::int16_t> samples, const std::string& sentence) {
   const auto start = std::chrono::steady_clock::now();
