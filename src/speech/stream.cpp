@@ -59,7 +59,8 @@ AudioStream::AudioStream(std::istream& in, std::string name, int raw_rate)
     throw_input_error(name_, "--rate", std::to_string(raw_rate) + " Hz",
                       "is out of range; expected " + std::to_string(kMinSampleRate) + " to " +
                           std::to_string(kMaxSampleRate) + " Hz");
-  format_ = {1, raw_rate};
+  format_ = PcmFormat{};  // 16-bit mono
+  format_.sample_rate = raw_rate;
   pending_ = head + read_bytes(in_, kSniffBytes - head.size());
   if (pending_.empty()) throw_input_error(name_, "", "", "is empty (no audio)");
   if (looks_like_text(pending_))
@@ -69,7 +70,7 @@ AudioStream::AudioStream(std::istream& in, std::string name, int raw_rate)
 }
 
 bool AudioStream::read(std::size_t frames, std::vector<std::int16_t>& out) {
-  const std::size_t frame_bytes = 2u * static_cast<std::size_t>(format_.channels);
+  const auto frame_bytes = static_cast<std::size_t>(format_.frame_bytes());
   const std::size_t want = frames * frame_bytes;
   bytes_ = std::move(pending_);
   pending_.clear();
@@ -79,15 +80,7 @@ bool AudioStream::read(std::size_t frames, std::vector<std::int16_t>& out) {
     bytes_.resize(want);
   }
   const std::size_t got = bytes_.size() / frame_bytes;  // a cut-off last frame is dropped
-  for (std::size_t i = 0; i < got; ++i) {
-    int sum = 0;
-    for (std::size_t c = 0; c < static_cast<std::size_t>(format_.channels); ++c) {
-      const std::size_t at = i * frame_bytes + 2 * c;
-      sum += static_cast<std::int16_t>(static_cast<unsigned char>(bytes_[at]) |
-                                       static_cast<unsigned char>(bytes_[at + 1]) << 8);
-    }
-    out.push_back(static_cast<std::int16_t>(sum / format_.channels));
-  }
+  append_mono(format_, bytes_.data(), got, out);
   return got == frames;
 }
 

@@ -1,5 +1,6 @@
 // speech: audio arriving on a byte stream (standard input, a pipe from arecord): a WAV stream
-// whose data runs to the end of the stream, or headerless 16-bit little-endian mono PCM.
+// (any format read_wav reads) whose data runs to the end of the stream, or headerless 16-bit
+// little-endian mono PCM.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +23,7 @@ class AudioStream {
 
   int sample_rate() const { return format_.sample_rate; }
   bool is_wav() const { return wav_; }
-  // Appends up to `frames` mono samples (stereo averaged) to `out`; false at the end of the
+  // Appends up to `frames` mono samples (the channels averaged) to `out`; false at the end of the
   // stream. Blocks until that many arrive or the stream ends.
   bool read(std::size_t frames, std::vector<std::int16_t>& out);
 

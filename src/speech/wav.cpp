@@ -1,6 +1,9 @@
 #include "speech/wav.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "core/error.h"
@@ -10,6 +13,9 @@ namespace cogil {
 namespace {
 
 constexpr std::uint16_t kFormatPcm = 1;
+constexpr std::uint16_t kFormatFloat = 3;
+constexpr std::uint16_t kFormatALaw = 6;
+constexpr std::uint16_t kFormatMuLaw = 7;
 constexpr std::uint16_t kFormatExtensible = 0xFFFE;
 
 std::uint32_t u32(const std::string& b, std::size_t at) {
@@ -20,30 +26,58 @@ std::uint16_t u16(const std::string& b, std::size_t at) {
                                     static_cast<unsigned char>(b[at + 1]) << 8);
 }
 
-struct Format {
-  std::uint16_t tag = 0, channels = 0, bits = 0;
-  std::uint32_t rate = 0;
-};
+// G.711's expansions (ITU-T G.711 tables 1 and 2) to 16-bit linear values.
+int mu_law(unsigned char code) {
+  const int u = ~code & 0xFF;
+  const int magnitude = (((u & 0x0F) << 3) + 0x84) << ((u >> 4) & 7);
+  return u & 0x80 ? 0x84 - magnitude : magnitude - 0x84;
+}
+int a_law(unsigned char code) {
+  const int a = code ^ 0x55;
+  const int exponent = (a >> 4) & 7, mantissa = a & 0x0F;
+  const int magnitude =
+      exponent == 0 ? (mantissa << 4) + 8 : ((mantissa << 4) + 0x108) << (exponent - 1);
+  return a & 0x80 ? magnitude : -magnitude;
+}
 
-Format parse_format(const std::string& b, std::size_t at, std::uint32_t size,
-                    const std::string& path) {
-  if (size < 16)
-    throw_input_error(path, "fmt chunk", std::to_string(size) + " bytes", "is too short");
-  Format f{u16(b, at), u16(b, at + 2), u16(b, at + 14), u32(b, at + 4)};
-  if (f.tag == kFormatExtensible && size >= 26) f.tag = u16(b, at + 24);  // the sub-format GUID
-  if (f.tag != kFormatPcm)
-    throw_input_error(path, "format", "tag " + std::to_string(f.tag),
-                      "is not supported; expected PCM (tag 1)");
-  if (f.bits != 16)
-    throw_input_error(path, "bits per sample", std::to_string(f.bits),
-                      "is not supported; expected 16");
-  if (f.channels < 1 || f.channels > 2)
-    throw_input_error(path, "channels", std::to_string(f.channels),
-                      "is not supported; expected 1 or 2");
-  if (f.rate < kMinSampleRate || f.rate > kMaxSampleRate)
-    throw_input_error(path, "sample rate", std::to_string(f.rate) + " Hz",
-                      "is not supported; expected 4000 to 192000 Hz");
-  return f;
+// One sample of `f` at `p`, on the 16-bit scale.
+int sample_16(const PcmFormat& f, const unsigned char* p) {
+  using E = PcmFormat::Encoding;
+  switch (f.encoding) {
+    case E::a_law:
+      return a_law(p[0]);
+    case E::mu_law:
+      return mu_law(p[0]);
+    case E::ieee_float: {
+      double v = 0;
+      if (f.bytes_per_sample == 4) {
+        float x;
+        std::memcpy(&x, p, 4);
+        v = x;
+      } else {
+        std::memcpy(&v, p, 8);
+      }
+      if (!(v == v)) return 0;
+      return static_cast<int>(std::lround(std::clamp(v * 32768.0, -32768.0, 32767.0)));
+    }
+    case E::pcm:
+      break;
+  }
+  switch (f.bytes_per_sample) {
+    case 1:
+      return (p[0] - 128) * 256;
+    case 2:
+      return static_cast<std::int16_t>(p[0] | p[1] << 8);
+    case 3:
+      return static_cast<std::int32_t>(static_cast<std::uint32_t>(p[0]) << 8 |
+                                       static_cast<std::uint32_t>(p[1]) << 16 |
+                                       static_cast<std::uint32_t>(p[2]) << 24) >>
+             16;
+    default:
+      return static_cast<std::int32_t>(p[0] | p[1] << 8 | p[2] << 16 |
+                                       static_cast<std::uint32_t>(p[3]) << 24) >>
+             16;
+  }
 }
 
 std::string seconds_text(double s) {
@@ -60,9 +94,63 @@ std::uint32_t little_endian_u32(const std::string& b, std::size_t at) {
   return v;
 }
 
-PcmFormat parse_pcm_format(const std::string& fmt_chunk, const std::string& where) {
-  const Format f = parse_format(fmt_chunk, 0, static_cast<std::uint32_t>(fmt_chunk.size()), where);
-  return {f.channels, static_cast<int>(f.rate)};
+PcmFormat parse_pcm_format(const std::string& b, const std::string& where) {
+  using E = PcmFormat::Encoding;
+  const std::size_t size = b.size();
+  if (size < 16)
+    throw_input_error(where, "fmt chunk", std::to_string(size) + " bytes", "is too short");
+  std::uint16_t tag = u16(b, 0);
+  const std::uint16_t channels = u16(b, 2), bits = u16(b, 14);
+  const std::uint32_t rate = u32(b, 4);
+  if (tag == kFormatExtensible && size >= 26) tag = u16(b, 24);  // the sub-format GUID
+  PcmFormat f;
+  const auto expect_bits = [&](std::initializer_list<int> allowed, const char* kind) {
+    if (std::find(allowed.begin(), allowed.end(), bits) == allowed.end())
+      throw_input_error(where, "bits per sample", std::to_string(bits),
+                        std::string("is not supported; expected ") + kind);
+  };
+  switch (tag) {
+    case kFormatPcm:
+      f.encoding = E::pcm;
+      expect_bits({8, 16, 24, 32}, "8, 16, 24 or 32 for PCM");
+      break;
+    case kFormatFloat:
+      f.encoding = E::ieee_float;
+      expect_bits({32, 64}, "32 or 64 for IEEE float");
+      break;
+    case kFormatALaw:
+    case kFormatMuLaw:
+      f.encoding = tag == kFormatALaw ? E::a_law : E::mu_law;
+      expect_bits({8}, "8 for G.711");
+      break;
+    default:
+      throw_input_error(where, "format", "tag " + std::to_string(tag),
+                        "is not supported; expected PCM (1), IEEE float (3), A-law (6) or "
+                        "mu-law (7)");
+  }
+  f.bytes_per_sample = bits / 8;
+  if (channels < 1 || channels > kMaxChannels)
+    throw_input_error(where, "channels", std::to_string(channels),
+                      "is not supported; expected 1 to " + std::to_string(kMaxChannels));
+  f.channels = channels;
+  if (rate < kMinSampleRate || rate > kMaxSampleRate)
+    throw_input_error(where, "sample rate", std::to_string(rate) + " Hz",
+                      "is not supported; expected 4000 to 192000 Hz");
+  f.sample_rate = static_cast<int>(rate);
+  return f;
+}
+
+void append_mono(const PcmFormat& format, const char* bytes, std::size_t frames,
+                 std::vector<std::int16_t>& out) {
+  const auto* p = reinterpret_cast<const unsigned char*>(bytes);
+  const auto frame = static_cast<std::size_t>(format.frame_bytes());
+  out.reserve(out.size() + frames);
+  for (std::size_t i = 0; i < frames; ++i, p += frame) {
+    long sum = 0;
+    for (int c = 0; c < format.channels; ++c)
+      sum += sample_16(format, p + static_cast<std::size_t>(c * format.bytes_per_sample));
+    out.push_back(static_cast<std::int16_t>(sum / format.channels));
+  }
 }
 
 Audio read_wav(const std::string& path, double max_seconds) {
@@ -80,7 +168,7 @@ Audio read_wav(const std::string& path, double max_seconds) {
   const std::string header = read(12);
   if (header.size() < 12 || header.compare(0, 4, "RIFF") != 0 || header.compare(8, 4, "WAVE") != 0)
     throw_input_error(path, "", "", "is not a WAV file (no RIFF/WAVE header)");
-  Format format;
+  PcmFormat format;
   bool have_format = false;
   for (std::size_t at = 12; at + 8 <= file_size;) {
     const std::string chunk = read(8);
@@ -90,26 +178,21 @@ Audio read_wav(const std::string& path, double max_seconds) {
     if (id == "fmt ") {
       const std::string body = read(available);
       if (available < size) throw_input_error(path, "fmt chunk", "", "is truncated");
-      format = parse_format(body, 0, size, path);
+      format = parse_pcm_format(body, path);
       have_format = true;
     } else if (id == "data") {
       if (!have_format) throw_input_error(path, "data chunk", "", "comes before the fmt chunk");
-      const std::size_t frames = available / (2u * format.channels);
+      const auto frame = static_cast<std::size_t>(format.frame_bytes());
+      const std::size_t frames = available / frame;
       if (frames == 0) throw_input_error(path, "data chunk", "", "has no samples");
-      const double seconds = static_cast<double>(frames) / format.rate;
+      const double seconds = static_cast<double>(frames) / format.sample_rate;
       if (seconds > max_seconds)
         throw_input_error(path, "length", seconds_text(seconds),
                           "is over the limit of " + seconds_text(max_seconds));
-      const std::string body = read(frames * 2u * format.channels);
+      const std::string body = read(frames * frame);
       Audio audio;
-      audio.sample_rate = static_cast<int>(format.rate);
-      audio.samples.resize(frames);
-      for (std::size_t i = 0; i < frames; ++i) {
-        int sum = 0;
-        for (std::size_t c = 0; c < format.channels; ++c)
-          sum += static_cast<std::int16_t>(u16(body, 2 * (i * format.channels + c)));
-        audio.samples[i] = static_cast<std::int16_t>(sum / format.channels);
-      }
+      audio.sample_rate = format.sample_rate;
+      append_mono(format, body.data(), body.size() / frame, audio.samples);
       return audio;
     }
     // Chunks are padded to even sizes. In 64 bits: 8 + size in 32 wrapped to 0 for a size near

@@ -128,15 +128,20 @@ TEST(Live, StreamsThatAreNotAudioOrAtARateOutOfRangeAreBadInput) {
   }
   std::istringstream riff(std::string("RIFF\x10\0\0\0WAVX", 12));
   EXPECT_THROW(AudioStream(riff, "stdin"), InputError);
-  // A WAV header of 8-bit samples.
+  // A WAV header of 12-bit samples (8-bit ones are read: speech/wav.h).
   std::string header(44, '\0');
   const std::string path = scratch_dir() + "/header8.wav";
   write_wav(path, {std::vector<std::int16_t>(2, 0), 16000});
   std::ifstream f(path, std::ios::binary);
   f.read(header.data(), 44);
-  header[34] = 8;
-  std::istringstream eight(header);
-  EXPECT_THROW(AudioStream(eight, "stdin"), InputError);
+  header[34] = 12;
+  std::istringstream twelve(header);
+  try {
+    AudioStream s(twelve, "stdin");
+    ADD_FAILURE() << "12 bits accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bits per sample: 12"), std::string::npos) << e.what();
+  }
 }
 
 // What the detector announces (Segmenter::tentative) and closes over `stream`, fed 10 ms at a
