@@ -77,7 +77,7 @@ std::string dictionary_lines(const fs::path& dict, const std::vector<AdaptationS
   for (const AdaptationSentence& s : all)
     for (const std::string& e : s.entries) {
       wanted[e];
-      words.push_back(e.substr(0, e.find('(', 1)));
+      words.emplace_back(dictionary_word(e));
     }
   std::istringstream in(grammar_dictionary(file_contents(dict).value_or(""), words, true));
   for (std::string line; std::getline(in, line);) {

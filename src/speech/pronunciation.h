@@ -29,9 +29,13 @@ std::vector<std::string> apply_accent_rule(AccentRule rule, std::string_view spe
 std::vector<std::vector<std::string>> accent_variants(std::string_view spelling,
                                                       const std::vector<std::string>& phones);
 
+// The word an entry of the dictionary spells: "the(2)" -> "the".
+std::string_view dictionary_word(std::string_view entry);
+
 // The dictionary lines ("the(2) DH IY") of `words` in `dictionary` (CMUdict's text), in the
-// dictionary's order, each word's variants (with `accents`) after its own entries and numbered
-// on from them ("box(2) B AO K S"). The words the dictionary lacks are left out.
+// dictionary's order and as it writes them, each word's variants (with `accents`) after its own
+// entries and numbered on from the highest of them ("box(2) B AO K S"). The words the dictionary
+// lacks are left out.
 std::string grammar_dictionary(const std::string& dictionary, const std::vector<std::string>& words,
                                bool accents);
 

@@ -44,10 +44,8 @@ bool is_word(const std::string& w) {  // not silence, a filler or a null transit
   return !w.empty() && w[0] != '<' && w[0] != '[' && w[0] != '+' && w != "(NULL)";
 }
 
-std::string_view base_word(std::string_view entry) {  // "the(2) DH IY" -> "the"
-  entry = entry.substr(0, entry.find_first_of(" \t"));
-  const auto paren = entry.find('(');
-  return paren == 0 || paren == std::string_view::npos ? entry : entry.substr(0, paren);
+std::string_view base_word(std::string_view line) {  // "the(2) DH IY" -> "the"
+  return dictionary_word(line.substr(0, line.find_first_of(" \t")));
 }
 
 std::string read_file(const fs::path& path) {
@@ -97,7 +95,7 @@ fs::path temporary_path(const std::string& extension) {
 }
 
 // The grammar's words (every pronunciation, and with `accents` the variants of
-// grammar_dictionary) in a temporary dictionary: PocketSphinx then loads a few hundred entries
+// grammar_dictionary) in a temporary dictionary: PocketSphinx then loads about a hundred entries
 // instead of 135 000. Throws naming the first word the full dictionary lacks. Fills `phones` with
 // the number of phones of each entry.
 fs::path small_dictionary(const fs::path& full_dict, const std::vector<std::string>& words,
@@ -220,7 +218,7 @@ struct Recognizer::Decoder {
 };
 
 Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<Decoder>()) {
-  decoder_->accents = options.accents;
+  decoder_->accents = options.accents && options.jsgf.empty();  // the variants: default grammar
   const fs::path dir = options.model_dir;
   const fs::path hmm = dir / "en-us", full_dict = dir / "cmudict-en-us.dict";
   if (!fs::exists(hmm / "mdef"))

@@ -106,7 +106,9 @@ class Recognizer {
       std::span<const std::int16_t> samples_16k, const std::vector<std::string>& first,
       const std::vector<std::string>& second);
 
-  bool accents() const;  // RecognizerOptions::accents it was made with
+  // Whether its dictionary holds the accent variants (RecognizerOptions::accents, with the
+  // default grammar).
+  bool accents() const;
 
  private:
   struct Decoder;

@@ -1,6 +1,7 @@
 #include "speech/wav.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -39,6 +40,9 @@ int a_law(unsigned char code) {
       exponent == 0 ? (mantissa << 4) + 8 : ((mantissa << 4) + 0x108) << (exponent - 1);
   return a & 0x80 ? magnitude : -magnitude;
 }
+
+static_assert(std::endian::native == std::endian::little,
+              "floats are read as the file stores them");
 
 // One sample of `f` at `p`, on the 16-bit scale.
 int sample_16(const PcmFormat& f, const unsigned char* p) {
@@ -102,7 +106,12 @@ PcmFormat parse_pcm_format(const std::string& b, const std::string& where) {
   std::uint16_t tag = u16(b, 0);
   const std::uint16_t channels = u16(b, 2), bits = u16(b, 14);
   const std::uint32_t rate = u32(b, 4);
-  if (tag == kFormatExtensible && size >= 26) tag = u16(b, 24);  // the sub-format GUID
+  if (tag == kFormatExtensible) {
+    if (size < 26)
+      throw_input_error(where, "fmt chunk", std::to_string(size) + " bytes",
+                        "is too short for WAVE_FORMAT_EXTENSIBLE (its sub-format at byte 24)");
+    tag = u16(b, 24);  // the sub-format GUID's first two bytes
+  }
   PcmFormat f;
   const auto expect_bits = [&](std::initializer_list<int> allowed, const char* kind) {
     if (std::find(allowed.begin(), allowed.end(), bits) == allowed.end())
@@ -137,6 +146,11 @@ PcmFormat parse_pcm_format(const std::string& b, const std::string& where) {
     throw_input_error(where, "sample rate", std::to_string(rate) + " Hz",
                       "is not supported; expected 4000 to 192000 Hz");
   f.sample_rate = static_cast<int>(rate);
+  if (const std::uint16_t align = u16(b, 12); align != f.frame_bytes())
+    throw_input_error(where, "block align", std::to_string(align),
+                      "does not match " + std::to_string(channels) + " channels of " +
+                          std::to_string(bits) + " bits (" + std::to_string(f.frame_bytes()) +
+                          " bytes)");
   return f;
 }
 
@@ -144,7 +158,6 @@ void append_mono(const PcmFormat& format, const char* bytes, std::size_t frames,
                  std::vector<std::int16_t>& out) {
   const auto* p = reinterpret_cast<const unsigned char*>(bytes);
   const auto frame = static_cast<std::size_t>(format.frame_bytes());
-  out.reserve(out.size() + frames);
   for (std::size_t i = 0; i < frames; ++i, p += frame) {
     long sum = 0;
     for (int c = 0; c < format.channels; ++c)

@@ -77,5 +77,18 @@ TEST(Pronunciation, TheGrammarDictionaryKeepsEveryEntryAndNumbersVariantsAfter) 
   EXPECT_EQ(grammar_dictionary(cmudict, {"nosuchwordhere"}, true), "");
 }
 
+// Each word's own lines first and as written, then its variants numbered on from its highest
+// entry without a gap (a dictionary may skip numbers).
+TEST(Pronunciation, VariantsAreNumberedOnFromTheWordsHighestEntry) {
+  const std::string dictionary =
+      "block B L AA K\nbox B AA K S\nbox(3) B AA K S IH Z\ngrasp G R AE S P\n";
+  EXPECT_EQ(grammar_dictionary(dictionary, {"box", "grasp"}, true),
+            "box B AA K S\nbox(3) B AA K S IH Z\nbox(4) B AO K S\nbox(5) B AO K S IH Z\n"
+            "grasp G R AE S P\ngrasp(2) G R AA S P\n");
+  EXPECT_EQ(grammar_dictionary(dictionary, {"box"}, false), "box B AA K S\nbox(3) B AA K S IH Z\n");
+  EXPECT_EQ(dictionary_word("the(2)"), "the");
+  EXPECT_EQ(dictionary_word("(paren"), "(paren");
+}
+
 }  // namespace
 }  // namespace cogil

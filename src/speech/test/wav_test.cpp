@@ -269,6 +269,12 @@ TEST(Wav, BadFilesAreInputErrorsNamingTheFile) {
   expect_input_error(file("adpcm.wav"), "format: tag 2 is not supported");
   write_bytes(file("many.wav"), wav_bytes(1, 33, 16000, 16, std::string(66, '\0')));
   expect_input_error(file("many.wav"), "channels: 33 is not supported");
+  std::string misaligned = wav_bytes(1, 2, 16000, 16, std::string(8, '\0'));
+  misaligned[32] = 3;  // block align 3 for two 16-bit channels
+  write_bytes(file("misaligned.wav"), misaligned);
+  expect_input_error(file("misaligned.wav"), "block align: 3 does not match 2 channels of 16 bits");
+  write_bytes(file("short_ext.wav"), wav_bytes(0xFFFE, 1, 16000, 16, std::string(4, '\0')));
+  expect_input_error(file("short_ext.wav"), "fmt chunk: 16 bytes is too short for WAVE_FORMAT_EXT");
   write_bytes(file("no_channels.wav"), wav_bytes(1, 0, 16000, 16, std::string(4, '\0')));
   expect_input_error(file("no_channels.wav"), "channels: 0 is not supported");
   write_bytes(file("no_samples.wav"), wav_bytes(1, 1, 16000, 16, ""));
