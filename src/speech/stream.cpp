@@ -55,6 +55,11 @@ AudioStream::AudioStream(std::istream& in, std::string name, int raw_rate)
       }
     }
   }
+  if (const std::string kind = audio_container(head, false); !kind.empty())
+    throw_input_error(name_, "", "",
+                      "is " + kind +
+                          ", not a WAV stream or raw 16-bit PCM: convert it first (sox "
+                          "or ffmpeg)");
   if (raw_rate < kMinSampleRate || raw_rate > kMaxSampleRate)
     throw_input_error(name_, "--rate", std::to_string(raw_rate) + " Hz",
                       "is out of range; expected " + std::to_string(kMinSampleRate) + " to " +

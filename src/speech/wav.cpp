@@ -98,6 +98,20 @@ std::uint32_t little_endian_u32(const std::string& b, std::size_t at) {
   return v;
 }
 
+std::string audio_container(const std::string& head, bool mp3_frames) {
+  const auto starts = [&](std::string_view magic) { return head.rfind(magic, 0) == 0; };
+  if (starts("fLaC")) return "FLAC audio";
+  if (starts("OggS")) return "Ogg audio";
+  if (starts("ID3") ||
+      (mp3_frames && head.size() >= 2 && static_cast<unsigned char>(head[0]) == 0xFF &&
+       (static_cast<unsigned char>(head[1]) & 0xE0) == 0xE0))
+    return "MP3 audio";
+  if (starts("RF64")) return "an RF64 (64-bit) WAV file";
+  if (starts("FORM")) return "AIFF audio";
+  if (head.size() >= 8 && head.compare(4, 4, "ftyp") == 0) return "MP4/M4A audio";
+  return "";
+}
+
 PcmFormat parse_pcm_format(const std::string& b, const std::string& where) {
   using E = PcmFormat::Encoding;
   const std::size_t size = b.size();
@@ -179,8 +193,13 @@ Audio read_wav(const std::string& path, double max_seconds) {
     return bytes;
   };
   const std::string header = read(12);
-  if (header.size() < 12 || header.compare(0, 4, "RIFF") != 0 || header.compare(8, 4, "WAVE") != 0)
-    throw_input_error(path, "", "", "is not a WAV file (no RIFF/WAVE header)");
+  if (header.size() < 12 || header.compare(0, 4, "RIFF") != 0 ||
+      header.compare(8, 4, "WAVE") != 0) {
+    const std::string kind = audio_container(header, true);
+    throw_input_error(path, "", "",
+                      kind.empty() ? "is not a WAV file (no RIFF/WAVE header)"
+                                   : "is " + kind + ", not WAV: convert it first (sox or ffmpeg)");
+  }
   PcmFormat format;
   bool have_format = false;
   for (std::size_t at = 12; at + 8 <= file_size;) {

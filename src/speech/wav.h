@@ -53,6 +53,11 @@ PcmFormat parse_pcm_format(const std::string& fmt_chunk, const std::string& wher
 void append_mono(const PcmFormat& format, const char* bytes, std::size_t frames,
                  std::vector<std::int16_t>& out);
 
+// What audio a file or stream that is not RIFF/WAVE holds, by its first bytes ("FLAC audio",
+// "MP3 audio", ...; "" if none known). `mp3_frames`: also a bare MP3 frame's sync bits, which raw
+// PCM may start with (streams leave it out).
+std::string audio_container(const std::string& head, bool mp3_frames);
+
 // The unsigned 32-bit little-endian number at byte `at` of `bytes` (at + 4 <= bytes.size()).
 std::uint32_t little_endian_u32(const std::string& bytes, std::size_t at);
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "core/error.h"
 #include "speech/resample.h"
@@ -261,6 +262,17 @@ TEST(Wav, BadFilesAreInputErrorsNamingTheFile) {
   expect_input_error(file("empty.wav"), "is empty");
   write_bytes(file("text.wav"), "push the box to the right\n");
   expect_input_error(file("text.wav"), "not a WAV file");
+  write_bytes(file("song.wav"), "fLaC" + std::string(60, '\x01'));
+  expect_input_error(file("song.wav"), "is FLAC audio, not WAV");
+  write_bytes(file("song.mp3"), "\xFF\xFB\x90\x64" + std::string(60, '\x02'));
+  expect_input_error(file("song.mp3"), "is MP3 audio, not WAV");
+  std::istringstream ogg("OggS" + std::string(60, '\x03'));
+  try {
+    AudioStream s(ogg, "stdin");
+    ADD_FAILURE() << "an Ogg stream read as raw PCM";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is Ogg audio"), std::string::npos) << e.what();
+  }
   write_bytes(file("twelve_bit.wav"), wav_bytes(1, 1, 16000, 12, "abcd"));
   expect_input_error(file("twelve_bit.wav"), "bits per sample: 12 is not supported");
   write_bytes(file("half_float.wav"), wav_bytes(3, 1, 16000, 16, std::string(8, '\0')));
