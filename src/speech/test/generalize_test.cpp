@@ -66,6 +66,11 @@ std::vector<Heard> recordings(const SynthVoice& v, const std::vector<Sentence>& 
 
 struct Tally {
   int commands = 0, understood = 0, asked = 0, off_task = 0, accepted = 0;
+  Tally& operator+=(const Tally& t) {
+    commands += t.commands, understood += t.understood, asked += t.asked;
+    off_task += t.off_task, accepted += t.accepted;
+    return *this;
+  }
 };
 
 Tally tally(const std::vector<Heard>& all, const ListenOptions& options) {
@@ -105,9 +110,7 @@ TEST(Generalize, CalibrationAndHeldOutVoicesPerVoice) {
       std::printf("%-9s %-24s commands %3d/%3d understood, off-task %d/%d accepted\n",
                   set ? "held-out" : "calib.", v.label().c_str(), t.understood, t.commands,
                   t.accepted, t.off_task);
-      Tally& s = sets[set];
-      s.commands += t.commands, s.understood += t.understood, s.asked += t.asked;
-      s.off_task += t.off_task, s.accepted += t.accepted;
+      sets[set] += t;
     }
     ++set;
   }
@@ -124,7 +127,8 @@ TEST(Generalize, CalibrationAndHeldOutVoicesPerVoice) {
   EXPECT_LE(sets[0].accepted, sets[0].off_task * 2 / 100 + 1);
   // The held-out voices fall short of the goals (98 % and 2 %, README "Speech": most missed
   // commands are the grammar's own wrong sentence): held to what was measured on this quarter,
-  // 91 % and 19 of 360 (5.3 %) with the accent variants (90 % and 18 without).
+  // 91 % and 18-19 of 360 (5.0-5.3 %; runs differ by one) with the accent variants (90 % and 18
+  // without).
   EXPECT_LE(sets[1].accepted, 19);
   EXPECT_GE(sets[1].understood, sets[1].commands * 90 / 100);
   EXPECT_EQ(q.accepted, 0);
@@ -232,11 +236,8 @@ TEST(Generalize, DISABLED_AccentVariantsPerVoice) {
                              : "accents",
                   v.label().c_str(), b.understood, a.understood, a.commands, b.accepted, a.accepted,
                   a.off_task);
-      for (int k = 0; k < 2; ++k) {
-        const Tally& t = k ? a : b;
-        sums[set][k].commands += t.commands, sums[set][k].understood += t.understood;
-        sums[set][k].off_task += t.off_task, sums[set][k].accepted += t.accepted;
-      }
+      sums[set][0] += b;
+      sums[set][1] += a;
     }
     ++set;
   }
