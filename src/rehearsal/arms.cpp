@@ -46,15 +46,27 @@ JointVector at(const TimedJointPath& path, double t) {
 
 }  // namespace
 
-ArmCapsules link_capsules(const ArmModel& a, const KinematicsWorkspace& ws) {
-  const auto& p = ws.joint_positions;
+namespace {
+
+template <class Joints>
+ArmCapsules capsules(const ArmModel& a, const Joints& p, const Vec3& tool) {
   ArmCapsules out;
   for (const ArmLink& l : a.links) {
     const Vec3& from = p[l.from];
-    const Vec3 to = l.to == a.dof ? hand_capsule_end(from, ws.tool_position, l.radius) : p[l.to];
+    const Vec3 to = l.to == a.dof ? hand_capsule_end(from, tool, l.radius) : p[l.to];
     out.push_back({l.name.c_str(), from, to, l.radius});
   }
   return out;
+}
+
+}  // namespace
+
+ArmCapsules link_capsules(const ArmModel& a, const KinematicsWorkspace& ws) {
+  return capsules(a, ws.joint_positions, ws.tool_position);
+}
+
+ArmCapsules link_capsules(const ArmModel& a, const ArmPoints& points) {
+  return capsules(a, points, points[a.dof]);
 }
 
 double capsule_gap(const LinkCapsule& x, const LinkCapsule& y) {

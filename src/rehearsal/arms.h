@@ -44,6 +44,8 @@ double capsule_gap(const LinkCapsule& x, const LinkCapsule& y);
 // The joints' and the tool point's positions that `ws` holds (after forward_kinematics).
 using ArmPoints = std::array<Vec3, kMaxArmDof + 1>;
 ArmPoints arm_points(const KinematicsWorkspace& ws, int dof);
+// The arm's links with its joints and tool point at `points`.
+ArmCapsules link_capsules(const ArmModel& arm, const ArmPoints& points);
 
 // The farthest any joint or the tool point moves between two configurations (cm).
 double largest_motion(const ArmPoints& from, const ArmPoints& to, int dof);

@@ -76,7 +76,29 @@ constexpr double kClearanceSlack = 1e-9;
 CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene& scene,
                                    const Box& target, const RehearsalOptions& options)
     : model_(model), arm_(arm), scene_(scene), target_(target), options_(options) {
-  for (const Box& o : scene.obstacles) obstacles_.push_back(box_obstacle(o));
+  for (const Box& o : scene.obstacles) {
+    obstacles_.push_back(box_obstacle(o));
+    Bounds b;
+    b.lo = obstacles_.back().centre - obstacles_.back().size / 2;
+    b.hi = obstacles_.back().centre + obstacles_.back().size / 2;
+    obstacle_bounds_.push_back(b);
+  }
+  const ArmModel& a = model.arm(arm);
+  // The distance between joint positions i < k is at most the lengths of the origins between.
+  std::array<double, kMaxArmDof + 1> along{};  // along[k]: from joint 0 to joint k (k = dof: tool)
+  for (int k = 1; k <= a.dof; ++k)
+    along[k] = along[k - 1] +
+               (k < a.dof ? a.joints[k].origin.translation().norm() : a.tool.translation().norm());
+  for (std::size_t l = 0; l < a.links.size(); ++l) {
+    const ArmLink& link = a.links[l];
+    const bool rigid_hand = link.to < a.dof || link.from == a.dof - 1;
+    for (int i = 0; i < a.dof; ++i) {
+      double& r = reach_[l][i];
+      if (i < link.from) r = along[link.from] - along[i];
+      if (i < link.to) r = std::max(r, along[link.to] - along[i]);
+      if (!rigid_hand) r = std::numeric_limits<double>::infinity();
+    }
+  }
   if (!options.check_idle_arm) return;
   const Arm idle = arm == Arm::right ? Arm::left : Arm::right;
   idle_arm_ = idle;
@@ -129,6 +151,44 @@ void CollisionChecker::note_idle_contact(std::size_t i, const LinkCapsule& s) {
     }
   }
   known = {s.a, s.b, gap};
+}
+
+LinkDistances CollisionChecker::clearance(const ArmCapsules& links, bool hand_touches,
+                                          bool in_hand) const {
+  BoxObstacle moved = box_obstacle(target_);
+  moved.centre += displacement_;
+  Bounds target;
+  target.lo = moved.centre - moved.size / 2;
+  target.hi = moved.centre + moved.size / 2;
+  const bool idle = check_idle_ && !idle_hit_.link[0];
+  LinkDistances out{};
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    const LinkCapsule& s = links[l];
+    const Bounds bounds(s);
+    double c = std::min(s.a.z(), s.b.z()) - s.radius - scene_.table_z;
+    for (const Bounds& o : obstacle_bounds_)
+      c = std::min(c, separation(bounds, o) - options_.obstacle_margin);
+    if (idle) {  // note_idle_contact's bound, taken where the link was, less how far it is now
+      const IdleClearance& known = idle_clearance_[l];
+      const double moved =
+          std::sqrt(std::max((s.a - known.a).squaredNorm(), (s.b - known.b).squaredNorm()));
+      c = std::min(
+          c, std::max(known.gap - moved, separation(bounds, idle_all_)) - options_.arm_margin);
+    }
+    if (!in_hand && !(l + 1 == links.size() && hand_touches))
+      c = std::min(c, separation(bounds, target));
+    out[l] = c;
+  }
+  return out;
+}
+
+LinkDistances CollisionChecker::sweep_reach(const JointVector& dq) const {
+  const ArmModel& a = model_.arm(arm_);
+  LinkDistances out{};
+  for (std::size_t l = 0; l < a.links.size(); ++l)
+    for (int i = 0; i < a.dof && !std::isinf(out[l]); ++i)
+      out[l] = std::isinf(reach_[l][i]) ? reach_[l][i] : out[l] + std::abs(dq[i]) * reach_[l][i];
+  return out;
 }
 
 Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& d,

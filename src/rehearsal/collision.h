@@ -23,6 +23,9 @@ struct Bounds {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
 };
 
+// One value per link of the moving arm, in ArmModel::links' order.
+using LinkDistances = std::array<double, kMaxArmLinks>;
+
 class CollisionChecker {
  public:
   CollisionChecker(const RobotModel& model, Arm arm, const Scene& scene, const Box& target,
@@ -40,6 +43,15 @@ class CollisionChecker {
   // The same at the configuration whose forward kinematics workspace() holds.
   Verdict check_current(bool pushing, const Vec3& direction, CollisionReport& report,
                         bool hand_touches = false, bool in_hand = false);
+
+  // How far each of `links` can move before a check with these flags, not pushing, could fail
+  // (cm): a lower bound from bounding boxes (Bounds) of the gap to every obstacle, the table, the
+  // idle arm while no contact with it is known, and the target unless the link may touch it.
+  LinkDistances clearance(const ArmCapsules& links, bool hand_touches, bool in_hand) const;
+  // The farthest any point of each link goes while the joints move linearly by `dq` (cm): the sum
+  // over the joints that move it of |dq_i| times the chain's length from joint i to the link's
+  // ends. Infinite for a link the bound does not cover (a capsule from an inner joint to the tool).
+  LinkDistances sweep_reach(const JointVector& dq) const;
 
   const Vec3& displacement() const { return displacement_; }
   // The first contact with the idle arm (RehearsalOptions::check_idle_arm), empty link when none.
@@ -59,6 +71,9 @@ class CollisionChecker {
   const Box& target_;
   const RehearsalOptions& options_;
   std::vector<BoxObstacle> obstacles_;
+  std::vector<Bounds> obstacle_bounds_;
+  // reach_[l][i]: the chain's length from joint i to the farther end of link l that joint i moves.
+  std::array<std::array<double, kMaxArmDof>, kMaxArmLinks> reach_{};
   bool check_idle_ = false;
   ArmCapsules idle_{};                              // the other arm at home
   std::array<Bounds, kMaxArmLinks> idle_bounds_{};  // each of its capsules'

@@ -81,6 +81,18 @@ bool reachable_region(const ArmReach& r, const WorkspaceParameters& w, const Vec
          p.x() * p.x() + p.y() * p.y() > w.length_shoulder * w.length_shoulder;  // eq 75
 }
 
+// Whether no link can fail a check at fraction t of the joint-space motion between two via points:
+// each link's points move at most t * reach from the first and (1 - t) * reach from the second,
+// and it has room for that from either (kSlack covers the rounding of the samples).
+bool clear_sample(const LinkDistances& before, const LinkDistances& after,
+                  const LinkDistances& reach, std::size_t links, double t) {
+  constexpr double kSlack = 1e-9;
+  for (std::size_t l = 0; l < links; ++l)
+    if (!(before[l] - t * reach[l] > kSlack || after[l] - (1 - t) * reach[l] > kSlack))
+      return false;
+  return true;
+}
+
 }  // namespace
 
 Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorMotion>& motion,
@@ -138,17 +150,34 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
           first ? 1
                 : std::max(1, static_cast<int>(std::ceil(largest_motion(previous, at_ik, a.dof) /
                                                          options.swept_step)));
+      // The samples between via points that no link can reach a failing check from either end are
+      // left out: conservative advancement, the same outcome with fewer checks. A push moves the
+      // target at every sample, so its samples are all checked.
+      const bool skip = options.skip_clear_samples && steps > 1 && !m.pushes_target;
+      LinkDistances room_before{}, room_after{}, reach{};
+      if (skip) {
+        room_before =
+            checker.clearance(link_capsules(a, previous), m.touches_target, m.holds_target);
+        room_after = checker.clearance(link_capsules(a, at_ik), m.touches_target, m.holds_target);
+        reach = checker.sweep_reach(ik.q - from);
+      }
       previous = at_ik;
-      JointVector last_checked;
+      JointVector last_checked = from;
+      bool ws_at_ik = true;  // no sample has moved the workspace off ik.q's forward kinematics
       for (int s = 1; s <= steps; ++s) {
-        const JointVector qs = from + (ik.q - from) * (static_cast<double>(s) / steps);
+        const double t = static_cast<double>(s) / steps;
+        if (skip && s < steps && clear_sample(room_before, room_after, reach, a.links.size(), t))
+          continue;
+        const JointVector qs = from + (ik.q - from) * t;
         last_checked = qs;
+        ++out.checks;
         CollisionReport report;
-        const Verdict v = steps == 1 && qs == ik.q
-                              ? checker.check_current(m.pushes_target, m.push_direction, report,
-                                                      m.touches_target, m.holds_target)
-                              : checker.check(qs, m.pushes_target, m.push_direction, report,
-                                              m.touches_target, m.holds_target);
+        const bool at_ik = ws_at_ik && qs == ik.q;
+        ws_at_ik = at_ik;
+        const Verdict v = at_ik ? checker.check_current(m.pushes_target, m.push_direction, report,
+                                                        m.touches_target, m.holds_target)
+                                : checker.check(qs, m.pushes_target, m.push_direction, report,
+                                                m.touches_target, m.holds_target);
         if (v != Verdict::ok) {
           out.link = report.link;
           out.obstacle = report.box;

@@ -48,6 +48,9 @@ struct RehearsalOptions {
   // the target more than it moves it (Mason's stable pushing). The rehearsal counts a press where
   // the tool point lies within this fraction of the face's half-width across the push.
   double push_face_fraction = 0.5;
+  // Leave out the swept samples between two via points that provably pass (clearance at both ends
+  // against how far the joints' motion can carry each link): the same outcome as checking them.
+  bool skip_clear_samples = true;
   // Eq 76 warm-starts from the previous via point; on a continuous path a failure from there is
   // nearly always real, so fewer restarts than a cold IK query needs.
   IkOptions ik = [] {
@@ -67,6 +70,7 @@ struct Rehearsal {
   std::vector<JointVector> joint_path;      // one configuration per via point (up to the failure)
   double largest_miss = 0;                  // cm: the worst via point the closest pose missed
   Vec3 target_displacement = Vec3::Zero();  // where the rehearsal expects the pushed target to go
+  int checks = 0;                           // arm configurations checked for collisions
 
   bool ok() const { return verdict == Verdict::ok; }
 };

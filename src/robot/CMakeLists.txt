@@ -1,6 +1,9 @@
 cogil_module(robot SOURCES robot_model.cpp urdf_reader.cpp kinematics.cpp
              DEPS cogil::core Eigen3::Eigen)
 target_link_libraries(cogil_robot PRIVATE tinyxml2::tinyxml2)
+# The forward kinematics' short path is tested bit for bit against the general chain; a compiler
+# free to fuse a multiply and an add (FMA, the default on aarch64) could fuse them differently.
+set_source_files_properties(kinematics.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(COGIL_FUZZ)
   # The fuzzers explore the readers, not the IK that solves each arm's home when a model is built:
   # instrumented, its iterations on odd arms were nearly all of an input's time (URDF fuzzer:

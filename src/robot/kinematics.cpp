@@ -345,10 +345,50 @@ void chain(const ArmModel& a, const JointVector& q, KinematicsWorkspace& ws) {
   ws.tool_rotation = r * a.tool.linear();
 }
 
+// chain<N> for an ArmModel::principal_chain, the same arithmetic on the frame's columns: a
+// translation along one axis adds one column times its length (the other two products are
+// zeros), and the turn is inlined. Bit for bit chain<N>'s results, in half its instructions.
+template <int N>
+void principal_chain(const ArmModel& a, const JointVector& q, KinematicsWorkspace& ws) {
+  std::array<Vec3, 3> r = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};  // the frame's columns
+  Vec3 p = Vec3::Zero();
+  std::array<double, N> sines, cosines;
+  for (int k = 0; k < N; ++k) sin_cos_kernel(q[k], sines[k], cosines[k]);
+  constexpr int kNext[3] = {1, 2, 0}, kAfter[3] = {2, 0, 1};
+  for (int k = 0; k < N; ++k) {
+    const JointModel& joint = a.joints[k];
+    const int along = joint.translation_axis;
+    if (along < 3) p += r[along] * joint.origin.translation()[along];
+    ws.joint_positions[k] = p;
+    const int principal = joint.principal_axis;
+    const double sign = joint.axis[principal];
+    ws.joint_axes[k] = sign * r[principal];
+    const int j = kNext[principal], i = kAfter[principal];
+    const double s = sines[k] * sign, c = cosines[k];
+    const Vec3 cj = r[j], ci = r[i];
+    r[j] = c * cj + s * ci;
+    r[i] = c * ci - s * cj;
+  }
+  Eigen::Matrix3d frame;
+  frame << r[0], r[1], r[2];
+  ws.tool_position = p + frame * a.tool.translation();
+  ws.tool_rotation = frame * a.tool.linear();
+}
+
 }  // namespace
 
 void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
                         KinematicsWorkspace& ws) {
+  const ArmModel& a = model.arm(arm);
+  if (a.principal_chain) {
+    if (a.dof == 7) return principal_chain<7>(a, q, ws);
+    return principal_chain<6>(a, q, ws);
+  }
+  forward_kinematics_general(model, arm, q, ws);
+}
+
+void forward_kinematics_general(const RobotModel& model, Arm arm, const JointVector& q,
+                                KinematicsWorkspace& ws) {
   const ArmModel& a = model.arm(arm);
   if (a.dof == 7) return chain<7>(a, q, ws);
   chain<6>(a, q, ws);  // an arm has six or seven joints (robot_model.h)

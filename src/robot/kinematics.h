@@ -30,6 +30,11 @@ struct KinematicsWorkspace {
 void forward_kinematics(const RobotModel& model, Arm arm, const JointVector& q,
                         KinematicsWorkspace& ws);
 
+// Eq 77 by the general chain (any joint axis and origin), which forward_kinematics takes for an
+// arm that is not ArmModel::principal_chain: the reference its short path is tested against.
+void forward_kinematics_general(const RobotModel& model, Arm arm, const JointVector& q,
+                                KinematicsWorkspace& ws);
+
 // Forward kinematics, then the geometric Jacobian of the tool point into ws.jacobian.
 const ArmJacobian& tool_jacobian(const RobotModel& model, Arm arm, const JointVector& q,
                                  KinematicsWorkspace& ws);

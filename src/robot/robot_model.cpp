@@ -25,6 +25,16 @@ void derive(ArmModel& arm) {
       if (std::abs(j.axis[i]) == 1 && j.axis[(i + 1) % 3] == 0 && j.axis[(i + 2) % 3] == 0)
         j.principal_axis = i;
     j.origin_turns = j.origin.linear() != Eigen::Matrix3d::Identity();
+    const Vec3 t = j.origin.translation();
+    j.translation_axis = t.isZero(0) ? 3 : -1;
+    for (int i = 0; i < 3; ++i)
+      if (t[(i + 1) % 3] == 0 && t[(i + 2) % 3] == 0 && t[i] != 0) j.translation_axis = i;
+  }
+  arm.principal_chain = true;
+  for (int k = 0; k < arm.dof; ++k) {
+    const JointModel& j = arm.joints[k];
+    if (j.principal_axis < 0 || j.origin_turns || j.translation_axis < 0)
+      arm.principal_chain = false;
   }
 }
 

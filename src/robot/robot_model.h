@@ -67,6 +67,8 @@ struct JointModel {
   // `origin` turns the frame at all.
   int principal_axis = -1;
   bool origin_turns = true;
+  // The coordinate axis `origin`'s translation lies along, 3 when it is zero, else -1.
+  int translation_axis = -1;
 };
 
 // One link of an arm as the rehearsal's capsule (eqs 78-80): the segment from joint `from`'s
@@ -97,6 +99,10 @@ struct ArmModel {
   // Hands in front of the body above the table, tool axis down (see robot_model.cpp). A redundant
   // arm's inverse kinematics prefers it in the null space (kinematics.h).
   JointVector home = JointVector::Zero();
+  // Derived: every joint turns about a coordinate axis of its frame, which its origin neither
+  // turns nor moves off a coordinate axis (ISAC's URDF, and most arms'): the forward kinematics'
+  // short path.
+  bool principal_chain = false;
   bool redundant() const { return dof > 6; }
 };
 

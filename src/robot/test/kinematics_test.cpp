@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "robot_test_util.h"
 
 namespace cogil {
@@ -28,6 +29,32 @@ JointVector random_reachable(Arm arm, std::mt19937& rng) {
     forward_kinematics(isac(), arm, q, ws);
     if (ws.tool_position.x() > 10 && ws.tool_position.z() < 10) return q;
   }
+}
+
+// The short path of a principal chain is the general chain's arithmetic: the same bits.
+TEST(Kinematics, PrincipalChainIsTheGeneralChainBitForBit) {
+  const RobotModel panda = read_robot_model(data_path("robot/dual_panda.json"));
+  std::mt19937 rng(77);
+  int short_arms = 0;
+  for (const RobotModel* model : {&isac(), &panda})
+    for (Arm arm : {Arm::right, Arm::left}) {
+      short_arms += model->arm(arm).principal_chain;
+      KinematicsWorkspace fast, general;
+      for (int i = 0; i < 2000; ++i) {
+        JointVector q = test::random_configuration(*model, arm, rng);
+        if (i % 4 == 0) q *= 40;  // far past the limits: the sines' range reduction
+        forward_kinematics(*model, arm, q, fast);
+        forward_kinematics_general(*model, arm, q, general);
+        for (int k = 0; k < model->arm(arm).dof; ++k) {
+          ASSERT_EQ(fast.joint_positions[k], general.joint_positions[k]) << i << " joint " << k;
+          ASSERT_EQ(fast.joint_axes[k], general.joint_axes[k]) << i << " joint " << k;
+        }
+        ASSERT_EQ(fast.tool_position, general.tool_position) << i;
+        ASSERT_EQ(fast.tool_rotation, general.tool_rotation) << i;
+      }
+    }
+  EXPECT_TRUE(isac().arm(Arm::right).principal_chain && isac().arm(Arm::left).principal_chain);
+  EXPECT_GE(short_arms, 2);
 }
 
 TEST(Kinematics, IkThenFkReturnsTheTarget) {

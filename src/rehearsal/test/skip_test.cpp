@@ -1,0 +1,113 @@
+// The swept samples the rehearsal leaves out (RehearsalOptions::skip_clear_samples) change nothing:
+// random motions in random scenes give the same rehearsal, field for field, with and without.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+#include "rehearsal/rehearsal.h"
+#include "robot/test/robot_test_util.h"
+
+namespace cogil {
+namespace {
+
+struct RandomCase {
+  Scene scene;
+  Box target;
+  std::vector<BehaviorMotion> motion;
+  RehearsalOptions options;
+};
+
+// The left hand at home, which the right arm's motions sometimes head for.
+Vec3 left_hand_at_home() {
+  KinematicsWorkspace ws;
+  forward_kinematics(test::isac(), Arm::left, test::isac().arm(Arm::left).home, ws);
+  return ws.tool_position;
+}
+
+RandomCase random_case(std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  const auto in = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  RandomCase c;
+  c.scene.table_z = -46;
+  const int obstacles = static_cast<int>(rng() % 4);
+  for (int i = 0; i < obstacles; ++i)
+    c.scene.obstacles.push_back({"obstacle " + std::to_string(i),
+                                 Vec3(in(25, 65), in(-65, 25), -46),
+                                 Vec3(in(2, 20), in(2, 20), in(5, 40)), "blue"});
+  c.target = {"box", Vec3(in(30, 60), in(-55, 10), -46), Vec3(18, 18, 12), "yellow"};
+  Vec3 at(in(35, 55), in(-45, -15), in(-40, -10));
+  const int behaviors = 1 + static_cast<int>(rng() % 3);
+  for (int b = 0; b < behaviors; ++b) {
+    BehaviorMotion m;
+    m.behavior = "behavior " + std::to_string(b);
+    const Vec3 to = rng() % 4 == 0 ? left_hand_at_home() + Vec3(in(-15, 15), in(-20, 5), in(-5, 15))
+                                   : at + Vec3(in(-25, 25), in(-25, 25), in(-20, 15));
+    const int points = 2 + static_cast<int>(rng() % 20);
+    for (int i = 0; i < points; ++i) {
+      const double s = static_cast<double>(i) / (points - 1);
+      m.trajectory.push_back(s, at + (to - at) * (s * s * (3 - 2 * s)), 0);
+    }
+    const unsigned kind = rng() % 5;
+    m.pushes_target = kind == 0;
+    m.push_direction = (to - at).normalized();
+    m.touches_target = kind == 1;
+    m.holds_target = kind == 2;
+    c.motion.push_back(m);
+    at = to;
+  }
+  c.options.check_idle_arm = rng() % 2 == 0;
+  c.options.obstacle_margin = in(0, 3);
+  c.options.reach_tolerance = rng() % 3 == 0 ? 1e3 : 1.0;  // sometimes on past a missed point
+  return c;
+}
+
+TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsal) {
+  std::mt19937 rng(20261218);
+  std::map<Verdict, int> verdicts;
+  long checks_with = 0, checks_without = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    RandomCase c = random_case(rng);
+    const Arm arm = trial % 2 == 0 ? Arm::right : Arm::left;
+    if (arm == Arm::left) {  // mirrored into the left arm's side
+      for (Box& o : c.scene.obstacles) o.position.y() *= -1;
+      c.target.position.y() *= -1;
+      for (BehaviorMotion& m : c.motion) {
+        for (Vec3& p : m.trajectory.points) p.y() *= -1;
+        m.push_direction.y() *= -1;
+      }
+    }
+    c.options.skip_clear_samples = true;
+    const Rehearsal with = rehearse(test::isac(), arm, c.motion, c.scene, c.target, c.options);
+    c.options.skip_clear_samples = false;
+    const Rehearsal without = rehearse(test::isac(), arm, c.motion, c.scene, c.target, c.options);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    EXPECT_EQ(with.verdict, without.verdict);
+    EXPECT_EQ(with.via_point, without.via_point);
+    EXPECT_EQ(with.behavior, without.behavior);
+    EXPECT_EQ(with.link, without.link);
+    EXPECT_EQ(with.obstacle, without.obstacle);
+    EXPECT_EQ(with.largest_miss, without.largest_miss);
+    EXPECT_EQ(with.target_displacement, without.target_displacement);
+    ASSERT_EQ(with.joint_path.size(), without.joint_path.size());
+    for (std::size_t k = 0; k < with.joint_path.size(); ++k)
+      EXPECT_EQ(with.joint_path[k], without.joint_path[k]) << "via point " << k;
+    EXPECT_LE(with.checks, without.checks);
+    ++verdicts[with.verdict];
+    checks_with += with.checks;
+    checks_without += without.checks;
+  }
+  // The cases reach every kind of outcome, and the samples left out are a real share.
+  EXPECT_GT(verdicts[Verdict::ok], 50);
+  EXPECT_GT(verdicts[Verdict::collision_obstacle], 50);
+  EXPECT_GT(verdicts[Verdict::collision_object], 10);
+  EXPECT_GT(verdicts[Verdict::collision_arm], 10);
+  EXPECT_GT(verdicts[Verdict::unreachable] + verdicts[Verdict::out_of_workspace], 50);
+  EXPECT_LT(checks_with, 0.9 * checks_without) << checks_with << " of " << checks_without;
+  std::cout << "checks " << checks_with << " of " << checks_without << "; verdicts";
+  for (const auto& [v, n] : verdicts) std::cout << " " << to_string(v) << " " << n;
+  std::cout << "\n";
+}
+
+}  // namespace
+}  // namespace cogil
