@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -14,7 +15,7 @@ using Sequence = Eigen::MatrixXd;
 
 // Scratch rows for dtw(); reused across calls, it allocates only when a longer sequence arrives.
 struct DtwWorkspace {
-  std::vector<double> rows, cost, b_by_dim;
+  std::vector<double> rows, cost, a_by_dim, b_by_dim;
 };
 
 inline constexpr std::size_t kNoWindow = 0;
@@ -33,6 +34,15 @@ inline constexpr std::size_t kNoWindow = 0;
 // Throws std::invalid_argument when the dimensions differ or a sequence is empty.
 double dtw(const Eigen::Ref<const Sequence>& a, const Eigen::Ref<const Sequence>& b,
            std::size_t window = kNoWindow, DtwWorkspace* workspace = nullptr);
+
+// dtw() of two pairs at once, a0 with b0 and a1 with b1, where a1 has a0's shape and b1 b0's:
+// the two lanes of one SSE2 register run the arithmetic dtw() runs for each, so each result is
+// dtw()'s bit for bit, in about the time of one call. Its scratch is per thread (no heap
+// allocation once grown). std::invalid_argument as dtw(), and when the pairs' shapes differ.
+std::array<double, 2> dtw_two(const Eigen::Ref<const Sequence>& a0,
+                              const Eigen::Ref<const Sequence>& b0,
+                              const Eigen::Ref<const Sequence>& a1,
+                              const Eigen::Ref<const Sequence>& b1, std::size_t window = kNoWindow);
 
 // The hand path of a demonstration as a 3 x N sequence.
 Eigen::Matrix3Xd hand_path(const Demonstration& demonstration);

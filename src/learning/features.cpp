@@ -125,13 +125,29 @@ double pair_similarity(const std::vector<Eigen::Matrix3Xd>& paths, double kv) {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) pairs.emplace_back(i, j);
-  const std::vector<double> terms = sweep(pairs.size(), [&](std::size_t k) {
-    const auto [i, j] = pairs[k];
-    if (paths[i].cols() == 0 || paths[j].cols() == 0) return 0.0;
-    thread_local DtwWorkspace ws;
-    const double d = dtw(paths[i], paths[j], kNoWindow, &ws);
-    return std::exp(-d * d / kv);
-  });
+  const auto term = [kv](double d) { return std::exp(-d * d / kv); };
+  // Two pairs at a time in the two lanes of dtw_two (every path has kShapeSamples samples).
+  const std::vector<std::array<double, 2>> twos =
+      sweep((pairs.size() + 1) / 2, [&](std::size_t k) -> std::array<double, 2> {
+        const auto [i0, j0] = pairs[2 * k];
+        const auto [i1, j1] = pairs[std::min(2 * k + 1, pairs.size() - 1)];
+        const bool same_shape =
+            paths[i0].cols() == paths[i1].cols() && paths[j0].cols() == paths[j1].cols();
+        if (paths[i0].cols() > 0 && paths[j0].cols() > 0 && same_shape) {
+          const std::array<double, 2> d = dtw_two(paths[i0], paths[j0], paths[i1], paths[j1]);
+          return {term(d[0]), term(d[1])};
+        }
+        const auto one = [&](std::size_t i, std::size_t j) {
+          thread_local DtwWorkspace ws;
+          return paths[i].cols() == 0 || paths[j].cols() == 0
+                     ? 0.0
+                     : term(dtw(paths[i], paths[j], kNoWindow, &ws));
+        };
+        return {one(i0, j0), one(i1, j1)};
+      });
+  std::vector<double> terms;
+  terms.reserve(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) terms.push_back(twos[k / 2][k % 2]);
   return sorted_mean(terms, terms.size());
 }
 

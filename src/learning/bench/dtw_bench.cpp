@@ -32,5 +32,14 @@ void BM_DtwNoWindow(benchmark::State& state) {
 }
 BENCHMARK(BM_DtwNoWindow);
 
+// Two pairs of the same sizes in dtw_two's two lanes (a teach's pairs): compare with twice
+// BM_DtwNoWindow.
+void BM_DtwTwoAtOnceNoWindow(benchmark::State& state) {
+  const Sequence a0 = make_path(0, 1), b0 = make_path(0.3, 1.3);
+  const Sequence a1 = make_path(0.1, 0.8), b1 = make_path(0.5, 1.1);
+  for (auto _ : state) benchmark::DoNotOptimize(dtw_two(a0, b0, a1, b1));
+}
+BENCHMARK(BM_DtwTwoAtOnceNoWindow);
+
 }  // namespace
 }  // namespace cogil

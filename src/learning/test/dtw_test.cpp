@@ -139,6 +139,33 @@ TEST(Dtw, NoHeapAllocationWithAGrownWorkspace) {
   EXPECT_GT(test::heap_allocations(), before);
 }
 
+// dtw_two's lanes are dtw() bit for bit: any sizes, bands and dimensions, and a pair whose lanes
+// differ (one lane infinite-free while the other meets the band's infinities first).
+TEST(Dtw, TwoAtOnceIsEachPairsDtwBitForBit) {
+  const std::size_t sizes[][2] = {{100, 100}, {23, 31}, {31, 23}, {1, 7}, {7, 1}, {2, 2}, {50, 9}};
+  std::uint64_t seed = 11;
+  for (const auto& size : sizes)
+    for (long w : {0L, 1L, 3L, 60L}) {
+      const auto window = static_cast<std::size_t>(w);
+      const Sequence a0 = random_walk(size[0], seed++), b0 = random_walk(size[1], seed++);
+      const Sequence a1 = random_walk(size[0], seed++), b1 = random_walk(size[1], seed++);
+      const std::array<double, 2> both = dtw_two(a0, b0, a1, b1, window);
+      EXPECT_EQ(both[0], dtw(a0, b0, window)) << size[0] << "x" << size[1] << " window " << w;
+      EXPECT_EQ(both[1], dtw(a1, b1, window)) << size[0] << "x" << size[1] << " window " << w;
+      const std::array<double, 2> self = dtw_two(a0, a0, a1, a1, window);
+      EXPECT_EQ(self[0], 0.0);  // DTW(a, a) = 0 in either lane
+      EXPECT_EQ(self[1], 0.0);
+    }
+  // Other dimensions than three (the general cost loop).
+  Sequence a0 = Sequence::Random(5, 30), b0 = Sequence::Random(5, 40);
+  Sequence a1 = Sequence::Random(5, 30), b1 = Sequence::Random(5, 40);
+  const std::array<double, 2> both = dtw_two(a0, b0, a1, b1);
+  EXPECT_EQ(both[0], dtw(a0, b0));
+  EXPECT_EQ(both[1], dtw(a1, b1));
+  EXPECT_THROW(dtw_two(a0, b0, Sequence::Random(5, 31), b1), std::invalid_argument);
+  EXPECT_THROW(dtw_two(a0, b0, a1, Sequence::Random(4, 40)), std::invalid_argument);
+}
+
 TEST(Dtw, RejectsMismatchedInput) {
   EXPECT_THROW(dtw(Sequence(3, 4), Sequence(2, 4)), std::invalid_argument);
   EXPECT_THROW(dtw(Sequence(3, 0), Sequence(3, 4)), std::invalid_argument);
