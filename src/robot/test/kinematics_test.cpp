@@ -53,8 +53,9 @@ TEST(Kinematics, PrincipalChainIsTheGeneralChainBitForBit) {
         ASSERT_EQ(fast.tool_rotation, general.tool_rotation) << i;
       }
     }
+  // ISAC's arms take the short path; the Panda's joint origins turn, so it takes the general one.
   EXPECT_TRUE(isac().arm(Arm::right).principal_chain && isac().arm(Arm::left).principal_chain);
-  EXPECT_GE(short_arms, 2);
+  EXPECT_EQ(short_arms, 2);
 }
 
 TEST(Kinematics, IkThenFkReturnsTheTarget) {
