@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/read_file.h"
 #include "robot_test_util.h"
 
 namespace cogil {
@@ -34,9 +35,16 @@ JointVector random_reachable(Arm arm, std::mt19937& rng) {
 // The short path of a principal chain is the general chain's arithmetic: the same bits.
 TEST(Kinematics, PrincipalChainIsTheGeneralChainBitForBit) {
   const RobotModel panda = read_robot_model(data_path("robot/dual_panda.json"));
+  // ISAC with tools turned every way (three non-zero terms in each product of the tool frame).
+  std::string urdf = read_file_contents(default_robot_urdf());
+  const std::string flipped = "rpy=\"3.141592653589793 0 0\"";
+  for (std::size_t at = urdf.find(flipped); at != std::string::npos; at = urdf.find(flipped))
+    urdf.replace(at, flipped.size(), "rpy=\"0.3 0.7 -1.1\"");
+  const RobotModel turned_tools = parse_robot_model(urdf, "isac with turned tools");
+  ASSERT_FALSE(turned_tools.arm(Arm::right).tool.linear().isDiagonal(1e-3));
   std::mt19937 rng(77);
   int short_arms = 0;
-  for (const RobotModel* model : {&isac(), &panda})
+  for (const RobotModel* model : {&isac(), &turned_tools, &panda})
     for (Arm arm : {Arm::right, Arm::left}) {
       short_arms += model->arm(arm).principal_chain;
       KinematicsWorkspace fast, general;
@@ -55,7 +63,7 @@ TEST(Kinematics, PrincipalChainIsTheGeneralChainBitForBit) {
     }
   // ISAC's arms take the short path; the Panda's joint origins turn, so it takes the general one.
   EXPECT_TRUE(isac().arm(Arm::right).principal_chain && isac().arm(Arm::left).principal_chain);
-  EXPECT_EQ(short_arms, 2);
+  EXPECT_EQ(short_arms, 4);
 }
 
 TEST(Kinematics, IkThenFkReturnsTheTarget) {
