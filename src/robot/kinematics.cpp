@@ -372,7 +372,7 @@ void principal_chain(const ArmModel& a, const JointVector& q, KinematicsWorkspac
   Eigen::Matrix3d frame;
   frame << r[0], r[1], r[2];
   ws.tool_position = p + frame * a.tool.translation();
-  ws.tool_rotation = frame * a.tool.linear();
+  ws.tool_rotation.noalias() = frame * a.tool.linear();
 }
 
 }  // namespace
