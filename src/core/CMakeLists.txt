@@ -1,4 +1,4 @@
-cogil_module(core SOURCES error.cpp types.cpp features.cpp json_field.cpp files.cpp parallel.cpp
+cogil_module(core SOURCES error.cpp types.cpp features.cpp json_field.cpp files.cpp parallel.cpp beside.cpp
              read_file.cpp
              DEPS Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(cogil_core PRIVATE COGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # data_path()

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -12,8 +13,9 @@ int sweep_threads() {
     const int n = std::atoi(env);
     if (n > 0) return n;
   }
-  const unsigned cores = std::thread::hardware_concurrency();
-  return cores > 0 ? static_cast<int>(cores) : 1;
+  // Read once: hardware_concurrency() reads /sys (about 15 us), more than a rehearsal's hand-off.
+  static const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return cores;
 }
 
 namespace {

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "core/beside.h"
 #include "core/error.h"
 #include "executive/arm_attempt.h"
 #include "executive/goal.h"
@@ -59,22 +60,40 @@ Plan plan_two_goals(const std::vector<Behavior>& behaviors, const Compensation& 
   PlanOptions together_options = options;  // the other arm moves too: rehearse_arms below
   together_options.rehearsal.check_idle_arm = false;
   const ArmPlanner planner(robot, right, left, together_options);
+  // The second goal's attempt runs beside the first's (core/beside.h): its stages are told once
+  // the first's are, and it is left out unseen when the first fails, as if it had not run.
+  std::vector<std::pair<std::string, std::string>> second_stages;
+  PlanOptions second_options = together_options;
+  if (options.on_stage)
+    second_options.on_stage = [&second_stages](const std::string& stage,
+                                               const std::string& detail) {
+      second_stages.emplace_back(stage, detail);
+    };
+  const ArmPlanner second_planner(robot, right, left, second_options);
+  const auto attempt_goal = [&](const ArmPlanner& p, Arm arm, int g) {
+    Attempt a;
+    if (std::string why = p.over_threshold(arm); !why.empty()) {
+      a = Attempt{strategy_of(arm), {}, {}, std::move(why), g};
+      a.rehearsal.verdict = Verdict::unreachable;
+    } else {
+      a = p.attempt(arm, parts[g], tasks[g], scenes[g]);
+      a.goal = g;
+    }
+    return a;
+  };
+  const auto passed = [](const Attempt& a) { return a.skipped.empty() && a.rehearsal.ok(); };
   for (const std::array<Arm, 2> arms :
        {std::array{Arm::right, Arm::left}, std::array{Arm::left, Arm::right}}) {
     std::array<Attempt, 2> tried;
-    bool ok = true;
-    for (int g = 0; g < 2 && ok; ++g) {
-      if (std::string why = planner.over_threshold(arms[g]); !why.empty()) {
-        tried[g] = Attempt{strategy_of(arms[g]), {}, {}, std::move(why), g};
-        tried[g].rehearsal.verdict = Verdict::unreachable;
-      } else {
-        tried[g] = planner.attempt(arms[g], parts[g], tasks[g], scenes[g]);
-        tried[g].goal = g;
-      }
-      plan.attempts.push_back(tried[g]);
-      ok = tried[g].skipped.empty() && tried[g].rehearsal.ok();
-    }
-    if (!ok) continue;
+    second_stages.clear();
+    Beside<Attempt> second = beside([&] { return attempt_goal(second_planner, arms[1], 1); });
+    tried[0] = attempt_goal(planner, arms[0], 0);
+    plan.attempts.push_back(tried[0]);
+    if (!passed(tried[0])) continue;
+    tried[1] = second.get();
+    for (const auto& [stage, detail] : second_stages) options.on_stage(stage, detail);
+    plan.attempts.push_back(tried[1]);
+    if (!passed(tried[1])) continue;
     const int r = arms[0] == Arm::right ? 0 : 1;
     const ArmsRehearsal together =
         rehearse_arms(robot, planner.body_path(Arm::right, tried[r]),

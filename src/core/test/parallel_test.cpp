@@ -1,10 +1,13 @@
 #include "core/parallel.h"
 
+#include "core/beside.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 namespace cogil {
 namespace {
@@ -110,6 +113,39 @@ TEST(Sweep, ThreadsComeFromTheEnvironmentWhenSet) {
   EXPECT_EQ(sweep_threads(), 3);
   ::setenv("COGIL_THREADS", "none", 1);
   EXPECT_GE(sweep_threads(), 1);
+  ::unsetenv("COGIL_THREADS");
+}
+
+// beside(): the helper thread when it pays, this thread inside a sweep or with one thread; results
+// and exceptions come back through the future, and work handed on keeps its order.
+TEST(Beside, RunsOnTheHelperWhenItPaysAndOnTheCallerOtherwise) {
+  const std::thread::id caller = std::this_thread::get_id();
+  ::setenv("COGIL_THREADS", "2", 1);
+  ASSERT_TRUE(beside_pays());
+  auto where = beside([] { return std::this_thread::get_id(); });
+  EXPECT_NE(where.get(), caller);
+  auto failing = beside([]() -> int { throw std::runtime_error("the job's"); });
+  EXPECT_THROW(failing.get(), std::runtime_error);
+  std::vector<int> order;  // jobs run one at a time, in the order handed on
+  {
+    std::vector<Beside<void>> done;
+    for (int i = 0; i < 20; ++i) done.push_back(beside([&order, i] { order.push_back(i); }));
+    done.front().get();
+  }  // the others are waited for here
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(order[static_cast<std::size_t>(i)], i);
+  // A job that hands on work runs it itself (no wait on its own thread).
+  EXPECT_EQ(beside([] {
+              return beside([] { return std::this_thread::get_id(); }).get() ==
+                     std::this_thread::get_id();
+            }).get(),
+            true);
+  const auto in_a_sweep = sweep(2, [&](std::size_t) {
+    return beside([] { return std::this_thread::get_id(); }).get() == std::this_thread::get_id();
+  });
+  EXPECT_TRUE(in_a_sweep[0] && in_a_sweep[1]);
+  ::setenv("COGIL_THREADS", "1", 1);
+  EXPECT_FALSE(beside_pays());
+  EXPECT_EQ(beside([] { return std::this_thread::get_id(); }).get(), caller);
   ::unsetenv("COGIL_THREADS");
 }
 

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "core/error.h"
 #include "executive/executive.h"
+#include "executive/plan_report.h"
 #include "robot/test/robot_test_util.h"
 
 namespace cogil {
@@ -88,6 +91,37 @@ TEST(TwoGoals, ArmsThatWouldCrossAreRehearsedAgainstEachOther) {
   EXPECT_EQ(crossed.rehearsal.verdict, Verdict::collision_arm);
   EXPECT_LT(crossed.arm_clearance, RehearsalOptions{}.arm_margin);
   EXPECT_GE(p.attempts.back().arm_clearance, RehearsalOptions{}.arm_margin);
+}
+
+// The second goal's attempt runs beside the first's (core/beside.h) when there are two threads:
+// the same plan, attempts and stage messages as one after the other, whether the plan ends with
+// both arms, a change of arms or a refusal.
+TEST(TwoGoals, TheGoalsAttemptedAtOnceGiveThePlanOfOneAfterTheOther) {
+  const std::pair<Scene, const char*> cases[] = {
+      {two_objects(Vec3(45, -30, -46), Vec3(45, 30, -46)),
+       "push the box to the right and push the ball to the left"},
+      {two_objects(Vec3(45, -12, -46), Vec3(45, 12, -46)), "reach the ball and reach the box"},
+      {two_objects(Vec3(45, -10, -46), Vec3(45, 10, -46)),
+       "push the box to the left and reach the ball"},
+  };
+  for (const auto& [scene, text] : cases) {
+    std::array<Json, 2> plans;
+    std::array<std::vector<std::string>, 2> stages;
+    for (int threads : {1, 2}) {
+      ::setenv("COGIL_THREADS", std::to_string(threads).c_str(), 1);
+      PlanOptions options;
+      std::vector<std::string>& told = stages[static_cast<std::size_t>(threads - 1)];
+      options.on_stage = [&told](const std::string& stage, const std::string& detail) {
+        told.push_back(stage + ": " + detail);
+      };
+      plans[static_cast<std::size_t>(threads - 1)] = plan_json(plan_task(
+          behaviors(), {}, {}, test::isac(), scene, "scene.json", parse_command(text), options));
+    }
+    ::unsetenv("COGIL_THREADS");
+    EXPECT_EQ(plans[0], plans[1]) << text;
+    EXPECT_EQ(stages[0], stages[1]) << text;
+    EXPECT_GE(stages[0].size(), 4u) << text;  // each attempted arm's generation and rehearsal
+  }
 }
 
 TEST(TwoGoals, BadCommandsAreInputErrors) {
