@@ -17,18 +17,19 @@
 
 namespace cogil {
 
-// Whether beside() hands work to the helper: not inside a sweep (its threads already fill the
+// Whether beside() may hand work to the helper: not inside a sweep (its threads already fill the
 // cores), not on the helper itself, and not with one core or COGIL_THREADS=1.
 bool beside_pays();
 
-// Queues `job` on the helper thread (started on first use). Jobs run one at a time, in order.
-void run_on_helper(std::function<void()> job);
-
-// How long a thread watches for work or a result before it sleeps: a sleeping thread takes tens
-// of microseconds to wake on a virtual machine, as long as a rehearsal.
+// How long a thread watches for work or a result before it sleeps: a sleeping thread took 20-60
+// us to wake on this project's virtual machines, as long as an arm's rehearsal.
 inline constexpr std::chrono::microseconds kBesideWatch{500};
 
 namespace detail {
+
+// Starts `job` on the helper thread (made on first use, never destroyed) unless it is busy with
+// another caller's work: false then, and `job` is left as it was. `job` must not throw.
+bool try_run_on_helper(std::function<void()>& job);
 
 template <typename T>
 struct BesideState {
@@ -40,14 +41,16 @@ struct BesideState {
   std::condition_variable woken;
   bool sleeping = false;
 
+  // Runs f (destroying it before the result is published), storing its result or exception.
   template <typename F>
-  void run(F& f) {
+  void run(F& f) noexcept {
     try {
+      F work = std::move(f);
       if constexpr (std::is_void_v<T>) {
-        f();
+        work();
         value.emplace();
       } else {
-        value.emplace(f());
+        value.emplace(work());
       }
     } catch (...) {
       error = std::current_exception();
@@ -71,39 +74,51 @@ struct BesideState {
 
 }  // namespace detail
 
-// The result of work handed to beside(): get() waits for it. Its destructor waits too, so that
-// the work never outlives what it refers to (an exception on the caller's side included).
+// Work handed to beside(): running on the helper, or deferred to this thread until its result is
+// asked for (and then never run if it is not). get() waits for it; so does the destructor, so
+// that work on the helper never outlives what it refers to, an exception on the caller's side
+// included.
 template <typename T>
 class Beside {
  public:
-  explicit Beside(std::shared_ptr<detail::BesideState<T>> state) : state_(std::move(state)) {}
+  Beside(std::shared_ptr<detail::BesideState<T>> state, std::function<T()> deferred)
+      : state_(std::move(state)), deferred_(std::move(deferred)) {}
   Beside(Beside&&) noexcept = default;
   Beside& operator=(Beside&&) = delete;
   ~Beside() {
-    if (state_) state_->wait();
+    if (state_ && !deferred_) state_->wait();
+  }
+  // Until the work is done (running it here if it was deferred).
+  void wait() {
+    if (deferred_) {
+      state_->run(deferred_);
+      deferred_ = nullptr;
+    }
+    state_->wait();
   }
   // The result, or the work's exception.
   T get() {
-    state_->wait();
+    wait();
     if (state_->error) std::rethrow_exception(state_->error);
     if constexpr (!std::is_void_v<T>) return std::move(*state_->value);
   }
-  void wait() const { state_->wait(); }
 
  private:
   std::shared_ptr<detail::BesideState<T>> state_;
+  std::function<T()> deferred_;
 };
 
-// f() on the helper thread when beside_pays(), else on this thread at once.
+// f() on the helper thread when beside_pays() and the helper is free, else on this thread when
+// its result is asked for. f must affect nothing but its result: it may run although no one asks.
 template <typename F>
 auto beside(F f) -> Beside<decltype(f())> {
   using Result = decltype(f());
   auto state = std::make_shared<detail::BesideState<Result>>();
-  if (beside_pays())
-    run_on_helper([state, f = std::move(f)]() mutable { state->run(f); });
-  else
-    state->run(f);
-  return Beside<Result>(state);
+  if (beside_pays()) {
+    std::function<void()> job = [state, f]() mutable { state->run(f); };
+    if (detail::try_run_on_helper(job)) return Beside<Result>(state, {});
+  }
+  return Beside<Result>(state, std::function<Result()>(std::move(f)));
 }
 
 }  // namespace cogil

@@ -61,7 +61,8 @@ Plan plan_two_goals(const std::vector<Behavior>& behaviors, const Compensation& 
   together_options.rehearsal.check_idle_arm = false;
   const ArmPlanner planner(robot, right, left, together_options);
   // The second goal's attempt runs beside the first's (core/beside.h): its stages are told once
-  // the first's are, and it is left out unseen when the first fails, as if it had not run.
+  // the first's are, and it is left out unseen when the first fails, as if it had not run (on
+  // one thread it is then not run at all).
   std::vector<std::pair<std::string, std::string>> second_stages;
   PlanOptions second_options = together_options;
   if (options.on_stage)
@@ -90,8 +91,9 @@ Plan plan_two_goals(const std::vector<Behavior>& behaviors, const Compensation& 
     tried[0] = attempt_goal(planner, arms[0], 0);
     plan.attempts.push_back(tried[0]);
     if (!passed(tried[0])) continue;
-    tried[1] = second.get();
+    second.wait();
     for (const auto& [stage, detail] : second_stages) options.on_stage(stage, detail);
+    tried[1] = second.get();
     plan.attempts.push_back(tried[1]);
     if (!passed(tried[1])) continue;
     const int r = arms[0] == Arm::right ? 0 : 1;

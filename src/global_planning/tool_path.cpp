@@ -8,6 +8,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "core/error.h"
 #include "rehearsal/collision.h"
@@ -71,6 +72,11 @@ Expected<std::vector<Vec3>> plan_tool_path(const RobotModel& robot, Arm arm, con
                                            const Vec3& to, const Scene& scene, const Box& target,
                                            const GlobalPlanOptions& options) {
   options.validate();
+  // OMPL seeds every sampler from one process-wide generator, which setSeed resets: a search on
+  // another thread between the reset and this search's samplers would take this search's seeds.
+  // One search at a time, so that each repeats (a two-goal command's arms, a sweep's cases).
+  static std::mutex one_search;
+  const std::lock_guard lock(one_search);
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(options.seed);
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
 #include <thread>
@@ -116,37 +118,58 @@ TEST(Sweep, ThreadsComeFromTheEnvironmentWhenSet) {
   ::unsetenv("COGIL_THREADS");
 }
 
-// beside(): the helper thread when it pays, this thread inside a sweep or with one thread; results
-// and exceptions come back through the future, and work handed on keeps its order.
+// Sets an environment variable for one scope.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) { ::setenv(name, value, 1); }
+  ~ScopedEnv() { ::unsetenv(name_); }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+};
+
+// beside(): the helper thread when it pays and is free; otherwise the caller's thread, when the
+// result is asked for, and never when it is not. Results and exceptions come back through get().
 TEST(Beside, RunsOnTheHelperWhenItPaysAndOnTheCallerOtherwise) {
   const std::thread::id caller = std::this_thread::get_id();
-  ::setenv("COGIL_THREADS", "2", 1);
-  ASSERT_TRUE(beside_pays());
-  auto where = beside([] { return std::this_thread::get_id(); });
-  EXPECT_NE(where.get(), caller);
-  auto failing = beside([]() -> int { throw std::runtime_error("the job's"); });
-  EXPECT_THROW(failing.get(), std::runtime_error);
-  std::vector<int> order;  // jobs run one at a time, in the order handed on
+  const auto where = [] { return std::this_thread::get_id(); };
   {
-    std::vector<Beside<void>> done;
-    for (int i = 0; i < 20; ++i) done.push_back(beside([&order, i] { order.push_back(i); }));
-    done.front().get();
-  }  // the others are waited for here
-  for (int i = 0; i < 20; ++i) EXPECT_EQ(order[static_cast<std::size_t>(i)], i);
-  // A job that hands on work runs it itself (no wait on its own thread).
-  EXPECT_EQ(beside([] {
-              return beside([] { return std::this_thread::get_id(); }).get() ==
-                     std::this_thread::get_id();
-            }).get(),
-            true);
-  const auto in_a_sweep = sweep(2, [&](std::size_t) {
-    return beside([] { return std::this_thread::get_id(); }).get() == std::this_thread::get_id();
-  });
-  EXPECT_TRUE(in_a_sweep[0] && in_a_sweep[1]);
-  ::setenv("COGIL_THREADS", "1", 1);
+    const ScopedEnv two("COGIL_THREADS", "2");
+    ASSERT_TRUE(beside_pays());
+    EXPECT_NE(beside(where).get(), caller);
+    EXPECT_THROW(beside([]() -> int { throw std::runtime_error("the job's"); }).get(),
+                 std::runtime_error);
+    // While the helper works for one caller, more work runs on its caller.
+    std::atomic<bool> release{false};
+    Beside<std::thread::id> slow = beside([&] {
+      while (!release.load()) std::this_thread::sleep_for(std::chrono::microseconds(100));
+      return std::this_thread::get_id();
+    });
+    EXPECT_EQ(beside(where).get(), caller);
+    release = true;
+    EXPECT_NE(slow.get(), caller);
+    // Work that waits longer than the watch: the waiting caller sleeps and is woken.
+    EXPECT_EQ(beside([] {
+                std::this_thread::sleep_for(4 * kBesideWatch);
+                return 7;
+              }).get(),
+              7);
+    // Work on the helper that hands on work runs it itself.
+    EXPECT_TRUE(beside([&] { return beside(where).get() == std::this_thread::get_id(); }).get());
+    const auto in_a_sweep =
+        sweep(2, [&](std::size_t) { return beside(where).get() == std::this_thread::get_id(); });
+    EXPECT_TRUE(in_a_sweep[0] && in_a_sweep[1]);
+  }
+  const ScopedEnv one("COGIL_THREADS", "1");
   EXPECT_FALSE(beside_pays());
-  EXPECT_EQ(beside([] { return std::this_thread::get_id(); }).get(), caller);
-  ::unsetenv("COGIL_THREADS");
+  EXPECT_EQ(beside(where).get(), caller);
+  bool ran = false;
+  {
+    Beside<void> unasked = beside([&] { ran = true; });
+  }
+  EXPECT_FALSE(ran);  // deferred work nobody asks for is never run
 }
 
 }  // namespace

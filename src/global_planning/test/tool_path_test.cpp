@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <thread>
+
 #include "core/error.h"
 #include "rehearsal/rehearsal.h"
 #include "robot/test/robot_test_util.h"
@@ -66,6 +69,28 @@ TEST(GlobalPlanning, SeededRunsRepeat) {
   ASSERT_TRUE(b);
   ASSERT_EQ(a->size(), b->size());
   for (std::size_t i = 0; i < a->size(); ++i) EXPECT_EQ((*a)[i], (*b)[i]);
+}
+
+// OMPL seeds every sampler from one process-wide generator, which each search reseeds: searches
+// on two threads at once (a two-goal command's arms, a sweep's cases) give the way of one alone.
+TEST(GlobalPlanning, SearchesOnTwoThreadsAtOnceRepeatTheWayOfOneAlone) {
+  const Case c;
+  const Vec3 from = home_tool(Arm::right);
+  const auto alone = plan_tool_path(test::isac(), Arm::right, from, c.approach, c.scene, c.target);
+  ASSERT_TRUE(alone) << alone.error();
+  for (int round = 0; round < 4; ++round) {
+    std::array<Expected<std::vector<Vec3>>, 2> ways{Unexpected{""}, Unexpected{""}};
+    std::thread other([&] {
+      ways[1] = plan_tool_path(test::isac(), Arm::right, from, c.approach, c.scene, c.target);
+    });
+    ways[0] = plan_tool_path(test::isac(), Arm::right, from, c.approach, c.scene, c.target);
+    other.join();
+    for (const auto& way : ways) {
+      ASSERT_TRUE(way) << way.error();
+      ASSERT_EQ(way->size(), alone->size()) << "round " << round;
+      for (std::size_t i = 0; i < way->size(); ++i) EXPECT_EQ((*way)[i], (*alone)[i]);
+    }
+  }
 }
 
 TEST(GlobalPlanning, AGoalInsideAnObstacleHasNoWay) {

@@ -139,8 +139,8 @@ TEST(Dtw, NoHeapAllocationWithAGrownWorkspace) {
   EXPECT_GT(test::heap_allocations(), before);
 }
 
-// dtw_two's lanes are dtw() bit for bit: any sizes, bands and dimensions, and a pair whose lanes
-// differ (one lane infinite-free while the other meets the band's infinities first).
+// dtw_two's lanes are dtw() bit for bit: any sizes, bands and dimensions, each lane with its own
+// data.
 TEST(Dtw, TwoAtOnceIsEachPairsDtwBitForBit) {
   const std::size_t sizes[][2] = {{100, 100}, {23, 31}, {31, 23}, {1, 7}, {7, 1}, {2, 2}, {50, 9}};
   std::uint64_t seed = 11;

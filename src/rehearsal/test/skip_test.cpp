@@ -5,6 +5,7 @@
 #include <map>
 #include <random>
 
+#include "core/files.h"
 #include "rehearsal/rehearsal.h"
 #include "robot/test/robot_test_util.h"
 
@@ -107,6 +108,36 @@ TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsal) {
   std::cout << "checks " << checks_with << " of " << checks_without << "; verdicts";
   for (const auto& [v, n] : verdicts) std::cout << " " << to_string(v) << " " << n;
   std::cout << "\n";
+}
+
+// The same on a redundant arm whose joint origins turn (two Pandas: seven joints, the general
+// forward kinematics), with the capsules its description gives.
+TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsalOfTheRedundantPandas) {
+  const RobotModel panda = read_robot_model(data_path("robot/dual_panda.json"));
+  std::mt19937 rng(7);
+  long checks_with = 0, checks_without = 0;
+  int ok = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    RandomCase c = random_case(rng);
+    const Arm arm = trial % 2 == 0 ? Arm::right : Arm::left;
+    c.options.skip_clear_samples = true;
+    const Rehearsal with = rehearse(panda, arm, c.motion, c.scene, c.target, c.options);
+    c.options.skip_clear_samples = false;
+    const Rehearsal without = rehearse(panda, arm, c.motion, c.scene, c.target, c.options);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    EXPECT_EQ(with.verdict, without.verdict);
+    EXPECT_EQ(with.via_point, without.via_point);
+    EXPECT_EQ(with.link, without.link);
+    EXPECT_EQ(with.obstacle, without.obstacle);
+    EXPECT_EQ(with.target_displacement, without.target_displacement);
+    EXPECT_EQ(with.joint_path, without.joint_path);
+    ok += with.ok();
+    checks_with += with.checks;
+    checks_without += without.checks;
+  }
+  EXPECT_GT(ok, 10);
+  EXPECT_LT(checks_with, checks_without);
+  std::cout << "Panda: checks " << checks_with << " of " << checks_without << ", ok " << ok << "\n";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -32,7 +33,14 @@ JointVector random_reachable(Arm arm, std::mt19937& rng) {
   }
 }
 
-// The short path of a principal chain is the general chain's arithmetic: the same bits.
+// The same bits (== would take -0 for +0).
+template <class M>
+bool same_bits(const M& a, const M& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+// The short path of a principal chain is the general chain's arithmetic: the same bits, for
+// finite joint angles.
 TEST(Kinematics, PrincipalChainIsTheGeneralChainBitForBit) {
   const RobotModel panda = read_robot_model(data_path("robot/dual_panda.json"));
   // ISAC with tools turned every way (three non-zero terms in each product of the tool frame).
@@ -50,15 +58,17 @@ TEST(Kinematics, PrincipalChainIsTheGeneralChainBitForBit) {
       KinematicsWorkspace fast, general;
       for (int i = 0; i < 2000; ++i) {
         JointVector q = test::random_configuration(*model, arm, rng);
-        if (i % 4 == 0) q *= 40;  // far past the limits: the sines' range reduction
+        if (i % 4 == 0) q *= 40;     // far past the limits: the sines' range reduction
+        if (i % 100 == 1) q *= 1e6;  // past 1e5 rad: the C library's sine and cosine
         forward_kinematics(*model, arm, q, fast);
         forward_kinematics_general(*model, arm, q, general);
         for (int k = 0; k < model->arm(arm).dof; ++k) {
-          ASSERT_EQ(fast.joint_positions[k], general.joint_positions[k]) << i << " joint " << k;
-          ASSERT_EQ(fast.joint_axes[k], general.joint_axes[k]) << i << " joint " << k;
+          ASSERT_TRUE(same_bits(fast.joint_positions[k], general.joint_positions[k]))
+              << i << " " << k;
+          ASSERT_TRUE(same_bits(fast.joint_axes[k], general.joint_axes[k])) << i << " joint " << k;
         }
-        ASSERT_EQ(fast.tool_position, general.tool_position) << i;
-        ASSERT_EQ(fast.tool_rotation, general.tool_rotation) << i;
+        ASSERT_TRUE(same_bits(fast.tool_position, general.tool_position)) << i;
+        ASSERT_TRUE(same_bits(fast.tool_rotation, general.tool_rotation)) << i;
       }
     }
   // ISAC's arms take the short path; the Panda's joint origins turn, so it takes the general one.
