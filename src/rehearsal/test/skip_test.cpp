@@ -63,6 +63,30 @@ RandomCase random_case(std::mt19937& rng) {
   return c;
 }
 
+// Rehearses `c` with and without leaving out clear samples and expects the same rehearsal,
+// field for field; returns the verdict and both counts of checks.
+struct SkipOutcome {
+  Verdict verdict;
+  int checks_with, checks_without;
+};
+
+SkipOutcome same_either_way(const RobotModel& model, Arm arm, RandomCase& c) {
+  c.options.skip_clear_samples = true;
+  const Rehearsal with = rehearse(model, arm, c.motion, c.scene, c.target, c.options);
+  c.options.skip_clear_samples = false;
+  const Rehearsal without = rehearse(model, arm, c.motion, c.scene, c.target, c.options);
+  EXPECT_EQ(with.verdict, without.verdict);
+  EXPECT_EQ(with.via_point, without.via_point);
+  EXPECT_EQ(with.behavior, without.behavior);
+  EXPECT_EQ(with.link, without.link);
+  EXPECT_EQ(with.obstacle, without.obstacle);
+  EXPECT_EQ(with.largest_miss, without.largest_miss);
+  EXPECT_EQ(with.target_displacement, without.target_displacement);
+  EXPECT_EQ(with.joint_path, without.joint_path);  // bit for bit: Eigen's == on each
+  EXPECT_LE(with.checks, without.checks);
+  return {with.verdict, with.checks, without.checks};
+}
+
 TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsal) {
   std::mt19937 rng(20261218);
   std::map<Verdict, int> verdicts;
@@ -78,25 +102,11 @@ TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsal) {
         m.push_direction.y() *= -1;
       }
     }
-    c.options.skip_clear_samples = true;
-    const Rehearsal with = rehearse(test::isac(), arm, c.motion, c.scene, c.target, c.options);
-    c.options.skip_clear_samples = false;
-    const Rehearsal without = rehearse(test::isac(), arm, c.motion, c.scene, c.target, c.options);
     SCOPED_TRACE("trial " + std::to_string(trial));
-    EXPECT_EQ(with.verdict, without.verdict);
-    EXPECT_EQ(with.via_point, without.via_point);
-    EXPECT_EQ(with.behavior, without.behavior);
-    EXPECT_EQ(with.link, without.link);
-    EXPECT_EQ(with.obstacle, without.obstacle);
-    EXPECT_EQ(with.largest_miss, without.largest_miss);
-    EXPECT_EQ(with.target_displacement, without.target_displacement);
-    ASSERT_EQ(with.joint_path.size(), without.joint_path.size());
-    for (std::size_t k = 0; k < with.joint_path.size(); ++k)
-      EXPECT_EQ(with.joint_path[k], without.joint_path[k]) << "via point " << k;
-    EXPECT_LE(with.checks, without.checks);
-    ++verdicts[with.verdict];
-    checks_with += with.checks;
-    checks_without += without.checks;
+    const SkipOutcome o = same_either_way(test::isac(), arm, c);
+    ++verdicts[o.verdict];
+    checks_with += o.checks_with;
+    checks_without += o.checks_without;
   }
   // The cases reach every kind of outcome, and the samples left out are a real share.
   EXPECT_GT(verdicts[Verdict::ok], 50);
@@ -120,20 +130,11 @@ TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsalOfTheRedundantPandas
   for (int trial = 0; trial < 300; ++trial) {
     RandomCase c = random_case(rng);
     const Arm arm = trial % 2 == 0 ? Arm::right : Arm::left;
-    c.options.skip_clear_samples = true;
-    const Rehearsal with = rehearse(panda, arm, c.motion, c.scene, c.target, c.options);
-    c.options.skip_clear_samples = false;
-    const Rehearsal without = rehearse(panda, arm, c.motion, c.scene, c.target, c.options);
     SCOPED_TRACE("trial " + std::to_string(trial));
-    EXPECT_EQ(with.verdict, without.verdict);
-    EXPECT_EQ(with.via_point, without.via_point);
-    EXPECT_EQ(with.link, without.link);
-    EXPECT_EQ(with.obstacle, without.obstacle);
-    EXPECT_EQ(with.target_displacement, without.target_displacement);
-    EXPECT_EQ(with.joint_path, without.joint_path);
-    ok += with.ok();
-    checks_with += with.checks;
-    checks_without += without.checks;
+    const SkipOutcome o = same_either_way(panda, arm, c);
+    ok += o.verdict == Verdict::ok;
+    checks_with += o.checks_with;
+    checks_without += o.checks_without;
   }
   EXPECT_GT(ok, 10);
   EXPECT_LT(checks_with, checks_without);
