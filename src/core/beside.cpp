@@ -43,18 +43,26 @@ class Helper {
         job_ = nullptr;
         pending_.store(false, std::memory_order_relaxed);
       }
-      job();  // BesideState::run catches everything
+      job();  // it catches everything, and calls free()
       job = nullptr;
-      busy_.store(false, std::memory_order_release);
     }
   }
 
+ public:
+  void free() { busy_.store(false, std::memory_order_release); }
+
+ private:
   std::mutex mutex_;
   std::condition_variable ready_;
   std::function<void()> job_;
   std::atomic<bool> busy_{false}, pending_{false};
   std::thread thread_;  // last: it starts once the members it uses exist
 };
+
+Helper& helper() {
+  static Helper* const helper = new Helper;  // never destroyed (see Helper)
+  return *helper;
+}
 
 }  // namespace
 
@@ -65,8 +73,11 @@ bool beside_pays() {
 namespace detail {
 
 bool try_run_on_helper(std::function<void()>& job) {
-  static Helper* const helper = new Helper;  // never destroyed (see Helper)
-  return helper->try_start(job);
+  return helper().try_start(job);
+}
+
+void helper_free() {
+  helper().free();
 }
 
 }  // namespace detail

@@ -28,8 +28,11 @@ inline constexpr std::chrono::microseconds kBesideWatch{500};
 namespace detail {
 
 // Starts `job` on the helper thread (made on first use, never destroyed) unless it is busy with
-// another caller's work: false then, and `job` is left as it was. `job` must not throw.
+// another caller's work: false then, and `job` is left as it was. `job` must not throw, and must
+// call helper_free() once it no longer needs the helper (before it publishes its result, so that
+// a caller who has the result finds the helper free).
 bool try_run_on_helper(std::function<void()>& job);
+void helper_free();
 
 template <typename T>
 struct BesideState {
@@ -41,9 +44,15 @@ struct BesideState {
   std::condition_variable woken;
   bool sleeping = false;
 
-  // Runs f (destroying it before the result is published), storing its result or exception.
+  // Runs f, storing its result or exception, and destroys it; then publishes the result.
   template <typename F>
   void run(F& f) noexcept {
+    compute(f);
+    publish();
+  }
+
+  template <typename F>
+  void compute(F& f) noexcept {
     try {
       F work = std::move(f);
       if constexpr (std::is_void_v<T>) {
@@ -55,6 +64,9 @@ struct BesideState {
     } catch (...) {
       error = std::current_exception();
     }
+  }
+
+  void publish() noexcept {
     done.store(true, std::memory_order_release);
     const std::lock_guard lock(mutex);
     if (sleeping) woken.notify_one();
@@ -115,7 +127,11 @@ auto beside(F f) -> Beside<decltype(f())> {
   using Result = decltype(f());
   auto state = std::make_shared<detail::BesideState<Result>>();
   if (beside_pays()) {
-    std::function<void()> job = [state, f]() mutable { state->run(f); };
+    std::function<void()> job = [state, f]() mutable {
+      state->compute(f);
+      detail::helper_free();
+      state->publish();
+    };
     if (detail::try_run_on_helper(job)) return Beside<Result>(state, {});
   }
   return Beside<Result>(state, std::function<Result()>(std::move(f)));
