@@ -67,6 +67,19 @@ double separation(const Bounds& x, const Bounds& y) {
   return (x.lo - y.hi).cwiseMax(y.lo - x.hi).maxCoeff();
 }
 
+// A box's own extent as Bounds.
+Bounds bounds_of(const BoxObstacle& box) {
+  Bounds b;
+  b.lo = box.centre - box.size / 2;
+  b.hi = box.centre + box.size / 2;
+  return b;
+}
+
+// How far capsule `s`'s ends have moved from `a` and `b` (the farther of the two).
+double ends_moved(const LinkCapsule& s, const Vec3& a, const Vec3& b) {
+  return std::sqrt(std::max((s.a - a).squaredNorm(), (s.b - b).squaredNorm()));
+}
+
 // Rounding in the gaps and the ends' motion: a link is left out only when it clears arm_margin by
 // more than its motion and this.
 constexpr double kClearanceSlack = 1e-9;
@@ -78,10 +91,7 @@ CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene
     : model_(model), arm_(arm), scene_(scene), target_(target), options_(options) {
   for (const Box& o : scene.obstacles) {
     obstacles_.push_back(box_obstacle(o));
-    Bounds b;
-    b.lo = obstacles_.back().centre - obstacles_.back().size / 2;
-    b.hi = obstacles_.back().centre + obstacles_.back().size / 2;
-    obstacle_bounds_.push_back(b);
+    obstacle_bounds_.push_back(bounds_of(obstacles_.back()));
   }
   const ArmModel& a = model.arm(arm);
   // The distance between joint positions i < k is at most the lengths of the origins between.
@@ -132,9 +142,7 @@ bool CollisionChecker::advance_target(const Vec3& d, double hand_radius) {
 void CollisionChecker::note_idle_contact(std::size_t i, const LinkCapsule& s) {
   IdleClearance& known = idle_clearance_[i];
   const double margin = options_.arm_margin;
-  const double moved =
-      std::sqrt(std::max((s.a - known.a).squaredNorm(), (s.b - known.b).squaredNorm()));
-  if (known.gap - moved - kClearanceSlack >= margin) return;
+  if (known.gap - ends_moved(s, known.a, known.b) - kClearanceSlack >= margin) return;
   const Bounds bounds(s);
   double gap = separation(bounds, idle_all_);
   if (gap <= margin) {
@@ -157,9 +165,7 @@ LinkDistances CollisionChecker::clearance(const ArmCapsules& links, bool hand_to
                                           bool in_hand) const {
   BoxObstacle moved = box_obstacle(target_);
   moved.centre += displacement_;
-  Bounds target;
-  target.lo = moved.centre - moved.size / 2;
-  target.hi = moved.centre + moved.size / 2;
+  const Bounds target = bounds_of(moved);
   const bool idle = check_idle_ && !idle_hit_.link[0];
   LinkDistances out{};
   for (std::size_t l = 0; l < links.size(); ++l) {
@@ -170,10 +176,9 @@ LinkDistances CollisionChecker::clearance(const ArmCapsules& links, bool hand_to
       c = std::min(c, separation(bounds, o) - options_.obstacle_margin);
     if (idle) {  // note_idle_contact's bound, taken where the link was, less how far it is now
       const IdleClearance& known = idle_clearance_[l];
-      const double moved =
-          std::sqrt(std::max((s.a - known.a).squaredNorm(), (s.b - known.b).squaredNorm()));
       c = std::min(
-          c, std::max(known.gap - moved, separation(bounds, idle_all_)) - options_.arm_margin);
+          c, std::max(known.gap - ends_moved(s, known.a, known.b), separation(bounds, idle_all_)) -
+                 options_.arm_margin);
     }
     if (!in_hand && !(l + 1 == links.size() && hand_touches))
       c = std::min(c, separation(bounds, target));

@@ -254,6 +254,9 @@ IkResult prefer_home(const RobotModel& model, Arm arm, const ToolTarget& target,
 
 namespace {
 
+// The two coordinate axes after axis i, in the right-handed order.
+constexpr int kNext[3] = {1, 2, 0}, kAfter[3] = {2, 0, 1};
+
 // r = r * R(axis, angle), s and c its sine and cosine. About a principal axis (every joint of an
 // arm built from URDF boxes and cylinders) that is two columns turned in their plane, a sixth of
 // the general product.
@@ -264,7 +267,6 @@ void turn(Eigen::Matrix3d& r, const Vec3& axis, int principal, double s, double 
     r = r * (c * Eigen::Matrix3d::Identity() + s * cross + (1 - c) * axis * axis.transpose());
     return;
   }
-  constexpr int kNext[3] = {1, 2, 0}, kAfter[3] = {2, 0, 1};
   const int j = kNext[principal], k = kAfter[principal];
   s *= axis[principal];
   const Vec3 cj = r.col(j), ck = r.col(k);
@@ -354,7 +356,6 @@ void principal_chain(const ArmModel& a, const JointVector& q, KinematicsWorkspac
   Vec3 p = Vec3::Zero();
   std::array<double, N> sines, cosines;
   for (int k = 0; k < N; ++k) sin_cos_kernel(q[k], sines[k], cosines[k]);
-  constexpr int kNext[3] = {1, 2, 0}, kAfter[3] = {2, 0, 1};
   for (int k = 0; k < N; ++k) {
     const JointModel& joint = a.joints[k];
     const int along = joint.translation_axis;

@@ -16,19 +16,22 @@ namespace {
 constexpr double kHomeForward = 30.0;
 constexpr double kHomeDrop = 16.0;
 
+// The coordinate axis a non-zero `v` lies along (either sign), else -1.
+int coordinate_axis(const Vec3& v) {
+  for (int i = 0; i < 3; ++i)
+    if (v[i] != 0 && v[(i + 1) % 3] == 0 && v[(i + 2) % 3] == 0) return i;
+  return -1;
+}
+
 void derive(ArmModel& arm) {
   const Eigen::Isometry3d x2 = arm.joints[0].origin * arm.joints[1].origin;
   arm.shoulder = x2.translation();
   for (JointModel& j : arm.joints) {
-    j.principal_axis = -1;
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(j.axis[i]) == 1 && j.axis[(i + 1) % 3] == 0 && j.axis[(i + 2) % 3] == 0)
-        j.principal_axis = i;
+    const int along = coordinate_axis(j.axis);
+    j.principal_axis = along >= 0 && std::abs(j.axis[along]) == 1 ? along : -1;
     j.origin_turns = j.origin.linear() != Eigen::Matrix3d::Identity();
     const Vec3 t = j.origin.translation();
-    j.translation_axis = t.isZero(0) ? 3 : -1;
-    for (int i = 0; i < 3; ++i)
-      if (t[(i + 1) % 3] == 0 && t[(i + 2) % 3] == 0 && t[i] != 0) j.translation_axis = i;
+    j.translation_axis = t.isZero(0) ? 3 : coordinate_axis(t);
   }
   arm.principal_chain = true;
   for (int k = 0; k < arm.dof; ++k) {
