@@ -110,7 +110,24 @@ void add_bench_command(CLI::App& app) {
     const Dmp dmp = learn_dmp(trajectory_of(reaching.front().demonstration), dmp_options);
     RolloutSpec spec = demonstrated_spec(dmp);
     spec.dt = spec.tau / 100;
-    const double dmp_us = median_us([&] { rollout(dmp, spec); }, 201);
+    // Toward a new start and goal each time, as a planner rolls a behavior out for every command
+    // (rollout() sums the responses it keeps for the DMP), and for twelve DMPs in turn, more than
+    // a thread keeps, so that each is rolled out as for the first time.
+    int turn = 0;
+    const double dmp_us = median_us(
+        [&] {
+          RolloutSpec moved = spec;
+          moved.start += Vec3(turn % 4, turn % 3, -(turn % 5));
+          moved.goal += Vec3(-(turn % 7), 2 * (turn % 2), turn % 3);
+          turn = (turn + 1) % 16;
+          rollout(dmp, moved);
+        },
+        201);
+    std::vector<Dmp> dmps(12, dmp);
+    for (std::size_t d = 0; d < dmps.size(); ++d)
+      dmps[d].forcing.offsets(0, 0) += static_cast<double>(d);
+    const double dmp_first_us = median_us(
+        [&] { rollout(dmps[static_cast<std::size_t>(turn++) % dmps.size()], spec); }, 201);
     // The vision module on a 640 x 480 frame of this scene: ray-cast view, and eqs 11-18.
     const Camera camera = default_camera();
     RgbdFrame frame;
@@ -140,6 +157,7 @@ void add_bench_command(CLI::App& app) {
                          {"render_640x480_ms", render_us / 1000},
                          {"perceive_640x480_ms", perceive_us / 1000},
                          {"dmp_rollout_us", dmp_us},
+                         {"dmp_rollout_first_time_us", dmp_first_us},
                          {"speedup_vs_dissertation", ratio(plan, dissertation_ms)},
                          // How many times faster than Table 24's figure for the same stage; the
                          // 3B sweep against 128 of its plans.
@@ -154,9 +172,10 @@ void add_bench_command(CLI::App& app) {
                          // dmpbbo's rollout of the same DMP, from issue 18's side-by-side
                          // measurement on this machine class (4.8 us was 16x its Euler loop and
                          // 78x its RK4): dmpbbo is not packaged in Debian, so not re-run here.
+                         // dmpbbo integrates every time, so it is compared with the first time.
                          {"ratio_to_peer",
-                          {{"dmp_rollout_vs_dmpbbo_euler", 4.8 * 16 / dmp_us},
-                           {"dmp_rollout_vs_dmpbbo_rk4", 4.8 * 78 / dmp_us}}}};
+                          {{"dmp_rollout_vs_dmpbbo_euler", 4.8 * 16 / dmp_first_us},
+                           {"dmp_rollout_vs_dmpbbo_rk4", 4.8 * 78 / dmp_first_us}}}};
     if (*json) return print_json(report);
     for (auto& [k, v] : report.items()) std::cout << k << ": " << v << "\n";
   });

@@ -1,6 +1,7 @@
 #include "primitives/dmp.h"
 
 #include <algorithm>
+#include <array>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -123,13 +124,17 @@ RolloutSpec demonstrated_spec(const Dmp& dmp) {
 
 DmpIntegrator::DmpIntegrator(const Dmp& dmp, const Vec3& start, const Vec3& goal, double tau,
                              double dt)
+    : DmpIntegrator(dmp, start, goal, dmp.spatial_scale(start, goal), tau, dt) {}
+
+DmpIntegrator::DmpIntegrator(const Dmp& dmp, const Vec3& start, const Vec3& goal, const Vec3& scale,
+                             double tau, double dt)
     : evaluator_(dmp.forcing),
       exact_(ExactStep::cached(dmp.gains, tau, dt)),
       goal_(goal),
+      scale_(scale),
       tau_(tau) {
   state_.row(0) = start.transpose();
   state_.row(1).setZero();
-  scale_ = dmp.spatial_scale(start, goal);
   decay_ = std::exp(-dmp.alpha_x * dt / tau);
   for (int i = 0; i < 4; ++i)  // f before t = 0 continues the same formula
     f_[i] = forcing((i - 1) * dt, std::exp(-dmp.alpha_x * (i - 1) * dt / tau));
@@ -151,20 +156,104 @@ void DmpIntegrator::step(const Vec3& goal_now) {
   f_[3] = (x_ * decay_ * decay_) * scale_.cwiseProduct(walk_.next(evaluator_));
 }
 
+namespace {
+
+// a_n and c_n of rollout()'s superposition, with the times of the steps.
+struct Response {
+  std::vector<double> times, free;  // t_n, a_n
+  std::vector<Vec3> forced;         // c_n; empty without basis functions (c_n = 0)
+};
+
+void respond(const Dmp& dmp, double tau, double dt, std::size_t steps, Response& r) {
+  r.times.resize(steps + 1);
+  r.free.resize(steps + 1);
+  const ExactStep& exact = ExactStep::cached(dmp.gains, tau, dt);  // throws on a bad tau or dt
+  Eigen::Vector2d offset(1, 0);
+  double t = 0;
+  r.times[0] = 0;
+  r.free[0] = 1;
+  for (std::size_t n = 1; n <= steps; ++n) {
+    offset = exact.advance_free(offset);
+    r.times[n] = t += dt;  // as DmpIntegrator::time() counts
+    r.free[n] = offset[0];
+  }
+  r.forced.clear();
+  if (dmp.forcing.size() == 0) return;
+  r.forced.resize(steps + 1);
+  DmpIntegrator forced(dmp, Vec3::Zero(), Vec3::Zero(), Vec3::Ones(), tau, dt);
+  r.forced[0].setZero();
+  for (std::size_t n = 1; n <= steps; ++n) {
+    forced.step();
+    r.forced[n] = forced.position();
+  }
+}
+
+bool same_values(const auto& a, const auto& b) {
+  return a.size() == b.size() && std::equal(a.data(), a.data() + a.size(), b.data());
+}
+
+bool same_forcing(const Lwr& a, const Lwr& b) {
+  return a.kind == b.kind && same_values(a.centers, b.centers) && same_values(a.widths, b.widths) &&
+         same_values(a.offsets, b.offsets) && same_values(a.slopes, b.slopes);
+}
+
+// Responses are kept for DMPs with basis functions only: an attractor's (a_n alone) costs about
+// what looking it up would, and its tau changes with every reach's length.
+constexpr std::size_t kMaxKeptSteps = 4096;
+
+const Response& response(const Dmp& dmp, double tau, double dt, std::size_t steps) {
+  struct Entry {
+    SpringDamper gains;
+    double alpha_x = 0, tau = 0, dt = 0;  // dt 0: unused
+    std::size_t steps = 0;
+    Lwr forcing;
+    Response response;
+  };
+  constexpr int kSize = 8;
+  thread_local std::array<Entry, kSize> entries;
+  thread_local int next = 0;
+  thread_local Response unkept;
+  if (dmp.forcing.size() == 0 || steps > kMaxKeptSteps) {
+    respond(dmp, tau, dt, steps, unkept);
+    return unkept;
+  }
+  for (const Entry& e : entries)
+    if (e.dt == dt && e.tau == tau && e.steps == steps && e.alpha_x == dmp.alpha_x &&
+        e.gains.alpha_z == dmp.gains.alpha_z && e.gains.beta_z == dmp.gains.beta_z && dt > 0 &&
+        same_forcing(e.forcing, dmp.forcing))
+      return e.response;
+  Entry& slot = entries[next];
+  slot.dt = 0;  // unused until filled: respond() may throw
+  respond(dmp, tau, dt, steps, slot.response);
+  slot.gains = dmp.gains;
+  slot.alpha_x = dmp.alpha_x;
+  slot.tau = tau;
+  slot.dt = dt;
+  slot.steps = steps;
+  slot.forcing = dmp.forcing;
+  next = (next + 1) % kSize;
+  return slot.response;
+}
+
+}  // namespace
+
 Trajectory rollout(const Dmp& dmp, const RolloutSpec& spec) {
   const double duration = spec.duration > 0 ? spec.duration : spec.tau;
   const auto steps = static_cast<std::size_t>(std::max(1.0, std::round(duration / spec.dt)));
-  DmpIntegrator integrator(dmp, spec.start, spec.goal, spec.tau, spec.dt);
+  const Response& r = response(dmp, spec.tau, spec.dt, steps);
   Trajectory out;  // written in place: a push_back's capacity checks cost a tenth of a rollout
-  out.times.resize(steps + 1);
+  out.times = r.times;
   out.points.resize(steps + 1);
   out.gripper.assign(steps + 1, spec.gripper);
+  const Vec3 offset = spec.start - spec.goal;
   out.points[0] = spec.start;
-  for (std::size_t k = 1; k <= steps; ++k) {
-    integrator.step();
-    out.times[k] = integrator.time();
-    out.points[k] = integrator.position();
+  if (r.forced.empty()) {
+    for (std::size_t n = 1; n <= steps; ++n) out.points[n] = spec.goal + r.free[n] * offset;
+    return out;
   }
+  const Vec3 k = dmp.spatial_scale(spec.start, spec.goal);
+  for (std::size_t n = 1; n <= steps; ++n)
+    out.points[n] = spec.goal + r.free[n] * offset + k.cwiseProduct(r.forced[n]);
   return out;
 }
 

@@ -74,6 +74,9 @@ RolloutSpec demonstrated_spec(const Dmp& dmp);
 class DmpIntegrator {
  public:
   DmpIntegrator(const Dmp& dmp, const Vec3& start, const Vec3& goal, double tau, double dt);
+  // The same with the forcing term's spatial scale k given instead of Dmp::spatial_scale's.
+  DmpIntegrator(const Dmp& dmp, const Vec3& start, const Vec3& goal, const Vec3& scale, double tau,
+                double dt);
 
   void step() { step(goal_); }
   void step(const Vec3& goal_now);  // toward a moved (virtual) goal, eq 73
@@ -99,6 +102,12 @@ class DmpIntegrator {
   double x_ = 1, decay_ = 1;  // phase at t and its factor per step, exp(-alpha_x dt / tau)
 };
 
+// Eqs 71-72 from spec.start toward a goal held at spec.goal. The equations are linear in y - g, z
+// and f, and f is linear in k, so the rollout is y_n = g + a_n (y0 - g) + k .* c_n: a_n the
+// spring's response to a unit offset from its goal, c_n its response from rest to f = x F(u)
+// with k = 1 (both by DmpIntegrator's steps). Neither depends on y0, g or k, so each thread keeps
+// the last few DMPs' c_n (keyed by the gains, alpha_x, F, tau, dt and step count): a planner rolls
+// the same behaviors out for every command. Equal to DmpIntegrator's steps within rounding.
 Trajectory rollout(const Dmp& dmp, const RolloutSpec& spec);
 
 Json to_json(const Dmp& dmp);

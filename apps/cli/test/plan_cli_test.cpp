@@ -209,6 +209,7 @@ TEST(BenchCli, ReportsEveryStage) {
     EXPECT_GT(j[key].get<double>(), 0) << key;
   }
   EXPECT_GT(j.at("dmp_rollout_us").get<double>(), 0);
+  EXPECT_GT(j.at("dmp_rollout_first_time_us").get<double>(), 0);
   // Each ratio is Table 24's average for the stage over ours (BGRA 11.6873 ms, IRSLA 0.7900 ms,
   // the plan against the row's sum 24.5251 ms).
   const json& ratio = j.at("ratio_to_dissertation");
@@ -220,6 +221,10 @@ TEST(BenchCli, ReportsEveryStage) {
               128 * 24.5251, 1e-3);
   EXPECT_GT(j.at("ratio_to_peer").at("dmp_rollout_vs_dmpbbo_rk4").get<double>(),
             j.at("ratio_to_peer").at("dmp_rollout_vs_dmpbbo_euler").get<double>());
+  // Against the first time (dmpbbo integrates every time): 4.8 us was 16x its Euler loop.
+  EXPECT_NEAR(j.at("ratio_to_peer").at("dmp_rollout_vs_dmpbbo_euler").get<double>() *
+                  j.at("dmp_rollout_first_time_us").get<double>(),
+              4.8 * 16, 1e-6);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "primitives/dmp.h"
 #include "primitives/potential_field.h"
@@ -26,17 +27,42 @@ Trajectory demo() {
   return t;
 }
 
-// 100 steps of a 3-D DMP with 10 basis functions (issue 18: dmpbbo about 77 us Euler, 374 us RK4).
+// 100 steps of a 3-D DMP with 10 basis functions (issue 18: dmpbbo about 77 us Euler, 374 us RK4),
+// toward a new start and goal every time (a cycle of 16), as a planner rolls a behavior out for
+// every command: the sum of the responses rollout() keeps for this DMP.
 void BM_DmpRollout100Steps(benchmark::State& state) {
   const Dmp dmp = learn_dmp(demo(), with_basis(10));
   RolloutSpec spec = demonstrated_spec(dmp);
   spec.dt = spec.tau / 100;
+  int i = 0;
   for (auto _ : state) {
+    spec.start = dmp.start + Vec3(i % 4, i % 3, -(i % 5));
+    spec.goal = dmp.goal + Vec3(-(i % 7), 2 * (i % 2), i % 3);
+    i = (i + 1) % 16;
     Trajectory out = rollout(dmp, spec);
     benchmark::DoNotOptimize(out.points.back());
   }
 }
 BENCHMARK(BM_DmpRollout100Steps)->Unit(benchmark::kMicrosecond);
+
+// The same for a DMP rolled out for the first time: twelve DMPs in turn, more than a thread keeps
+// the responses of, so every rollout steps the integrator (a_n, then c_n) and keeps the result.
+void BM_DmpRollout100StepsFirstTime(benchmark::State& state) {
+  std::vector<Dmp> dmps;
+  for (int d = 0; d < 12; ++d) {
+    dmps.push_back(learn_dmp(demo(), with_basis(10)));
+    dmps.back().forcing.offsets(5, 0) += d;
+  }
+  RolloutSpec spec = demonstrated_spec(dmps.front());
+  spec.dt = spec.tau / 100;
+  std::size_t d = 0;
+  for (auto _ : state) {
+    Trajectory out = rollout(dmps[d], spec);
+    d = (d + 1) % dmps.size();
+    benchmark::DoNotOptimize(out.points.back());
+  }
+}
+BENCHMARK(BM_DmpRollout100StepsFirstTime)->Unit(benchmark::kMicrosecond);
 
 // The bare integration loop: integrator construction (matrix exponential) and 100 steps.
 void BM_DmpIntegrate100Steps(benchmark::State& state) {

@@ -223,5 +223,84 @@ TEST(Dmp, CachedExactStepsEqualFreshOnes) {
   EXPECT_THROW(ExactStep::cached(gains, -1.0, 0.01), InputError);
 }
 
+// rollout()'s superposition against stepping the integrator from y0 toward g: random DMPs,
+// starts, goals, tau and dt, each DMP rolled out toward several goals (the later ones from the
+// kept responses), more DMPs than a thread keeps, and the plain attractor.
+Trajectory stepped(const Dmp& dmp, const RolloutSpec& spec) {
+  const double duration = spec.duration > 0 ? spec.duration : spec.tau;
+  const auto steps = static_cast<std::size_t>(std::max(1.0, std::round(duration / spec.dt)));
+  DmpIntegrator integrator(dmp, spec.start, spec.goal, spec.tau, spec.dt);
+  Trajectory out;
+  out.push_back(0, spec.start, spec.gripper);
+  for (std::size_t n = 0; n < steps; ++n) {
+    integrator.step();
+    out.push_back(integrator.time(), integrator.position(), spec.gripper);
+  }
+  return out;
+}
+
+void expect_stepped(const Dmp& dmp, const RolloutSpec& spec, const std::string& where) {
+  const Trajectory fast = rollout(dmp, spec), slow = stepped(dmp, spec);
+  ASSERT_EQ(fast.size(), slow.size()) << where;
+  EXPECT_EQ(fast.times, slow.times) << where;
+  EXPECT_EQ(fast.gripper, slow.gripper) << where;
+  EXPECT_EQ(fast.points.front(), spec.start) << where;
+  double worst = 0;
+  for (std::size_t n = 0; n < fast.size(); ++n)
+    worst = std::max(worst, (fast.points[n] - slow.points[n]).cwiseAbs().maxCoeff());
+  EXPECT_LT(worst, 1e-10) << where;  // cm, on motions of up to 200 cm
+}
+
+TEST(Dmp, RolloutIsTheIntegratorsStepsWithinRounding) {
+  std::mt19937 rng(18);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Dmp> dmps;
+  for (int d = 0; d < 12; ++d) {
+    Trajectory demo = reach_demo();
+    const Vec3 bend = random_point(rng, 20), shift = random_point(rng, 30);
+    for (std::size_t n = 0; n < demo.size(); ++n) {
+      const double s = static_cast<double>(n) / static_cast<double>(demo.size() - 1);
+      demo.points[n] += shift + bend * std::sin(3.14159 * s);
+    }
+    dmps.push_back(learn_dmp(demo, with_basis(3 + d % 20)));
+  }
+  for (int round = 0; round < 2; ++round)
+    for (std::size_t d = 0; d < dmps.size(); ++d) {
+      RolloutSpec spec = demonstrated_spec(dmps[d]);
+      spec.tau = 0.3 + 2 * u(rng);
+      spec.dt = round == 0 ? 0.01 : 0.002 + 0.02 * u(rng);
+      for (int goal = 0; goal < 3; ++goal) {  // the second from the first's responses
+        spec.start = random_point(rng, 100);
+        spec.goal = random_point(rng, 100);
+        spec.duration = goal == 2 ? 1.7 * spec.tau : 0;
+        spec.gripper = u(rng);
+        expect_stepped(dmps[d], spec,
+                       "dmp " + std::to_string(d) + " goal " + std::to_string(goal) + " round " +
+                           std::to_string(round));
+      }
+    }
+  for (double tau : {0.5, 1.3}) {
+    RolloutSpec spec{random_point(rng, 50), random_point(rng, 50), tau, 0.01, 1.5 * tau, 1};
+    expect_stepped(attractor({}, tau), spec, "attractor");
+  }
+}
+
+// A DMP changed after a rollout (new weights, the same basis and tau) is rolled out anew, not
+// from what was kept for it.
+TEST(Dmp, AChangedDmpIsNotRolledOutFromWhatWasKept) {
+  Dmp dmp = learn_dmp(reach_demo());
+  const RolloutSpec spec = demonstrated_spec(dmp);
+  const Trajectory before = rollout(dmp, spec);
+  dmp.forcing.offsets(4, 1) += 50;
+  expect_stepped(dmp, spec, "changed weights");
+  EXPECT_GT((rollout(dmp, spec).points[60] - before.points[60]).norm(), 1e-3);  // 2.5e-3 cm
+  dmp.forcing.widths *= 1.5;
+  expect_stepped(dmp, spec, "changed widths");
+  dmp.gains.alpha_z = 30;
+  expect_stepped(dmp, spec, "changed gains");
+  dmp.alpha_x = 3;
+  expect_stepped(dmp, spec, "changed alpha_x");
+}
+
 }  // namespace
 }  // namespace cogil

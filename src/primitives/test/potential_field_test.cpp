@@ -58,7 +58,8 @@ TEST(PotentialFieldDmp, WithoutObstaclesItIsTheDmp) {
   const Trajectory plain = rollout(dmp, spec);
   const Trajectory avoiding = rollout_avoiding(dmp, spec, {&far, 1});
   ASSERT_EQ(plain.size(), avoiding.size());
-  for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_EQ(plain.points[i], avoiding.points[i]);
+  for (std::size_t i = 0; i < plain.size(); ++i)  // rollout() sums responses: equal within rounding
+    EXPECT_LT((plain.points[i] - avoiding.points[i]).norm(), 1e-10) << i;
 }
 
 TEST(PotentialField, GoesAroundAHeadOnBoxAndReachesTheGoal) {
