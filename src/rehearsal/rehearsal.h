@@ -57,6 +57,7 @@ struct RehearsalOptions {
     IkOptions o;
     o.restarts = 0;
     o.position_tolerance = 0.02;
+    o.damping = 1e-4;
     return o;
   }();
 };

@@ -150,7 +150,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
   q = q.cwiseMax(a.lower).cwiseMin(a.upper);
   if (!options.seed_in_workspace || q != seed) forward_kinematics(model, arm, q, ws);
   Residual best = residual(ws, target, w);
-  double lambda = 1e-2;
+  double lambda = options.damping;
   int stalled = 0;  // consecutive iterations that cut the cost by less than 0.1%
   IkResult result;
   bool ws_at_q = true;  // ws holds the forward kinematics of q (not of a rejected trial)
@@ -420,6 +420,7 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
   bool ws_at_best = false;  // solve_from leaves the workspace at its answer
   IkOptions later = options;
   later.seed_in_workspace = false;
+  later.damping = IkOptions{}.damping;
   for (int attempt = 0; attempt <= options.restarts + 1; ++attempt) {
     JointVector start = seed;
     const double roll = seed[a.dof - 1];

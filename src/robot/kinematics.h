@@ -60,6 +60,8 @@ struct IkOptions {
   // The workspace already holds the seed's forward kinematics (a caller walking a path): the
   // first attempt starts without computing it again.
   bool seed_in_workspace = false;
+  // Levenberg-Marquardt's first damping from the seed (then /10 on success, x10 on failure).
+  double damping = 1e-2;
 };
 
 struct IkResult {

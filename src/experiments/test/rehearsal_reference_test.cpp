@@ -1,10 +1,14 @@
 // Speed work must not change what the executive decides (issue 18): every plan of Experiments 3A
 // and 3B, on ISAC (with and without avoidance), the UR5e pair and the Panda pair, against the
 // reference data/experiments/rehearsal_reference.json. Each case must keep its decision and every
-// arm attempt (verdict, via point, link, what it hit, methods), and the chosen joint path must end
-// within 1e-3 rad of the reference's (stored to 1e-9): the IK converges to 0.01 cm and 1e-4 rad,
-// so rounding moves its answers by about that much (measured: up to 4e-5 rad, in the hand's
-// roll, which the push leaves free). COGIL_WRITE_REFERENCE=1 writes the reference
+// arm attempt (verdict, via point, link, what it hit, methods). The chosen joint path must end
+// within 1e-3 rad of the reference's (stored to 1e-9) and put the tool within 0.05 cm of where
+// the reference's puts it: the rehearsal's IK converges to 0.02 cm and 1e-4 rad, and the hand's
+// roll, which the push leaves free, takes what is left. Measured with the rehearsal's first
+// damping at 1e-4 (issue 18, eighth session): up to 1.7e-4 rad and 0.002 cm (0 at 1e-2). A refused
+// plan's path is its last attempt's, up to the via point where it failed, where eq 76 may stop
+// short of a target out of reach or (the Panda) anywhere along its self-motion, so within 1e-2 rad
+// (measured: up to 4.6e-3 rad, the Panda's 3B-8a-4). COGIL_WRITE_REFERENCE=1 writes the reference
 // instead (from the build being measured against: the reference was written by commit b34a655,
 // before the speed work of issue 18's third session).
 #include <gtest/gtest.h>
@@ -12,6 +16,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 
 #include "core/files.h"
 #include "experiments/common.h"
@@ -20,6 +25,8 @@ namespace cogil {
 namespace {
 
 using namespace experiment;
+
+constexpr double kJointTolerance = 1e-3, kToolTolerance = 0.05, kFailedPathTolerance = 1e-2;
 
 struct Variant {
   const char* name;
@@ -55,6 +62,15 @@ Json plan_record(const std::string& id, const Plan& plan) {
       end.push_back(std::round(plan.joint_path.back()[k] * 1e9) / 1e9);
   return {
       {"id", id}, {"decision", decision_of(plan)}, {"attempts", attempts}, {"joint_path_end", end}};
+}
+
+// The tool point at the end of a stored joint path.
+Vec3 tool_point(const RobotModel& robot, Arm arm, const Json& joints) {
+  JointVector q = JointVector::Zero();
+  for (std::size_t k = 0; k < joints.size(); ++k) q[static_cast<int>(k)] = joints[k].get<double>();
+  KinematicsWorkspace ws;
+  forward_kinematics(robot, arm, q, ws);
+  return ws.tool_position;
 }
 
 // Every case of 3A (locations) and 3B (cases) planned as the experiments plan them.
@@ -97,9 +113,11 @@ TEST(RehearsalReference, DecisionsAndAttemptsAreTheReferences) {
   }
   const Json reference = read_json_file(path);
   for (const Variant& v : kVariants) {
+    const RobotModel robot = read_robot_model(*v.robot ? data_path(v.robot) : default_robot_urdf());
     const Json& ref = reference.at(v.name);
     const Json& got = now.at(v.name);
     ASSERT_EQ(got.size(), ref.size()) << v.name;
+    double worst_gap = 0, worst_joint = 0, worst_failed = 0;
     for (std::size_t i = 0; i < ref.size(); ++i) {
       const std::string where = std::string(v.name) + " " + ref[i].at("id").get<std::string>();
       EXPECT_EQ(got[i].at("decision"), ref[i].at("decision")) << where;
@@ -107,9 +125,24 @@ TEST(RehearsalReference, DecisionsAndAttemptsAreTheReferences) {
       const Json& a = got[i].at("joint_path_end");
       const Json& b = ref[i].at("joint_path_end");
       ASSERT_EQ(a.size(), b.size()) << where;
+      const std::string decision = ref[i].at("decision").get<std::string>();
+      const bool one_arm = decision == "right" || decision == "left";
+      double joint = 0;
       for (std::size_t k = 0; k < a.size(); ++k)
-        EXPECT_NEAR(a[k].get<double>(), b[k].get<double>(), 1e-3) << where << " joint " << k;
+        joint = std::max(joint, std::abs(a[k].get<double>() - b[k].get<double>()));
+      EXPECT_LT(joint, one_arm ? kJointTolerance : kFailedPathTolerance) << where;
+      (one_arm ? worst_joint : worst_failed) =
+          std::max(one_arm ? worst_joint : worst_failed, joint);
+      if (a.empty() || !one_arm) continue;
+      const Arm arm = decision == "right" ? Arm::right : Arm::left;
+      const double gap = (tool_point(robot, arm, a) - tool_point(robot, arm, b)).norm();
+      EXPECT_LT(gap, kToolTolerance) << where;
+      worst_gap = std::max(worst_gap, gap);
     }
+    std::cout << v.name << ": the chosen path's end within " << worst_joint
+              << " rad (its tool point " << worst_gap
+              << " cm), a refused plan's last attempt within " << worst_failed
+              << " rad of the reference's\n";
   }
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -203,6 +204,50 @@ TEST(Kinematics, WarmStartFollowsAPushContinuously) {
     EXPECT_EQ(r.attempts, 1) << y;
     EXPECT_LT((r.q - previous).cwiseAbs().maxCoeff(), 0.1) << y;
   }
+}
+
+// Along a path of 1 cm via points, each solved from the last, a first damping of 1e-4 (the
+// rehearsal's) reaches every target with the hand down as 1e-2 does, to the same tolerance, in
+// fewer iterations.
+TEST(Kinematics, LightDampingFromAWarmSeedConvergesInFewerIterations) {
+  std::mt19937 rng(76);
+  int iterations[2] = {0, 0}, paths = 0;
+  for (int path = 0; path < 40; ++path) {
+    const Arm arm = path % 2 ? Arm::left : Arm::right;
+    KinematicsWorkspace ws;
+    forward_kinematics(isac(), arm, random_reachable(arm, rng), ws);
+    const Vec3 start = ws.tool_position;
+    std::uniform_real_distribution<double> u(-1, 1);
+    const Vec3 heading = Vec3(u(rng), u(rng), u(rng)).normalized();
+    int counted[2] = {0, 0};
+    bool whole = true;  // every via point reached with both dampings (else left out)
+    for (int light = 0; light < 2; ++light) {
+      IkOptions options;
+      options.restarts = 0;
+      options.position_tolerance = 0.02;  // the rehearsal's
+      options.damping = light ? 1e-4 : 1e-2;
+      IkResult r = inverse_kinematics(isac(), arm, {start}, isac().arm(arm).home, ws);
+      whole = whole && r.success;
+      for (int k = 1; k <= 15 && whole; ++k) {
+        const Vec3 target = start + k * heading;
+        r = inverse_kinematics(isac(), arm, {target}, r.q, ws, options);
+        whole = r.success;
+        forward_kinematics(isac(), arm, r.q, ws);
+        if (whole) {
+          EXPECT_LT((ws.tool_position - target).norm(), options.position_tolerance);
+        }
+        counted[light] += r.iterations;
+      }
+    }
+    if (!whole) continue;
+    ++paths;
+    iterations[0] += counted[0];
+    iterations[1] += counted[1];
+  }
+  EXPECT_GE(paths, 10);
+  EXPECT_LT(iterations[1], iterations[0]);
+  std::cout << paths << " paths of 15 via points: " << iterations[0] << " iterations at 1e-2, "
+            << iterations[1] << " at 1e-4\n";
 }
 
 TEST(Kinematics, RejectsNonFiniteTargets) {
