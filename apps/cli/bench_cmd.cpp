@@ -172,7 +172,8 @@ void add_bench_command(CLI::App& app) {
                          // dmpbbo's rollout of the same DMP, from issue 18's side-by-side
                          // measurement on this machine class (4.8 us was 16x its Euler loop and
                          // 78x its RK4): dmpbbo is not packaged in Debian, so not re-run here.
-                         // dmpbbo integrates every time, so it is compared with the first time.
+                         // dmpbbo integrates every time, so it is compared with the first time;
+                         // its figures are from that machine, not this one.
                          {"ratio_to_peer",
                           {{"dmp_rollout_vs_dmpbbo_euler", 4.8 * 16 / dmp_first_us},
                            {"dmp_rollout_vs_dmpbbo_rk4", 4.8 * 78 / dmp_first_us}}}};

@@ -197,11 +197,12 @@ bool same_forcing(const Lwr& a, const Lwr& b) {
          same_values(a.offsets, b.offsets) && same_values(a.slopes, b.slopes);
 }
 
-// Responses are kept for DMPs with basis functions only: an attractor's (a_n alone) costs about
-// what looking it up would, and its tau changes with every reach's length.
+// About 160 KB an entry at the cap, so at most 1.3 MB a thread; a longer rollout is not kept.
 constexpr std::size_t kMaxKeptSteps = 4096;
 
-const Response& response(const Dmp& dmp, double tau, double dt, std::size_t steps) {
+// The responses kept for this DMP and spec, computed and kept (replacing the oldest of eight) if
+// none are. The reference holds until the next call on this thread.
+const Response& kept_response(const Dmp& dmp, double tau, double dt, std::size_t steps) {
   struct Entry {
     SpringDamper gains;
     double alpha_x = 0, tau = 0, dt = 0;  // dt 0: unused
@@ -212,25 +213,20 @@ const Response& response(const Dmp& dmp, double tau, double dt, std::size_t step
   constexpr int kSize = 8;
   thread_local std::array<Entry, kSize> entries;
   thread_local int next = 0;
-  thread_local Response unkept;
-  if (dmp.forcing.size() == 0 || steps > kMaxKeptSteps) {
-    respond(dmp, tau, dt, steps, unkept);
-    return unkept;
-  }
   for (const Entry& e : entries)
     if (e.dt == dt && e.tau == tau && e.steps == steps && e.alpha_x == dmp.alpha_x &&
         e.gains.alpha_z == dmp.gains.alpha_z && e.gains.beta_z == dmp.gains.beta_z && dt > 0 &&
         same_forcing(e.forcing, dmp.forcing))
       return e.response;
   Entry& slot = entries[next];
-  slot.dt = 0;  // unused until filled: respond() may throw
+  slot.dt = 0;  // unused until every field is filled: respond() or a copy may throw
   respond(dmp, tau, dt, steps, slot.response);
   slot.gains = dmp.gains;
   slot.alpha_x = dmp.alpha_x;
   slot.tau = tau;
-  slot.dt = dt;
   slot.steps = steps;
   slot.forcing = dmp.forcing;
+  slot.dt = dt;
   next = (next + 1) % kSize;
   return slot.response;
 }
@@ -238,9 +234,15 @@ const Response& response(const Dmp& dmp, double tau, double dt, std::size_t step
 }  // namespace
 
 Trajectory rollout(const Dmp& dmp, const RolloutSpec& spec) {
+  if (!(spec.dt > 0)) throw_input_error("dmp", "dt", std::to_string(spec.dt), "is not positive");
   const double duration = spec.duration > 0 ? spec.duration : spec.tau;
   const auto steps = static_cast<std::size_t>(std::max(1.0, std::round(duration / spec.dt)));
-  const Response& r = response(dmp, spec.tau, spec.dt, steps);
+  // Kept only for a DMP with basis functions: an attractor's a_n costs about what looking it up
+  // would, and its tau changes with every reach's length.
+  Response unkept;
+  const bool keep = dmp.forcing.size() > 0 && steps <= kMaxKeptSteps;
+  if (!keep) respond(dmp, spec.tau, spec.dt, steps, unkept);
+  const Response& r = keep ? kept_response(dmp, spec.tau, spec.dt, steps) : unkept;
   Trajectory out;  // written in place: a push_back's capacity checks cost a tenth of a rollout
   out.times = r.times;
   out.points.resize(steps + 1);

@@ -104,10 +104,11 @@ class DmpIntegrator {
 
 // Eqs 71-72 from spec.start toward a goal held at spec.goal. The equations are linear in y - g, z
 // and f, and f is linear in k, so the rollout is y_n = g + a_n (y0 - g) + k .* c_n: a_n the
-// spring's response to a unit offset from its goal, c_n its response from rest to f = x F(u)
-// with k = 1 (both by DmpIntegrator's steps). Neither depends on y0, g or k, so each thread keeps
-// the last few DMPs' c_n (keyed by the gains, alpha_x, F, tau, dt and step count): a planner rolls
-// the same behaviors out for every command. Equal to DmpIntegrator's steps within rounding.
+// spring's response to a unit offset from its goal (ExactStep's transition), c_n its response
+// from rest to f = x F(u) with k = 1 (DmpIntegrator's steps). Neither depends on y0, g or k, so
+// each thread keeps c_n for the last eight (DMP, tau, dt, step count), the oldest replaced first,
+// keyed by the gains, alpha_x, F, tau, dt and step count: a planner rolls the same behaviors out
+// for every command. Equal to DmpIntegrator's steps within rounding.
 Trajectory rollout(const Dmp& dmp, const RolloutSpec& spec);
 
 Json to_json(const Dmp& dmp);

@@ -133,6 +133,7 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
       if (!reachable_region(reach, workspace, p))
         return failed(Verdict::out_of_workspace, k, m.behavior);
       ik_options.seed_in_workspace = ws_at_q;
+      ik_options.damping = first ? IkOptions{}.damping : options.ik.damping;
       const IkResult ik = inverse_kinematics(model, arm, ToolTarget{p, kToolDown, true}, q, ws,
                                              ik_options);  // eq 76
       if (!ik.success && ik.position_error > out.largest_miss) {

@@ -52,7 +52,8 @@ struct RehearsalOptions {
   // against how far the joints' motion can carry each link): the same outcome as checking them.
   bool skip_clear_samples = true;
   // Eq 76 warm-starts from the previous via point; on a continuous path a failure from there is
-  // nearly always real, so fewer restarts than a cold IK query needs.
+  // nearly always real, so fewer restarts than a cold IK query needs, and the seed is near enough
+  // for a lightly damped first step (the first via point, from home, takes IkOptions' default).
   IkOptions ik = [] {
     IkOptions o;
     o.restarts = 0;

@@ -413,6 +413,9 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
                       "is not a unit vector");
   }
   if (!seed.allFinite()) throw_input_error("inverse_kinematics", "seed", "", "is not finite");
+  if (!(options.damping > 0) || !std::isfinite(options.damping))
+    throw_input_error("inverse_kinematics", "damping", std::to_string(options.damping),
+                      "is not positive");
   const ArmModel& a = model.arm(arm);
   const auto error = [](const IkResult& r) { return r.position_error + 10.0 * r.axis_error; };
   IkResult best;

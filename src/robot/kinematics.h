@@ -60,7 +60,9 @@ struct IkOptions {
   // The workspace already holds the seed's forward kinematics (a caller walking a path): the
   // first attempt starts without computing it again.
   bool seed_in_workspace = false;
-  // Levenberg-Marquardt's first damping from the seed (then /10 on success, x10 on failure).
+  // Levenberg-Marquardt's first damping from the seed (then /10 on success, x10 on failure), > 0.
+  // The start from home and the restarts take the default; a redundant arm's returns onto the
+  // target after a null-space step (at most null_space_step away) take this one.
   double damping = 1e-2;
 };
 

@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <vector>
 
 #include "core/files.h"
 #include "experiments/common.h"
@@ -94,9 +95,10 @@ Json plan_all(const RobotModel& robot, bool avoiding) {
 TEST(RehearsalReference, DecisionsAndAttemptsAreTheReferences) {
   const std::string path = data_path("experiments/rehearsal_reference.json");
   Json now = Json::object();
+  std::vector<RobotModel> robots;
   for (const Variant& v : kVariants) {
-    const RobotModel robot = read_robot_model(*v.robot ? data_path(v.robot) : default_robot_urdf());
-    now[v.name] = plan_all(robot, v.avoiding);
+    robots.push_back(read_robot_model(*v.robot ? data_path(v.robot) : default_robot_urdf()));
+    now[v.name] = plan_all(robots.back(), v.avoiding);
   }
   if (const char* write = std::getenv("COGIL_WRITE_REFERENCE");
       write && std::string(write) == "1") {
@@ -113,7 +115,7 @@ TEST(RehearsalReference, DecisionsAndAttemptsAreTheReferences) {
   }
   const Json reference = read_json_file(path);
   for (const Variant& v : kVariants) {
-    const RobotModel robot = read_robot_model(*v.robot ? data_path(v.robot) : default_robot_urdf());
+    const RobotModel& robot = robots[static_cast<std::size_t>(&v - kVariants)];
     const Json& ref = reference.at(v.name);
     const Json& got = now.at(v.name);
     ASSERT_EQ(got.size(), ref.size()) << v.name;
@@ -126,14 +128,14 @@ TEST(RehearsalReference, DecisionsAndAttemptsAreTheReferences) {
       const Json& b = ref[i].at("joint_path_end");
       ASSERT_EQ(a.size(), b.size()) << where;
       const std::string decision = ref[i].at("decision").get<std::string>();
-      const bool one_arm = decision == "right" || decision == "left";
+      const bool refused = decision == "refuse" || decision == "learn";
       double joint = 0;
       for (std::size_t k = 0; k < a.size(); ++k)
         joint = std::max(joint, std::abs(a[k].get<double>() - b[k].get<double>()));
-      EXPECT_LT(joint, one_arm ? kJointTolerance : kFailedPathTolerance) << where;
-      (one_arm ? worst_joint : worst_failed) =
-          std::max(one_arm ? worst_joint : worst_failed, joint);
-      if (a.empty() || !one_arm) continue;
+      EXPECT_LT(joint, refused ? kFailedPathTolerance : kJointTolerance) << where;
+      double& worst = refused ? worst_failed : worst_joint;
+      worst = std::max(worst, joint);
+      if (a.empty() || (decision != "right" && decision != "left")) continue;
       const Arm arm = decision == "right" ? Arm::right : Arm::left;
       const double gap = (tool_point(robot, arm, a) - tool_point(robot, arm, b)).norm();
       EXPECT_LT(gap, kToolTolerance) << where;

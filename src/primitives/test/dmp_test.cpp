@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "core/error.h"
@@ -300,6 +301,24 @@ TEST(Dmp, AChangedDmpIsNotRolledOutFromWhatWasKept) {
   expect_stepped(dmp, spec, "changed gains");
   dmp.alpha_x = 3;
   expect_stepped(dmp, spec, "changed alpha_x");
+  dmp.forcing.centers[3] += 0.01;
+  expect_stepped(dmp, spec, "changed centers");
+}
+
+// A rollout that throws (a step that is not positive) leaves nothing behind that a later one
+// would take, and one too long to keep is the integrator's steps too.
+TEST(Dmp, RolloutsAfterABadOneAndTooLongToKeepAreTheIntegrators) {
+  const Dmp dmp = learn_dmp(reach_demo());
+  RolloutSpec spec = demonstrated_spec(dmp);
+  for (double dt : {0.0, -0.01, std::numeric_limits<double>::quiet_NaN()}) {
+    RolloutSpec bad = spec;
+    bad.dt = dt;
+    EXPECT_THROW(rollout(dmp, bad), InputError) << dt;
+  }
+  expect_stepped(dmp, spec, "after the bad ones");
+  spec.dt = spec.tau / 5000;  // 5000 steps, more than a thread keeps
+  spec.goal += Vec3(3, -2, 1);
+  expect_stepped(dmp, spec, "5000 steps");
 }
 
 }  // namespace

@@ -207,11 +207,11 @@ TEST(Kinematics, WarmStartFollowsAPushContinuously) {
 }
 
 // Along a path of 1 cm via points, each solved from the last, a first damping of 1e-4 (the
-// rehearsal's) reaches every target with the hand down as 1e-2 does, to the same tolerance, in
-// fewer iterations.
+// rehearsal's) reaches as many targets with the hand down as 1e-2 does, each to the rehearsal's
+// tolerance, and where both reach a whole path it takes fewer iterations.
 TEST(Kinematics, LightDampingFromAWarmSeedConvergesInFewerIterations) {
   std::mt19937 rng(76);
-  int iterations[2] = {0, 0}, paths = 0;
+  int iterations[2] = {0, 0}, reached[2] = {0, 0}, paths = 0;
   for (int path = 0; path < 40; ++path) {
     const Arm arm = path % 2 ? Arm::left : Arm::right;
     KinematicsWorkspace ws;
@@ -220,34 +220,45 @@ TEST(Kinematics, LightDampingFromAWarmSeedConvergesInFewerIterations) {
     std::uniform_real_distribution<double> u(-1, 1);
     const Vec3 heading = Vec3(u(rng), u(rng), u(rng)).normalized();
     int counted[2] = {0, 0};
-    bool whole = true;  // every via point reached with both dampings (else left out)
+    bool whole[2] = {true, true};
     for (int light = 0; light < 2; ++light) {
       IkOptions options;
       options.restarts = 0;
       options.position_tolerance = 0.02;  // the rehearsal's
       options.damping = light ? 1e-4 : 1e-2;
       IkResult r = inverse_kinematics(isac(), arm, {start}, isac().arm(arm).home, ws);
-      whole = whole && r.success;
-      for (int k = 1; k <= 15 && whole; ++k) {
+      whole[light] = r.success;
+      for (int k = 1; k <= 15 && whole[light]; ++k) {
         const Vec3 target = start + k * heading;
         r = inverse_kinematics(isac(), arm, {target}, r.q, ws, options);
-        whole = r.success;
+        whole[light] = r.success;
+        if (!r.success) break;
+        ++reached[light];
         forward_kinematics(isac(), arm, r.q, ws);
-        if (whole) {
-          EXPECT_LT((ws.tool_position - target).norm(), options.position_tolerance);
-        }
+        EXPECT_LT((ws.tool_position - target).norm(), options.position_tolerance);
         counted[light] += r.iterations;
       }
     }
-    if (!whole) continue;
+    if (!whole[0] || !whole[1]) continue;
     ++paths;
     iterations[0] += counted[0];
     iterations[1] += counted[1];
   }
+  EXPECT_GE(reached[1], reached[0]);
   EXPECT_GE(paths, 10);
   EXPECT_LT(iterations[1], iterations[0]);
-  std::cout << paths << " paths of 15 via points: " << iterations[0] << " iterations at 1e-2, "
-            << iterations[1] << " at 1e-4\n";
+  std::cout << reached[0] << " and " << reached[1] << " via points reached at 1e-2 and 1e-4; "
+            << paths << " whole paths of 15: " << iterations[0] << " and " << iterations[1]
+            << " iterations\n";
+  KinematicsWorkspace ws;
+  for (double bad : {0.0, -1e-4, std::numeric_limits<double>::quiet_NaN()}) {
+    IkOptions options;
+    options.damping = bad;
+    EXPECT_THROW(inverse_kinematics(isac(), Arm::right, {Vec3(40, -30, -40)},
+                                    isac().arm(Arm::right).home, ws, options),
+                 InputError)
+        << bad;
+  }
 }
 
 TEST(Kinematics, RejectsNonFiniteTargets) {
