@@ -161,24 +161,30 @@ namespace {
 // a_n and c_n of rollout()'s superposition, with the times of the steps.
 struct Response {
   std::vector<double> times, free;  // t_n, a_n
-  std::vector<Vec3> forced;         // c_n; empty without basis functions (c_n = 0)
+  std::vector<Vec3> forced;         // c_n
 };
+
+// a_n and t_n for n = 1..steps, handed to at(n, t_n, a_n).
+template <class At>
+void walk_free(const Dmp& dmp, double tau, double dt, std::size_t steps, At&& at) {
+  const ExactStep& exact = ExactStep::cached(dmp.gains, tau, dt);  // throws on a bad tau or dt
+  Eigen::Vector2d offset(1, 0);
+  double t = 0;
+  for (std::size_t n = 1; n <= steps; ++n) {
+    offset = exact.advance_free(offset);
+    at(n, t += dt, offset[0]);  // t as DmpIntegrator::time() counts
+  }
+}
 
 void respond(const Dmp& dmp, double tau, double dt, std::size_t steps, Response& r) {
   r.times.resize(steps + 1);
   r.free.resize(steps + 1);
-  const ExactStep& exact = ExactStep::cached(dmp.gains, tau, dt);  // throws on a bad tau or dt
-  Eigen::Vector2d offset(1, 0);
-  double t = 0;
   r.times[0] = 0;
   r.free[0] = 1;
-  for (std::size_t n = 1; n <= steps; ++n) {
-    offset = exact.advance_free(offset);
-    r.times[n] = t += dt;  // as DmpIntegrator::time() counts
-    r.free[n] = offset[0];
-  }
-  r.forced.clear();
-  if (dmp.forcing.size() == 0) return;
+  walk_free(dmp, tau, dt, steps, [&](std::size_t n, double t, double a) {
+    r.times[n] = t;
+    r.free[n] = a;
+  });
   r.forced.resize(steps + 1);
   DmpIntegrator forced(dmp, Vec3::Zero(), Vec3::Zero(), Vec3::Ones(), tau, dt);
   r.forced[0].setZero();
@@ -237,22 +243,26 @@ Trajectory rollout(const Dmp& dmp, const RolloutSpec& spec) {
   if (!(spec.dt > 0)) throw_input_error("dmp", "dt", std::to_string(spec.dt), "is not positive");
   const double duration = spec.duration > 0 ? spec.duration : spec.tau;
   const auto steps = static_cast<std::size_t>(std::max(1.0, std::round(duration / spec.dt)));
-  // Kept only for a DMP with basis functions: an attractor's a_n costs about what looking it up
-  // would, and its tau changes with every reach's length.
-  Response unkept;
-  const bool keep = dmp.forcing.size() > 0 && steps <= kMaxKeptSteps;
-  if (!keep) respond(dmp, spec.tau, spec.dt, steps, unkept);
-  const Response& r = keep ? kept_response(dmp, spec.tau, spec.dt, steps) : unkept;
   Trajectory out;  // written in place: a push_back's capacity checks cost a tenth of a rollout
-  out.times = r.times;
+  out.times.resize(steps + 1);
   out.points.resize(steps + 1);
   out.gripper.assign(steps + 1, spec.gripper);
   const Vec3 offset = spec.start - spec.goal;
+  out.times[0] = 0;
   out.points[0] = spec.start;
-  if (r.forced.empty()) {
-    for (std::size_t n = 1; n <= steps; ++n) out.points[n] = spec.goal + r.free[n] * offset;
+  // An attractor is a_n alone, not kept: its tau changes with every reach's length.
+  if (dmp.forcing.size() == 0) {
+    walk_free(dmp, spec.tau, spec.dt, steps, [&](std::size_t n, double t, double a) {
+      out.times[n] = t;
+      out.points[n] = spec.goal + a * offset;
+    });
     return out;
   }
+  Response unkept;
+  const bool keep = steps <= kMaxKeptSteps;
+  if (!keep) respond(dmp, spec.tau, spec.dt, steps, unkept);
+  const Response& r = keep ? kept_response(dmp, spec.tau, spec.dt, steps) : unkept;
+  std::copy(r.times.begin(), r.times.end(), out.times.begin());
   const Vec3 k = dmp.spatial_scale(spec.start, spec.goal);
   for (std::size_t n = 1; n <= steps; ++n)
     out.points[n] = spec.goal + r.free[n] * offset + k.cwiseProduct(r.forced[n]);

@@ -36,6 +36,23 @@ TEST(NoAllocation, DmpStepNeverAllocates) {
   EXPECT_TRUE(integrator.position().allFinite());
 }
 
+// A rollout allocates its trajectory's three lists and nothing else, for a kept DMP toward a new
+// goal and for the attractor, which keeps nothing.
+TEST(NoAllocation, ARolloutAllocatesItsTrajectory) {
+  const Dmp dmp = learn_dmp(testing::reach_demo());
+  RolloutSpec spec = demonstrated_spec(dmp);
+  rollout(dmp, spec);  // keeps its responses
+  spec.goal += Vec3(1, 2, 3);
+  long before = test::heap_allocations();
+  const Trajectory kept = rollout(dmp, spec);
+  EXPECT_EQ(test::heap_allocations() - before, 3);
+  const Dmp spring = attractor({}, 0.7);
+  before = test::heap_allocations();
+  const Trajectory plain = rollout(spring, spec);
+  EXPECT_EQ(test::heap_allocations() - before, 3);
+  EXPECT_EQ(kept.size(), plain.size());
+}
+
 TEST(NoAllocation, LwrEvaluationNeverAllocates) {
   const Dmp dmp = learn_dmp(testing::reach_demo());
   const long before = test::heap_allocations();
