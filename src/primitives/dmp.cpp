@@ -159,6 +159,7 @@ void DmpIntegrator::step(const Vec3& goal_now) {
 namespace {
 
 // a_n and c_n of rollout()'s superposition, with the times of the steps.
+// The times are kept too: copied, they cost a fifth of summing them again (a chain of 100 adds).
 struct Response {
   std::vector<double> times, free;  // t_n, a_n
   std::vector<Vec3> forced;         // c_n
