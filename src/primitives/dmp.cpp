@@ -243,7 +243,7 @@ const Response& kept_response(const Dmp& dmp, double tau, double dt, std::size_t
 Trajectory rollout(const Dmp& dmp, const RolloutSpec& spec) {
   if (!(spec.dt > 0)) throw_input_error("dmp", "dt", std::to_string(spec.dt), "is not positive");
   const double duration = spec.duration > 0 ? spec.duration : spec.tau;
-  const auto steps = static_cast<std::size_t>(std::max(1.0, std::round(duration / spec.dt)));
+  const std::size_t steps = rollout_steps(duration, spec.dt);
   Trajectory out;  // written in place: a push_back's capacity checks cost a tenth of a rollout
   out.times.resize(steps + 1);
   out.points.resize(steps + 1);

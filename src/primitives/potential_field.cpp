@@ -106,7 +106,7 @@ Trajectory rollout_avoiding(const Dmp& dmp, const RolloutSpec& spec,
   field.validate("impedance field");
   const double duration = spec.duration > 0 ? spec.duration : 2 * spec.tau;
   DmpIntegrator integrator(dmp, spec.start, spec.goal, spec.tau, spec.dt);  // throws on a bad dt
-  const auto steps = static_cast<std::size_t>(std::max(1.0, std::round(duration / spec.dt)));
+  const std::size_t steps = rollout_steps(duration, spec.dt);
   Trajectory out;
   out.reserve(steps + 1);
   out.push_back(0, spec.start, spec.gripper);

@@ -71,7 +71,7 @@ Trajectory rollout(const RhythmicDmp& dmp, const RhythmicSpec& spec) {
   const double tau = spec.period / kTwoPi;
   const ExactStep exact(dmp.gains, tau, spec.dt);
   const double duration = spec.duration > 0 ? spec.duration : spec.period;
-  const auto steps = static_cast<std::size_t>(std::max(1.0, std::round(duration / spec.dt)));
+  const std::size_t steps = rollout_steps(duration, spec.dt);
   const double r = spec.amplitude;
   // dy/dphi is independent of tau, so the limit cycle in phi is the demonstrated one times r.
   SpringState state;

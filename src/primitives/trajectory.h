@@ -2,6 +2,8 @@
 // gripper) as one family of dynamical systems. Pure math: no behaviors, no robots. cm and s.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/json_field.h"
@@ -39,6 +41,11 @@ Trajectory trajectory_of(const Demonstration& demonstration);
 // The period of an oscillating motion along `axis` (0 x, 1 y, 2 z): the mean time between upward
 // crossings of its mean, interpolated between samples; 0 with fewer than two crossings.
 double oscillation_period(const Trajectory& trajectory, int axis = 2);
+
+// The steps of dt (> 0) in a rollout of `duration` s: at least one.
+inline std::size_t rollout_steps(double duration, double dt) {
+  return static_cast<std::size_t>(std::max(1.0, std::round(duration / dt)));
+}
 
 Trajectory resample_uniform(const Trajectory& trajectory, std::size_t count);
 // Evenly spaced by `dt` from the first time; the last point is the trajectory's end.

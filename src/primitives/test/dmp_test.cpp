@@ -229,7 +229,7 @@ TEST(Dmp, CachedExactStepsEqualFreshOnes) {
 // kept responses), more DMPs than a thread keeps, and the plain attractor.
 Trajectory stepped(const Dmp& dmp, const RolloutSpec& spec) {
   const double duration = spec.duration > 0 ? spec.duration : spec.tau;
-  const auto steps = static_cast<std::size_t>(std::max(1.0, std::round(duration / spec.dt)));
+  const std::size_t steps = rollout_steps(duration, spec.dt);
   DmpIntegrator integrator(dmp, spec.start, spec.goal, spec.tau, spec.dt);
   Trajectory out;
   out.push_back(0, spec.start, spec.gripper);
