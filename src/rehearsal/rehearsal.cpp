@@ -117,6 +117,7 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
   int k = 0, worst = -1;
   std::string worst_behavior;
   bool first = true;
+  bool missed_before = false;
   int idle_via_point = -1;  // where the arm first met the idle arm (judged once all else passes)
   const std::string* idle_behavior = nullptr;
   auto failed = [&](Verdict v, int via_point, const std::string& behavior) {
@@ -134,8 +135,13 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
         return failed(Verdict::out_of_workspace, k, m.behavior);
       ik_options.seed_in_workspace = ws_at_q;
       ik_options.damping = first ? IkOptions{}.damping : options.ik.damping;
+      // Within a run of misses the seed is the last miss's closest pose, which already had its
+      // attempt from home. A six-joint arm's closest pose is isolated, and home finds it again
+      // (3B: within 1e-4 rad for 97 % of 827 misses); a redundant arm's lies on a self-motion.
+      ik_options.from_home = options.ik.from_home && (first || !missed_before || a.redundant());
       const IkResult ik = inverse_kinematics(model, arm, ToolTarget{p, kToolDown, true}, q, ws,
                                              ik_options);  // eq 76
+      missed_before = !ik.success;
       if (!ik.success && ik.position_error > out.largest_miss) {
         out.largest_miss = ik.position_error;
         worst = k;

@@ -424,7 +424,10 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
   IkOptions later = options;
   later.seed_in_workspace = false;
   later.damping = IkOptions{}.damping;
+  int attempts = 0;
   for (int attempt = 0; attempt <= options.restarts + 1; ++attempt) {
+    if (attempt == 1 && !options.from_home) continue;
+    ++attempts;
     JointVector start = seed;
     const double roll = seed[a.dof - 1];
     if (attempt == 1) {
@@ -437,7 +440,7 @@ IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& 
     iterations += r.iterations;
     ws_at_best = attempt == 0 || (r.success && !best.success) || error(r) < error(best);
     if (ws_at_best) best = r;
-    best.attempts = attempt + 1;
+    best.attempts = attempts;
     if (best.success) break;
   }
   best.iterations = iterations;

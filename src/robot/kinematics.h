@@ -53,6 +53,7 @@ struct IkOptions {
   double axis_weight = 20.0;         // cm per unit of axis error in the least-squares cost
   int max_iterations = 100;          // per attempt
   int restarts = 12;                 // spread (Halton) starts tried after the seed and home
+  bool from_home = true;             // after the seed, try from home (the roll kept)
   // A redundant arm: steps in the task's null space toward home (the hand's roll excepted), each
   // followed by a return onto the target, until one no longer brings the arm nearer home.
   int null_space_steps = 20;

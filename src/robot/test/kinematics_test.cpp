@@ -261,6 +261,47 @@ TEST(Kinematics, LightDampingFromAWarmSeedConvergesInFewerIterations) {
   }
 }
 
+// The rehearsal's run of misses (a push carried on past the reach): each via point, a cm further
+// out, solved from the last one's closest pose without the attempt from home lands where the
+// attempt from home lands too, for ISAC's six joints. Without it, a miss is one attempt.
+TEST(Kinematics, FromHomeAMissedTargetsClosestPoseIsTheOneFoundFromTheLast) {
+  std::mt19937 rng(74);
+  int misses = 0, same = 0;
+  double worst = 0;
+  for (int path = 0; path < 40; ++path) {
+    const Arm arm = path % 2 ? Arm::left : Arm::right;
+    KinematicsWorkspace ws;
+    forward_kinematics(isac(), arm, isac().arm(arm).home, ws);
+    const Vec3 shoulder = ws.joint_positions[1];
+    forward_kinematics(isac(), arm, random_reachable(arm, rng), ws);
+    const Vec3 out = (ws.tool_position - shoulder).normalized();
+    IkOptions options;
+    options.restarts = 0;
+    options.position_tolerance = 0.02;
+    options.damping = 1e-4;
+    IkResult r = inverse_kinematics(isac(), arm, {ws.tool_position}, isac().arm(arm).home, ws);
+    for (int k = 1; k <= 60; ++k) {
+      const Vec3 target = ws.tool_position + out;
+      options.from_home = true;
+      const IkResult from_home = inverse_kinematics(isac(), arm, {target}, r.q, ws, options);
+      options.from_home = false;
+      r = inverse_kinematics(isac(), arm, {target}, r.q, ws, options);
+      if (r.success) continue;
+      EXPECT_EQ(r.attempts, 1);
+      EXPECT_EQ(from_home.attempts, 2);
+      ++misses;
+      const double apart = (r.q - from_home.q).cwiseAbs().maxCoeff();
+      worst = std::max(worst, apart);
+      if (apart < 1e-3) ++same;
+      EXPECT_LE(r.position_error, from_home.position_error + 0.01);
+    }
+  }
+  EXPECT_GE(misses, 100);
+  EXPECT_GE(same, misses * 95 / 100);
+  std::cout << same << " of " << misses << " misses within 1e-3 rad of the pose found from home "
+            << "(at most " << worst << " rad apart)\n";
+}
+
 TEST(Kinematics, RejectsNonFiniteTargets) {
   KinematicsWorkspace ws;
   const double nan = std::numeric_limits<double>::quiet_NaN();
