@@ -140,6 +140,10 @@ Eigen::Matrix<double, N, 1> solve_spd(Eigen::Matrix<double, N, N> h,
 
 // Levenberg-Marquardt on the residual [p* - p; w (a* - a)], projected onto the joint limits, for
 // an arm of N joints. Eq 76 is solved numerically; the IRS only needs a solution and its residual.
+// Short of the tolerances (a target out of reach) an attempt ends at a local minimum: five steps
+// that each cut the cost by under 0.1 %, one that cuts it by under kSettled (relative), or a step
+// that would move no joint by kSmallestStep.
+constexpr double kSettled = 1e-9, kSmallestStep = 1e-9;  // relative; rad
 template <int N>
 IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, JointVector q,
                     KinematicsWorkspace& ws, const IkOptions& options) {
@@ -176,13 +180,14 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
 #pragma GCC unroll 8
       for (int r = 0; r <= c; ++r)
         jtj(r, c) = jtj(c, r) = active[r] && active[c] ? j.col(r).dot(j.col(c)) : 0.0;
-    bool improved = false;
+    bool improved = false, settled = false;
     while (!improved && lambda < 1e8) {
       Eigen::Matrix<double, N, N> h = jtj;
       h.diagonal().array() += lambda * (1.0 + jtj.diagonal().array());
       Vector step = solve_spd<N>(h, g);
       const double largest = step.cwiseAbs().maxCoeff();
       if (largest > 0.5) step *= 0.5 / largest;  // at most 0.5 rad per joint per iteration
+      if (largest < kSmallestStep) break;        // rounding: q is where the cost is least
       JointVector trial = q;
       trial.template head<N>() += step;
       trial = trial.cwiseMax(a.lower).cwiseMin(a.upper);
@@ -192,6 +197,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
       if (res.cost < best.cost) {
         ws_at_q = true;
         stalled = res.cost > 0.999 * best.cost ? stalled + 1 : 0;
+        settled = res.cost > (1 - kSettled) * best.cost;
         q = trial;
         best = res;
         lambda = std::max(lambda * 0.1, 1e-9);
@@ -200,7 +206,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
         lambda *= 10;
       }
     }
-    if (!improved || stalled == 5) break;  // a local minimum (often at a joint limit)
+    if (!improved || stalled == 5 || settled) break;  // a local minimum (often at a joint limit)
   }
   if (!ws_at_q) forward_kinematics(model, arm, q, ws);  // leave the workspace at the answer
   result.success = converged(best, options);

@@ -263,10 +263,12 @@ TEST(Kinematics, LightDampingFromAWarmSeedConvergesInFewerIterations) {
 
 // The rehearsal's run of misses (a push carried on past the reach): each via point, a cm further
 // out, solved from the last one's closest pose without the attempt from home lands where the
-// attempt from home lands too, for ISAC's six joints. Without it, a miss is one attempt.
+// attempt from home lands too, for ISAC's six joints. Without it, a miss is one attempt, and it
+// ends once its cost stops falling: fewer iterations on average than the five stalled steps that
+// alone ended it before (measured: 3.5 a miss, 5.3 before).
 TEST(Kinematics, FromHomeAMissedTargetsClosestPoseIsTheOneFoundFromTheLast) {
   std::mt19937 rng(74);
-  int misses = 0, same = 0;
+  int misses = 0, same = 0, iterations = 0;
   double worst = 0;
   for (int path = 0; path < 40; ++path) {
     const Arm arm = path % 2 ? Arm::left : Arm::right;
@@ -287,6 +289,7 @@ TEST(Kinematics, FromHomeAMissedTargetsClosestPoseIsTheOneFoundFromTheLast) {
       options.from_home = false;
       r = inverse_kinematics(isac(), arm, {target}, r.q, ws, options);
       if (r.success) continue;
+      iterations += r.iterations;
       EXPECT_EQ(r.attempts, 1);
       EXPECT_EQ(from_home.attempts, 2);
       ++misses;
@@ -298,8 +301,9 @@ TEST(Kinematics, FromHomeAMissedTargetsClosestPoseIsTheOneFoundFromTheLast) {
   }
   EXPECT_GE(misses, 100);
   EXPECT_GE(same, misses * 95 / 100);
+  EXPECT_LT(iterations, 4 * misses);
   std::cout << same << " of " << misses << " misses within 1e-3 rad of the pose found from home "
-            << "(at most " << worst << " rad apart)\n";
+            << "(at most " << worst << " rad apart), " << iterations << " iterations\n";
 }
 
 TEST(Kinematics, RejectsNonFiniteTargets) {
