@@ -231,12 +231,19 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
         small_dictionary(full_dict, grammar_words(), options.accents, decoder_->phone_counts));
   }
   const std::string dict_path = dict ? dict->path.string() : full_dict.string();
+  if (options.top_gaussians < 1)
+    throw std::runtime_error("top_gaussians " + std::to_string(options.top_gaussians) +
+                             " is below 1");
   // Beams wider than PocketSphinx's defaults (1e-48, 7e-29, 1e-48): with those, a long sentence
   // in a voice unlike the model's ("play the yo-yo while keeping similar dynamics", espeak-ng's
   // default voice) lost its only path through the grammar and decoded as nothing. Same speed.
-  std::vector<std::string> args = {"-hmm",   hmm.string(), "-dict",  dict_path,
-                                   "-logfn", "/dev/null",  "-beam",  "1e-60",
-                                   "-wbeam", "1e-40",      "-pbeam", "1e-60"};
+  std::vector<std::string> args = {"-hmm",   hmm.string(),
+                                   "-dict",  dict_path,
+                                   "-logfn", "/dev/null",
+                                   "-beam",  "1e-60",
+                                   "-wbeam", "1e-40",
+                                   "-pbeam", "1e-60",
+                                   "-topn",  std::to_string(options.top_gaussians)};
   std::optional<TemporaryFile> mllr;  // PocketSphinx reads it when each decoder is made
   if (!options.mllr.empty()) {
     mllr.emplace(temporary_path(".mllr"));
@@ -274,8 +281,12 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
   // depends on the grammar, so without it one sentence scored in two grammars differed by up to
   // 70 nats ("lift the ball" alone fitting a "lift the box" 36 nats better than "lift the box"
   // alone; with it the sentence heard fits best alone in 40 of 40). The grammar and phone-loop
-  // passes keep PocketSphinx's own scoring, which the acceptance threshold was set on.
+  // passes keep PocketSphinx's own scoring, which the acceptance threshold was set on (with its
+  // default four Gaussians a codebook, and kept at top_gaussians: the calibration voices accept
+  // 3 of 200 off-task sentences at 16, 4 at 4). Scoring every senone, the choice decoders keep
+  // PocketSphinx's four Gaussians: sixteen made a command's runner-up 2.5 times slower.
   wide_args.insert(wide_args.end(), {"-compallsen", "yes"});
+  *(std::find(wide_args.begin(), wide_args.end(), "-topn") + 1) = "4";
   for (ps_decoder_t*& c : decoder_->choice) c = make_decoder(wide_args);
   // Context-independent phones, no phone language model: every phone may follow every other.
   args.insert(args.end(), {"-allphone_ci", "yes"});

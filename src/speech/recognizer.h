@@ -29,6 +29,10 @@ struct RecognizerOptions {
   // The grammar's words also in the pronunciations of other accents (pronunciation.h); only
   // for the default grammar (`jsgf` empty).
   bool accents = true;
+  // Gaussians of each of the model's codebooks scored in every frame (PocketSphinx's -topn, its
+  // default 4). Chosen on the calibration voices; more understands voices the model fits badly
+  // (README "Speech").
+  int top_gaussians = 16;
 };
 
 // One word of the grammar's best sentence. Scores are acoustic log-likelihoods in nats.

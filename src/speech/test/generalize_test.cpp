@@ -127,10 +127,10 @@ TEST(Generalize, CalibrationAndHeldOutVoicesPerVoice) {
   EXPECT_LE(sets[0].accepted, sets[0].off_task * 2 / 100 + 1);
   // The held-out voices fall short of the goals (98 % and 2 %, README "Speech": most missed
   // commands are the grammar's own wrong sentence): held to what was measured on this quarter,
-  // 91 % and 18-19 of 360 (5.0-5.3 %; runs differ by one) with the accent variants (90 % and 18
-  // without).
-  EXPECT_LE(sets[1].accepted, 19);
-  EXPECT_GE(sets[1].understood, sets[1].commands * 90 / 100);
+  // 93 % and 17 of 360 (4.7 %) with sixteen Gaussians a codebook (91 % and 18-19 with four; runs
+  // differ by one).
+  EXPECT_LE(sets[1].accepted, 18);
+  EXPECT_GE(sets[1].understood, sets[1].commands * 92 / 100);
   EXPECT_EQ(q.accepted, 0);
 }
 
@@ -144,8 +144,9 @@ TEST(Generalize, CalibrationAndHeldOutVoicesPerVoice) {
 // Adapting the acoustic model as well (MLLR, a shift of the means of each feature stream) raises
 // the voice's accuracy: over all nine held-out voices the shift gained 9 commands of 1206 and
 // lost 1-2 on three voices; a full matrix gained 14 and lost up to 11 (measured before the
-// accent variants). This voice gains 4 (123 -> 127 of 134); en-gb, which gained 6 before, now
-// hears 122 without adapting (the variants) and 121 adapted.
+// accent variants). This voice gains 1 (129 -> 130 of 134; 123 -> 127 when four Gaussians a
+// codebook were scored); en-gb, which gained 6 before, heard 122 without adapting (the variants)
+// and 121 adapted.
 TEST(Generalize, CalibrationOnFiveSentencesSetsTheThresholdAndAdaptingRaisesAccuracy) {
   const SynthVoice voice = held_out_voices()[3];  // espeak-ng en-us+m3 at 200 words a minute
   const std::vector<Sentence> commands = covering_sentences();

@@ -214,21 +214,31 @@ TEST(Listen, RejectsSilenceAndNoise) {
 }
 
 // A long sentence in a voice unlike the model's loses its only path through the grammar at the
-// usual beams; the retry with wider beams finds it, and without the retry it is lost.
+// usual beams; the retry with wider beams finds it, and without the retry it is lost. Scored
+// with PocketSphinx's default four Gaussians a codebook: with the recogniser's sixteen the first
+// pass keeps this sentence's path.
 TEST(Listen, TheWideBeamRetryFindsALongSentenceTheFirstPassLost) {
   const std::string text =
       "can you push the ball while avoiding the obstacle or keep similar dynamics";
   const Audio audio = read_utterance(spoken_wav(text, {"en-us", 175, 50}, false));
-  RecognizerOptions first_pass_only;
+  RecognizerOptions coarse;
+  coarse.top_gaussians = 4;
+  RecognizerOptions first_pass_only = coarse;
   first_pass_only.retry_widening = 1;
   Recognizer no_retry(first_pass_only);
   ASSERT_TRUE(no_retry.decode(audio.samples).hypothesis.empty())
       << "the first pass no longer loses this sentence: the test needs a harder one";
-  Recognizer with_retry;
+  Recognizer with_retry(coarse);
   const ListenResult r = understand(with_retry, audio);
   ASSERT_TRUE(r.understood()) << r.reason;
   const Command want = parse_command(text);
   EXPECT_TRUE(same_parse(*r.command, want)) << "heard \"" << r.text << "\"";
+}
+
+TEST(Listen, ARecogniserScoresAtLeastOneGaussianACodebook) {
+  RecognizerOptions none;
+  none.top_gaussians = 0;
+  EXPECT_THROW(Recognizer{none}, std::runtime_error);
 }
 
 TEST(Listen, ListensToAFileAndReportsJson) {
