@@ -135,10 +135,11 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
         return failed(Verdict::out_of_workspace, k, m.behavior);
       ik_options.seed_in_workspace = ws_at_q;
       ik_options.damping = first ? IkOptions{}.damping : options.ik.damping;
-      // Within a run of misses the seed is the last miss's closest pose, which already had its
-      // attempt from home. A six-joint arm's closest pose is isolated, and home finds it again
-      // (3B: within 2.5e-4 rad for 811 of 827 misses); a redundant arm's lies on a self-motion.
-      ik_options.from_home = options.ik.from_home && (first || !missed_before || a.redundant());
+      // The first via point's seed is home. Within a run of misses the seed is the last miss's
+      // closest pose, and the run's first miss had its attempt from home: a six-joint arm's
+      // closest pose is isolated, and home finds it again (3B: within 2.5e-4 rad for 811 of 827
+      // misses); a redundant arm's lies on a self-motion.
+      ik_options.from_home = options.ik.from_home && !first && (!missed_before || a.redundant());
       const IkResult ik = inverse_kinematics(model, arm, ToolTarget{p, kToolDown, true}, q, ws,
                                              ik_options);  // eq 76
       missed_before = !ik.success;

@@ -54,6 +54,9 @@ struct RehearsalOptions {
   // Eq 76 warm-starts from the previous via point; on a continuous path a failure from there is
   // nearly always real, so fewer restarts than a cold IK query needs, and the seed is near enough
   // for a lightly damped first step (the first via point, from home, takes IkOptions' default).
+  // The rehearsal leaves out the attempt from home where it would repeat one: at the first via
+  // point (its seed is home) and within a six-joint arm's run of misses (rehearsal.cpp); with
+  // from_home false, everywhere.
   IkOptions ik = [] {
     IkOptions o;
     o.restarts = 0;

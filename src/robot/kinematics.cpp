@@ -102,17 +102,17 @@ Eigen::Matrix<double, 6, N> residual_jacobian(const ToolTarget& target, double w
   return j;
 }
 
-// h x = g for a symmetric positive definite h (the damped normal equations), by Cholesky
+// h x = g in place for a symmetric positive definite h (the damped normal equations), by Cholesky
 // factorization unrolled for N: a seventh of the instructions of Eigen's pivoting LDLT for 6 x 6.
+// False, x untouched, when h is not positive definite to rounding.
 template <int N>
-Eigen::Matrix<double, N, 1> solve_spd(Eigen::Matrix<double, N, N> h,
-                                      Eigen::Matrix<double, N, 1> x) {
+bool solve_spd(Eigen::Matrix<double, N, N> h, Eigen::Matrix<double, N, 1>& x) {
 #pragma GCC unroll 8
   for (int j = 0; j < N; ++j) {
     double d = h(j, j);
 #pragma GCC unroll 8
     for (int k = 0; k < j; ++k) d -= h(j, k) * h(j, k);
-    if (!(d > 0)) return Eigen::Matrix<double, N, 1>::Zero();  // rounding: no step, more damping
+    if (!(d > 0)) return false;               // rounding: no step, more damping
     const double inverse = 1 / std::sqrt(d);  // one division a column: they are slow and serial
     h(j, j) = inverse;                        // the diagonal holds 1 / L(j, j)
 #pragma GCC unroll 8
@@ -135,14 +135,14 @@ Eigen::Matrix<double, N, 1> solve_spd(Eigen::Matrix<double, N, N> h,
     for (int k = i + 1; k < N; ++k) x[i] -= h(k, i) * x[k];
     x[i] *= h(i, i);
   }
-  return x;
+  return true;
 }
 
 // Levenberg-Marquardt on the residual [p* - p; w (a* - a)], projected onto the joint limits, for
 // an arm of N joints. Eq 76 is solved numerically; the IRS only needs a solution and its residual.
-// Short of the tolerances (a target out of reach) an attempt ends at a local minimum: five steps
-// that each cut the cost by under 0.1 %, one that cuts it by under kSettled (relative), or a step
-// that would move no joint by kSmallestStep.
+// Short of the tolerances (a target out of reach) an attempt ends at a local minimum: five
+// consecutive steps that each cut the cost by under 0.1 %, one that cuts it by under kSettled
+// (relative), or a step that would move no joint by kSmallestStep.
 constexpr double kSettled = 1e-9, kSmallestStep = 1e-9;  // relative; rad
 template <int N>
 IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, JointVector q,
@@ -184,7 +184,11 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
     while (!improved && lambda < 1e8) {
       Eigen::Matrix<double, N, N> h = jtj;
       h.diagonal().array() += lambda * (1.0 + jtj.diagonal().array());
-      Vector step = solve_spd<N>(h, g);
+      Vector step = g;
+      if (!solve_spd<N>(h, step)) {
+        lambda *= 10;
+        continue;
+      }
       const double largest = step.cwiseAbs().maxCoeff();
       if (largest > 0.5) step *= 0.5 / largest;  // at most 0.5 rad per joint per iteration
       if (largest < kSmallestStep) break;        // rounding: q is where the cost is least

@@ -53,7 +53,7 @@ struct IkOptions {
   double axis_weight = 20.0;         // cm per unit of axis error in the least-squares cost
   int max_iterations = 100;          // per attempt
   int restarts = 12;                 // spread (Halton) starts tried after the seed and home
-  bool from_home = true;             // after the seed, try from home (the roll kept)
+  bool from_home = true;             // after the seed, try from home (the roll kept); false: not
   // A redundant arm: steps in the task's null space toward home (the hand's roll excepted), each
   // followed by a return onto the target, until one no longer brings the arm nearer home.
   int null_space_steps = 20;
@@ -73,14 +73,14 @@ struct IkResult {
   double position_error = 0;            // cm
   double axis_error = 0;                // rad; 0 when the axis is not constrained
   int iterations = 0;                   // over all attempts
-  int attempts = 0;
+  int attempts = 0;                     // the starts tried (seed, home, restarts)
 };
 
 // Eq 76: joint angles that put the tool point at `target` (damped least squares with the joint
 // limits enforced), starting from `seed` (warm start from the previous via point), then from
-// home and from a fixed spread of configurations until one converges. On failure, the attempt
-// with the smallest error. A redundant arm's answer is then moved toward home in the null space.
-// InputError for a non-finite target or seed, or an axis not of unit length.
+// home (IkOptions::from_home) and from a fixed spread of configurations until one converges. On
+// failure, the attempt with the smallest error. A redundant arm's answer is then moved toward home
+// in the null space. InputError for a non-finite target or seed, or an axis not of unit length.
 IkResult inverse_kinematics(const RobotModel& model, Arm arm, const ToolTarget& target,
                             const JointVector& seed, KinematicsWorkspace& ws,
                             const IkOptions& options = {});

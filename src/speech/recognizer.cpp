@@ -218,6 +218,9 @@ struct Recognizer::Decoder {
 };
 
 Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<Decoder>()) {
+  if (options.top_gaussians < 1)
+    throw std::runtime_error("top_gaussians " + std::to_string(options.top_gaussians) +
+                             " is below 1");
   decoder_->accents = options.accents && options.jsgf.empty();  // the variants: default grammar
   const fs::path dir = options.model_dir;
   const fs::path hmm = dir / "en-us", full_dict = dir / "cmudict-en-us.dict";
@@ -231,9 +234,6 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
         small_dictionary(full_dict, grammar_words(), options.accents, decoder_->phone_counts));
   }
   const std::string dict_path = dict ? dict->path.string() : full_dict.string();
-  if (options.top_gaussians < 1)
-    throw std::runtime_error("top_gaussians " + std::to_string(options.top_gaussians) +
-                             " is below 1");
   // Beams wider than PocketSphinx's defaults (1e-48, 7e-29, 1e-48): with those, a long sentence
   // in a voice unlike the model's ("play the yo-yo while keeping similar dynamics", espeak-ng's
   // default voice) lost its only path through the grammar and decoded as nothing. Same speed.

@@ -29,9 +29,9 @@ struct RecognizerOptions {
   // The grammar's words also in the pronunciations of other accents (pronunciation.h); only
   // for the default grammar (`jsgf` empty).
   bool accents = true;
-  // Gaussians of each of the model's codebooks scored in every frame (PocketSphinx's -topn, its
-  // default 4). Chosen on the calibration voices; more understands voices the model fits badly
-  // (README "Speech").
+  // Gaussians of each of the model's codebooks scored in every frame by the grammar and phone-loop
+  // passes (PocketSphinx's -topn, its default 4; the runner-up's decoders keep 4). Chosen on the
+  // calibration voices; more understands voices the model fits badly (README "Speech"). >= 1.
   int top_gaussians = 16;
 };
 

@@ -262,11 +262,13 @@ TEST(Kinematics, LightDampingFromAWarmSeedConvergesInFewerIterations) {
 }
 
 // The rehearsal's run of misses (a push carried on past the reach): each via point, a cm further
-// out, solved from the last one's closest pose without the attempt from home lands where the
-// attempt from home lands too, for ISAC's six joints. Without it, a miss is one attempt, and it
-// ends once its cost stops falling: fewer iterations on average than the five stalled steps that
-// alone ended it before (measured: 3.5 a miss, 5.3 before).
-TEST(Kinematics, FromHomeAMissedTargetsClosestPoseIsTheOneFoundFromTheLast) {
+// out, solved from the last one's closest pose without the attempt from home, lands where the
+// better of that attempt and the one from home lands, for ISAC's six joints (the answer from home
+// alone was within 1e-3 rad of the seed's for 92 % of these misses when measured, and lost to it
+// in about half). Without it, a miss is one attempt, and it ends once its cost stops falling:
+// fewer iterations on average than the five stalled steps that alone ended it before (measured:
+// 3.5 a miss, 5.3 before).
+TEST(Kinematics, AMissLosesLittleWithoutTheAttemptFromHome) {
   std::mt19937 rng(74);
   int misses = 0, same = 0, iterations = 0;
   double worst = 0;
@@ -302,7 +304,7 @@ TEST(Kinematics, FromHomeAMissedTargetsClosestPoseIsTheOneFoundFromTheLast) {
   EXPECT_GE(misses, 100);
   EXPECT_GE(same, misses * 95 / 100);
   EXPECT_LT(iterations, 4 * misses);
-  std::cout << same << " of " << misses << " misses within 1e-3 rad of the pose found from home "
+  std::cout << same << " of " << misses << " misses within 1e-3 rad of the answer with home "
             << "(at most " << worst << " rad apart), " << iterations << " iterations\n";
 }
 

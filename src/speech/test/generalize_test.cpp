@@ -144,11 +144,11 @@ TEST(Generalize, CalibrationAndHeldOutVoicesPerVoice) {
 // Adapting the acoustic model as well (MLLR, a shift of the means of each feature stream) raises
 // the voice's accuracy: over all nine held-out voices the shift gained 9 commands of 1206 and
 // lost 1-2 on three voices; a full matrix gained 14 and lost up to 11 (measured before the
-// accent variants). This voice gains 1 (129 -> 130 of 134; 123 -> 127 when four Gaussians a
-// codebook were scored); en-gb, which gained 6 before, heard 122 without adapting (the variants)
-// and 121 adapted.
+// accent variants). Since sixteen Gaussians a codebook are scored, the shift gains less: of 134
+// commands, en-us+f3 117 -> 120 (this test), en-us+m3 129 -> 130 (the voice before), en-gb, slt
+// and awb 1 each, rms and en-us lose 1, kal 3 (README "Speech").
 TEST(Generalize, CalibrationOnFiveSentencesSetsTheThresholdAndAdaptingRaisesAccuracy) {
-  const SynthVoice voice = held_out_voices()[3];  // espeak-ng en-us+m3 at 200 words a minute
+  const SynthVoice voice = held_out_voices()[2];  // espeak-ng en-us+f3 at 150 words a minute
   const std::vector<Sentence> commands = covering_sentences();
   std::vector<CalibrationRecording> five;
   for (std::size_t i = 0; i < 5; ++i)

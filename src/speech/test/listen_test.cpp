@@ -238,7 +238,12 @@ TEST(Listen, TheWideBeamRetryFindsALongSentenceTheFirstPassLost) {
 TEST(Listen, ARecogniserScoresAtLeastOneGaussianACodebook) {
   RecognizerOptions none;
   none.top_gaussians = 0;
-  EXPECT_THROW(Recognizer{none}, std::runtime_error);
+  try {
+    Recognizer recognizer(none);
+    ADD_FAILURE() << "a recogniser scoring no Gaussians was made";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("top_gaussians 0"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Listen, ListensToAFileAndReportsJson) {
