@@ -286,7 +286,8 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
   // 3 of 200 off-task sentences at 16, 4 at 4). Scoring every senone, the choice decoders keep
   // PocketSphinx's four Gaussians: sixteen made a command's runner-up 2.5 times slower.
   wide_args.insert(wide_args.end(), {"-compallsen", "yes"});
-  *(std::find(wide_args.begin(), wide_args.end(), "-topn") + 1) = "4";
+  *(std::find(wide_args.begin(), wide_args.end(), "-topn") + 1) =
+      std::to_string(kChoiceTopGaussians);
   for (ps_decoder_t*& c : decoder_->choice) c = make_decoder(wide_args);
   // Context-independent phones, no phone language model: every phone may follow every other.
   args.insert(args.end(), {"-allphone_ci", "yes"});

@@ -17,6 +17,9 @@ namespace cogil {
 // from pkg-config at build time.
 std::string default_model_dir();
 
+// PocketSphinx's own -topn: Gaussians scored a codebook by the runner-up's decoders.
+inline constexpr int kChoiceTopGaussians = 4;
+
 struct RecognizerOptions {
   std::string model_dir = default_model_dir();
   std::string jsgf;                     // empty: command_jsgf()
@@ -30,7 +33,7 @@ struct RecognizerOptions {
   // for the default grammar (`jsgf` empty).
   bool accents = true;
   // Gaussians of each of the model's codebooks scored in every frame by the grammar and phone-loop
-  // passes (PocketSphinx's -topn, its default 4; the runner-up's decoders keep 4). Chosen on the
+  // passes (PocketSphinx's -topn; the runner-up's decoders keep kChoiceTopGaussians). Chosen on the
   // calibration voices; more understands voices the model fits badly (README "Speech"). >= 1.
   int top_gaussians = 16;
 };

@@ -114,8 +114,9 @@ TEST(RehearsalReference, DecisionsAndAttemptsAreTheReferences) {
     GTEST_SKIP() << "wrote " << path;
   }
   const Json reference = read_json_file(path);
-  for (const Variant& v : kVariants) {
-    const RobotModel& robot = robots[static_cast<std::size_t>(&v - kVariants)];
+  for (std::size_t n = 0; n < robots.size(); ++n) {
+    const Variant& v = kVariants[n];
+    const RobotModel& robot = robots[n];
     const Json& ref = reference.at(v.name);
     const Json& got = now.at(v.name);
     ASSERT_EQ(got.size(), ref.size()) << v.name;

@@ -222,7 +222,7 @@ TEST(Listen, TheWideBeamRetryFindsALongSentenceTheFirstPassLost) {
       "can you push the ball while avoiding the obstacle or keep similar dynamics";
   const Audio audio = read_utterance(spoken_wav(text, {"en-us", 175, 50}, false));
   RecognizerOptions coarse;
-  coarse.top_gaussians = 4;
+  coarse.top_gaussians = kChoiceTopGaussians;
   RecognizerOptions first_pass_only = coarse;
   first_pass_only.retry_widening = 1;
   Recognizer no_retry(first_pass_only);
