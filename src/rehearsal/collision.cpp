@@ -89,6 +89,7 @@ constexpr double kClearanceSlack = 1e-9;
 CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene& scene,
                                    const Box& target, const RehearsalOptions& options)
     : model_(model), arm_(arm), scene_(scene), target_(target), options_(options) {
+  target_bounds_ = moved_target_bounds();
   for (const Box& o : scene.obstacles) {
     obstacles_.push_back(box_obstacle(o));
     obstacle_bounds_.push_back(bounds_of(obstacles_.back()));
@@ -107,6 +108,7 @@ CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene
       if (i < link.from) r = along[link.from] - along[i];
       if (i < link.to) r = std::max(r, along[link.to] - along[i]);
       if (!rigid_hand) r = std::numeric_limits<double>::infinity();
+      bend_reach_[l] = std::max(bend_reach_[l], r);
     }
   }
   if (!options.check_idle_arm) return;
@@ -135,7 +137,10 @@ bool CollisionChecker::advance_target(const Vec3& d, double hand_radius) {
   }
   const double face = box.centre.dot(d) - box.size.cwiseProduct(d).cwiseAbs().sum() / 2;
   const double press = ws_.tool_position.dot(d) + hand_radius - face;
-  if (press > displacement_.dot(d)) displacement_ = d * press;
+  if (press > displacement_.dot(d)) {
+    displacement_ = d * press;
+    target_bounds_ = moved_target_bounds();
+  }
   return true;
 }
 
@@ -161,30 +166,83 @@ void CollisionChecker::note_idle_contact(std::size_t i, const LinkCapsule& s) {
   known = {s.a, s.b, gap};
 }
 
-LinkDistances CollisionChecker::clearance(const ArmCapsules& links, bool hand_touches,
-                                          bool in_hand) const {
+Bounds CollisionChecker::moved_target_bounds() const {
   BoxObstacle moved = box_obstacle(target_);
   moved.centre += displacement_;
-  const Bounds target = bounds_of(moved);
+  return bounds_of(moved);
+}
+
+double CollisionChecker::room(const Bounds& bounds, const Bounds* target) const {
+  double c = bounds.lo.z() - scene_.table_z;
+  for (const Bounds& o : obstacle_bounds_)
+    c = std::min(c, separation(bounds, o) - options_.obstacle_margin);
+  if (target) c = std::min(c, separation(bounds, *target));
+  return c;
+}
+
+LinkDistances CollisionChecker::clearance(const ArmCapsules& links, bool hand_touches,
+                                          bool in_hand) const {
+  const Bounds& target = target_bounds_;
   const bool idle = check_idle_ && !idle_hit_.link[0];
   LinkDistances out{};
   for (std::size_t l = 0; l < links.size(); ++l) {
     const LinkCapsule& s = links[l];
     const Bounds bounds(s);
-    double c = std::min(s.a.z(), s.b.z()) - s.radius - scene_.table_z;
-    for (const Bounds& o : obstacle_bounds_)
-      c = std::min(c, separation(bounds, o) - options_.obstacle_margin);
+    const bool touches = in_hand || (l + 1 == links.size() && hand_touches);
+    double c = room(bounds, touches ? nullptr : &target);
     if (idle) {  // note_idle_contact's bound, taken where the link was, less how far it is now
       const IdleClearance& known = idle_clearance_[l];
       c = std::min(
           c, std::max(known.gap - ends_moved(s, known.a, known.b), separation(bounds, idle_all_)) -
                  options_.arm_margin);
     }
-    if (!in_hand && !(l + 1 == links.size() && hand_touches))
-      c = std::min(c, separation(bounds, target));
     out[l] = c;
   }
   return out;
+}
+
+LinkDistances CollisionChecker::sweep_bend(const JointVector& dq) const {
+  const int dof = model_.arm(arm_).dof;
+  double turned = 0;
+  for (int i = 0; i < dof; ++i) turned += std::abs(dq[i]);
+  LinkDistances out{};
+  for (std::size_t l = 0; l < model_.arm(arm_).links.size(); ++l)
+    out[l] = std::isinf(bend_reach_[l]) ? bend_reach_[l] : turned * turned * bend_reach_[l] / 4;
+  return out;
+}
+
+bool CollisionChecker::swept_clear(const ArmCapsules& before, const ArmCapsules& after,
+                                   const LinkDistances& bends, bool hand_touches,
+                                   bool in_hand) const {
+  const bool idle = check_idle_ && !idle_hit_.link[0];
+  for (std::size_t l = before.size(); l-- > 0;) {  // the hand first: it fails most often
+    if (std::isinf(bends[l])) return false;
+    const LinkCapsule &x = before[l], &y = after[l];
+    const double bend = bends[l] + kClearanceSlack;
+    const double grow = x.radius + bend;
+    Bounds swept;
+    swept.lo = x.a.cwiseMin(x.b).cwiseMin(y.a.cwiseMin(y.b)).array() - grow;
+    swept.hi = x.a.cwiseMax(x.b).cwiseMax(y.a.cwiseMax(y.b)).array() + grow;
+    if (!(swept.lo.z() - scene_.table_z > kClearanceSlack)) return false;
+    for (const Bounds& o : obstacle_bounds_)
+      if (!(separation(swept, o) - options_.obstacle_margin > kClearanceSlack)) return false;
+    const bool touches = in_hand || (l + 1 == before.size() && hand_touches);
+    if (!touches && !(separation(swept, target_bounds_) > kClearanceSlack)) return false;
+    if (!idle) continue;
+    // note_idle_contact's bound: a point of the link at any sample is within bend of the chord
+    // between its two positions, so no farther from the bound's ends than the farther end is.
+    const IdleClearance& known = idle_clearance_[l];
+    const double room = known.gap - bend - options_.arm_margin - kClearanceSlack;
+    if (room > 0 &&
+        std::max({(x.a - known.a).squaredNorm(), (x.b - known.b).squaredNorm(),
+                  (y.a - known.a).squaredNorm(), (y.b - known.b).squaredNorm()}) < room * room)
+      continue;
+    if (!(separation(swept, idle_all_) - options_.arm_margin > kClearanceSlack))
+      for (std::size_t j = 0; j < idle_.size(); ++j)
+        if (!(separation(swept, idle_bounds_[j]) - options_.arm_margin > kClearanceSlack))
+          return false;
+  }
+  return true;
 }
 
 LinkDistances CollisionChecker::sweep_reach(const JointVector& dq) const {
@@ -204,8 +262,13 @@ Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& 
 
 Verdict CollisionChecker::check_current(bool pushing, const Vec3& d, CollisionReport& report,
                                         bool hand_touches, bool in_hand) {
+  return check_current(link_capsules(model_.arm(arm_), ws_), pushing, d, report, hand_touches,
+                       in_hand);
+}
+
+Verdict CollisionChecker::check_current(const ArmCapsules& segments, bool pushing, const Vec3& d,
+                                        CollisionReport& report, bool hand_touches, bool in_hand) {
   const ArmModel& a = model_.arm(arm_);
-  const ArmCapsules segments = link_capsules(a, ws_);
   // A pushing hand off the middle of the face glances along the target: a contact, not a press.
   const bool glancing = pushing && !advance_target(d, a.hand_radius);
   BoxObstacle moved = box_obstacle(target_);

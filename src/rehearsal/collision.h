@@ -40,9 +40,12 @@ class CollisionChecker {
   // links at its home pose (collision_arm).
   Verdict check(const JointVector& q, bool pushing, const Vec3& direction, CollisionReport& report,
                 bool hand_touches = false, bool in_hand = false);
-  // The same at the configuration whose forward kinematics workspace() holds.
+  // The same at the configuration whose forward kinematics workspace() holds (its links: `links`,
+  // when the caller has them).
   Verdict check_current(bool pushing, const Vec3& direction, CollisionReport& report,
                         bool hand_touches = false, bool in_hand = false);
+  Verdict check_current(const ArmCapsules& links, bool pushing, const Vec3& direction,
+                        CollisionReport& report, bool hand_touches, bool in_hand);
 
   // How far each of `links` can move before a check with these flags, not pushing, could fail
   // (cm): a lower bound from bounding boxes (Bounds) of the gap to every obstacle, the table, the
@@ -52,6 +55,17 @@ class CollisionChecker {
   // over the joints that move it of |dq_i| times the chain's length from joint i to the link's
   // ends. Infinite for a link the bound does not cover (a capsule from an inner joint to the tool).
   LinkDistances sweep_reach(const JointVector& dq) const;
+  // How far any point of each link can leave the chord between its positions at the two ends of
+  // the joints' linear motion by `dq` (cm): S^2 rho / 4, S the sum of |dq_i| and rho the chain's
+  // length from the first joint to the link's far end (|x''| <= 2 S^2 rho, and a curve leaves its
+  // chord by at most t (1 - t) / 2 max |x''|). Infinite where sweep_reach is.
+  LinkDistances sweep_bend(const JointVector& dq) const;
+  // Whether no configuration of a joint-space motion can fail a check with these flags, not
+  // pushing: each link, `before` at its start and `after` at its end, stays within `bend`
+  // (sweep_bend) of the box that holds it at both ends, and that box, so grown, clears everything
+  // a check tests. With before = after and bend 0, whether one configuration's check passes.
+  bool swept_clear(const ArmCapsules& before, const ArmCapsules& after, const LinkDistances& bend,
+                   bool hand_touches, bool in_hand) const;
 
   const Vec3& displacement() const { return displacement_; }
   // The first contact with the idle arm (RehearsalOptions::check_idle_arm), empty link when none.
@@ -64,6 +78,10 @@ class CollisionChecker {
   // Records in idle_hit_ the first of the idle arm's capsules that `s`, link `i` of this arm,
   // comes within arm_margin of.
   void note_idle_contact(std::size_t i, const LinkCapsule& s);
+  // The least room of a link held in `bounds` to the table, the obstacles (less obstacle_margin)
+  // and, with `target`, the moved target's box.
+  double room(const Bounds& bounds, const Bounds* target) const;
+  Bounds moved_target_bounds() const;
 
   const RobotModel& model_;
   Arm arm_;
@@ -74,6 +92,7 @@ class CollisionChecker {
   std::vector<Bounds> obstacle_bounds_;
   // reach_[l][i]: the chain's length from joint i to the farther end of link l that joint i moves.
   std::array<std::array<double, kMaxArmDof>, kMaxArmLinks> reach_{};
+  std::array<double, kMaxArmLinks> bend_reach_{};  // the largest of reach_[l]
   bool check_idle_ = false;
   ArmCapsules idle_{};                              // the other arm at home
   std::array<Bounds, kMaxArmLinks> idle_bounds_{};  // each of its capsules'
@@ -91,6 +110,7 @@ class CollisionChecker {
   std::array<IdleClearance, kMaxArmLinks> idle_clearance_{};
   KinematicsWorkspace ws_;
   Vec3 displacement_ = Vec3::Zero();
+  Bounds target_bounds_;  // the target's box, moved by displacement_
 };
 
 }  // namespace cogil

@@ -111,8 +111,9 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
   }
   out.joint_path.reserve(via_points);
   JointVector q = a.home;
-  ArmPoints previous{};  // of q, once a via point is passed
-  bool ws_at_q = false;  // the workspace holds q's forward kinematics
+  ArmPoints previous{};        // of q, once a via point is passed
+  ArmCapsules previous_links;  // the links there
+  bool ws_at_q = false;        // the workspace holds q's forward kinematics
   IkOptions ik_options = options.ik;
   int k = 0, worst = -1;
   std::string worst_behavior;
@@ -159,22 +160,33 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
                 : std::max(1, static_cast<int>(std::ceil(largest_motion(previous, at_ik, a.dof) /
                                                          options.swept_step)));
       // The samples between via points that no link can reach a failing check from either end are
-      // left out: conservative advancement, the same outcome with fewer checks. A push moves the
-      // target at every sample, so its samples are all checked.
-      const bool skip = options.skip_clear_samples && steps > 1 && !m.pushes_target;
+      // left out: conservative advancement, the same outcome with fewer checks. Where the box that
+      // holds the links at both ends, grown by how far they can bend off their chords, clears
+      // everything, every sample is left out, the via point's own too (CollisionChecker::
+      // swept_clear). A push moves the target at every sample, so its samples are all checked.
+      const bool skip = options.skip_clear_samples && !m.pushes_target;
       LinkDistances room_before{}, room_after{}, reach{};
+      bool all_clear = false;  // the whole motion's box clears: every sample is left out
+      const ArmCapsules after = link_capsules(a, at_ik);
       if (skip) {
-        room_before =
-            checker.clearance(link_capsules(a, previous), m.touches_target, m.holds_target);
-        room_after = checker.clearance(link_capsules(a, at_ik), m.touches_target, m.holds_target);
-        reach = checker.sweep_reach(ik.q - from);
+        const ArmCapsules& before = steps > 1 ? previous_links : after;
+        all_clear = checker.swept_clear(
+            before, after, steps > 1 ? checker.sweep_bend(ik.q - from) : LinkDistances{},
+            m.touches_target, m.holds_target);
+        if (!all_clear && steps > 1) {
+          room_before = checker.clearance(before, m.touches_target, m.holds_target);
+          room_after = checker.clearance(after, m.touches_target, m.holds_target);
+          reach = checker.sweep_reach(ik.q - from);
+        }
       }
       previous = at_ik;
-      JointVector last_checked = from;
+      previous_links = after;
+      JointVector last_checked = ik.q;  // the workspace holds ik.q's forward kinematics
       bool ws_at_ik = true;  // no sample has moved the workspace off ik.q's forward kinematics
       for (int s = 1; s <= steps; ++s) {
         const double t = static_cast<double>(s) / steps;
-        if (skip && s < steps && clear_sample(room_before, room_after, reach, a.links.size(), t))
+        if (skip && (all_clear || (s < steps && clear_sample(room_before, room_after, reach,
+                                                             a.links.size(), t))))
           continue;
         const JointVector qs = from + (ik.q - from) * t;
         last_checked = qs;
@@ -182,8 +194,8 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
         CollisionReport report;
         const bool at_ik = ws_at_ik && qs == ik.q;
         ws_at_ik = at_ik;
-        const Verdict v = at_ik ? checker.check_current(m.pushes_target, m.push_direction, report,
-                                                        m.touches_target, m.holds_target)
+        const Verdict v = at_ik ? checker.check_current(after, m.pushes_target, m.push_direction,
+                                                        report, m.touches_target, m.holds_target)
                                 : checker.check(qs, m.pushes_target, m.push_direction, report,
                                                 m.touches_target, m.holds_target);
         if (v != Verdict::ok) {

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/files.h"
+#include "rehearsal/collision.h"
 #include "rehearsal/rehearsal.h"
 #include "robot/test/robot_test_util.h"
 
@@ -139,6 +140,56 @@ TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsalOfTheRedundantPandas
   EXPECT_GT(ok, 10);
   EXPECT_LT(checks_with, checks_without);
   std::cout << "Panda: checks " << checks_with << " of " << checks_without << ", ok " << ok << "\n";
+}
+
+// sweep_bend bounds how far a link leaves the chord between its two positions: along random
+// joint-space motions, small and large, of ISAC's arms and the Pandas' (whose origins turn), every
+// link's ends at every fraction of the motion lie within the bound of the chord's point there.
+TEST(RehearsalSkip, ALinkLeavesItsChordByNoMoreThanTheBend) {
+  const RobotModel panda = read_robot_model(data_path("robot/dual_panda.json"));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  Scene scene;
+  const Box target{"box", Vec3(50, 0, -40), Vec3(10, 10, 10), "yellow"};
+  const RehearsalOptions options;
+  int bounded = 0;
+  double tightest = 1e9;  // the smallest bound's slack over the largest deviation, at > 0.1 cm
+  for (const RobotModel* model : {&test::isac(), &panda}) {
+    for (const Arm arm : {Arm::right, Arm::left}) {
+      const ArmModel& a = model->arm(arm);
+      CollisionChecker checker(*model, arm, scene, target, options);
+      KinematicsWorkspace ws;
+      for (int trial = 0; trial < 200; ++trial) {
+        const double span = trial % 2 ? 0.05 : 0.6;  // rad: a via step, a wide swing
+        JointVector q0 = JointVector::Zero(), q1 = JointVector::Zero();
+        for (int i = 0; i < a.dof; ++i) {
+          q0[i] = a.lower[i] + unit(rng) * (a.upper[i] - a.lower[i]);
+          q1[i] = q0[i] + span * (2 * unit(rng) - 1);
+        }
+        const LinkDistances bend = checker.sweep_bend(q1 - q0);
+        forward_kinematics(*model, arm, q0, ws);
+        const ArmCapsules c0 = link_capsules(a, ws);
+        forward_kinematics(*model, arm, q1, ws);
+        const ArmCapsules c1 = link_capsules(a, ws);
+        for (int s = 1; s < 10; ++s) {
+          const double t = s / 10.0;
+          forward_kinematics(*model, arm, q0 + (q1 - q0) * t, ws);
+          const ArmCapsules ct = link_capsules(a, ws);
+          for (std::size_t l = 0; l < ct.size(); ++l) {
+            if (std::isinf(bend[l])) continue;
+            const double off = std::max((ct[l].a - (c0[l].a + (c1[l].a - c0[l].a) * t)).norm(),
+                                        (ct[l].b - (c0[l].b + (c1[l].b - c0[l].b) * t)).norm());
+            EXPECT_LE(off, bend[l] + 1e-9) << ct[l].link << " trial " << trial;
+            ++bounded;
+            if (off > 0.1) tightest = std::min(tightest, bend[l] / off);
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(bounded, 10000);
+  std::cout << "bend bounds " << bounded << " link positions; at least " << tightest
+            << " times the deviation\n";
 }
 
 }  // namespace
