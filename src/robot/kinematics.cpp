@@ -29,8 +29,8 @@ JointVector restart_seed(const ArmModel& arm, int k, double hand_roll) {
   return q;
 }
 
-// The axis error (an atan2, 6 % of an IK) is computed when first asked for, which converged()
-// does only once the position has converged.
+// The axis error is computed when first asked for, which converged() does only once the position
+// has converged.
 struct Residual {
   Eigen::Matrix<double, 6, 1> r;
   double position_error;
@@ -40,8 +40,16 @@ struct Residual {
 
   double axis_error() const {
     if (axis_error_ < 0)
-      axis_error_ = constrained ? std::atan2(axis.cross(wanted).norm(), axis.dot(wanted)) : 0.0;
+      axis_error_ = constrained ? angle(axis.cross(wanted).norm(), axis.dot(wanted)) : 0.0;
     return axis_error_;
+  }
+
+  // atan2(y, x) for y >= 0; below 1e-2 rad by atan's series to z^7 (the next term is under 1e-17
+  // of the angle), a sixth of atan2's instructions.
+  static double angle(double y, double x) {
+    if (!(x > 0 && y < 1e-2 * x)) return std::atan2(y, x);
+    const double z = y / x, z2 = z * z;
+    return z * (1 + z2 * (-1.0 / 3 + z2 * (1.0 / 5 - z2 / 7)));
   }
 
  private:

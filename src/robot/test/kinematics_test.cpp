@@ -98,6 +98,32 @@ TEST(Kinematics, IkThenFkReturnsTheTarget) {
   }
 }
 
+// The reported axis error is the angle between the tool axis and the target's (atan2, or its
+// series below 1e-2 rad): an attempt with no iterations reports the seed's, here tilted from the
+// target's axis by angles from 1e-9 to 1.5 rad.
+TEST(Kinematics, TheAxisErrorIsTheAngleToTheTargetsAxis) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> exponent(-9, std::log10(1.5));
+  KinematicsWorkspace ws;
+  IkOptions options;
+  options.max_iterations = 0;
+  options.restarts = 0;
+  options.from_home = false;
+  for (int n = 0; n < 400; ++n) {
+    const Arm arm = n % 2 ? Arm::left : Arm::right;
+    const JointVector q = random_reachable(arm, rng);
+    forward_kinematics(isac(), arm, q, ws);
+    const Vec3 axis = ws.tool_axis();
+    const double tilt = std::pow(10.0, exponent(rng));
+    const Vec3 across = axis.unitOrthogonal();
+    const Vec3 wanted = (axis * std::cos(tilt) + across * std::sin(tilt)).normalized();
+    const IkResult r = inverse_kinematics(isac(), arm, {ws.tool_position, wanted}, q, ws, options);
+    const double expected = std::atan2(axis.cross(wanted).norm(), axis.dot(wanted));
+    EXPECT_NEAR(r.axis_error, expected, 1e-14 * expected + 1e-300) << "tilt " << tilt;
+    EXPECT_NEAR(r.axis_error, tilt, 1e-12 + 1e-9 * tilt);
+  }
+}
+
 TEST(Kinematics, PositionOnlyIk) {
   std::mt19937 rng(7);
   KinematicsWorkspace ws;
