@@ -57,6 +57,13 @@ struct RehearsalOptions {
   // The rehearsal leaves out the attempt from home where it would repeat one: at the first via
   // point (its seed is home) and within a six-joint arm's run of misses (rehearsal.cpp); with
   // from_home false, everywhere.
+  // Within a six-joint arm's run of misses, eq 76 from the last miss's closest pose ends at the
+  // first step that cuts the cost by under this fraction (IkOptions::stalled_gain and
+  // stalled_steps; elsewhere five steps under 0.1 %): the closest pose moves little from one missed
+  // via point to the next, while a via point back within reach cuts it by far more at every step
+  // until it converges.
+  double stalled_gain_within_misses = 1e-2;
+  int stalled_steps_within_misses = 1;
   IkOptions ik = [] {
     IkOptions o;
     o.restarts = 0;

@@ -1,5 +1,6 @@
 // The swept samples the rehearsal leaves out (RehearsalOptions::skip_clear_samples) change nothing:
-// random motions in random scenes give the same rehearsal, field for field, with and without.
+// random motions in random scenes give the same rehearsal, field for field, with and without. The
+// same cases bound what the iterations left out within a run of misses change.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -140,6 +141,54 @@ TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsalOfTheRedundantPandas
   EXPECT_GT(ok, 10);
   EXPECT_LT(checks_with, checks_without);
   std::cout << "Panda: checks " << checks_with << " of " << checks_without << ", ok " << ok << "\n";
+}
+
+// Eq 76 stopped at its first step under RehearsalOptions::stalled_gain_within_misses within a
+// six-joint arm's run of misses, against five steps under 0.1 %: over the random cases (a third of
+// them going on past missed via points), the verdicts are the same; where they fail moves by a via
+// point or two in a few; the paths, the misses and the pushed target are the same within the
+// tolerances of eq 76 and of the 3B reference where every miss is within 5 cm of reach. Farther
+// out the cost is flat about the closest pose, and where each attempt stops along it differs.
+TEST(RehearsalSkip, FewerIterationsWithinARunOfMissesChangeNoVerdict) {
+  std::mt19937 rng(20261225);
+  int misses = 0, moved = 0, worst_moved = 0, far = 0;
+  double worst_miss = 0, worst_joint = 0, worst_push = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    RandomCase c = random_case(rng);
+    const Arm arm = trial % 2 == 0 ? Arm::right : Arm::left;
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const Rehearsal fewer = rehearse(test::isac(), arm, c.motion, c.scene, c.target, c.options);
+    c.options.stalled_gain_within_misses = c.options.ik.stalled_gain;
+    c.options.stalled_steps_within_misses = c.options.ik.stalled_steps;
+    const Rehearsal full = rehearse(test::isac(), arm, c.motion, c.scene, c.target, c.options);
+    EXPECT_EQ(fewer.verdict, full.verdict);
+    misses += full.largest_miss > 0;
+    moved += fewer.via_point != full.via_point;
+    worst_moved = std::max(worst_moved, std::abs(fewer.via_point - full.via_point));
+    if (full.largest_miss > 5 || fewer.via_point != full.via_point) {
+      far += full.largest_miss > 5;
+      continue;
+    }
+    EXPECT_EQ(fewer.link, full.link);
+    EXPECT_EQ(fewer.obstacle, full.obstacle);
+    ASSERT_EQ(fewer.joint_path.size(), full.joint_path.size());
+    for (std::size_t k = 0; k < full.joint_path.size(); ++k)
+      worst_joint =
+          std::max(worst_joint, (fewer.joint_path[k] - full.joint_path[k]).cwiseAbs().maxCoeff());
+    worst_miss = std::max(worst_miss, std::abs(fewer.largest_miss - full.largest_miss));
+    worst_push =
+        std::max(worst_push, (fewer.target_displacement - full.target_displacement).norm());
+  }
+  EXPECT_GT(misses, 100);
+  EXPECT_LE(moved, 30);
+  EXPECT_LE(worst_moved, 3);
+  EXPECT_LT(worst_joint, 1e-2);  // the reference test's tolerance for refused paths
+  EXPECT_LT(worst_miss, 0.02);   // eq 76's own position tolerance
+  EXPECT_LT(worst_push, 1e-2);
+  std::cout << misses << " cases with misses, " << far << " of them beyond 5 cm; the failing via "
+            << "point moved in " << moved << " by up to " << worst_moved << "; within 5 cm: joints "
+            << worst_joint << " rad, largest miss " << worst_miss << " cm, pushed target "
+            << worst_push << " cm\n";
 }
 
 // sweep_bend bounds how far a link leaves the chord between its two positions: along random
