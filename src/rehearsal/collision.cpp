@@ -219,29 +219,34 @@ bool CollisionChecker::swept_clear(const ArmCapsules& before, const ArmCapsules&
     if (std::isinf(bends[l])) return false;
     const LinkCapsule &x = before[l], &y = after[l];
     const double bend = bends[l] + kClearanceSlack;
-    const double grow = x.radius + bend;
     Bounds swept;
-    swept.lo = x.a.cwiseMin(x.b).cwiseMin(y.a.cwiseMin(y.b)).array() - grow;
-    swept.hi = x.a.cwiseMax(x.b).cwiseMax(y.a.cwiseMax(y.b)).array() + grow;
+    swept.lo = x.a.cwiseMin(x.b).cwiseMin(y.a.cwiseMin(y.b)).array() - (x.radius + bend);
+    swept.hi = x.a.cwiseMax(x.b).cwiseMax(y.a.cwiseMax(y.b)).array() + (x.radius + bend);
+    // room()'s tests, each ending the test where it fails (room() takes every minimum).
     if (!(swept.lo.z() - scene_.table_z > kClearanceSlack)) return false;
     for (const Bounds& o : obstacle_bounds_)
       if (!(separation(swept, o) - options_.obstacle_margin > kClearanceSlack)) return false;
     const bool touches = in_hand || (l + 1 == before.size() && hand_touches);
     if (!touches && !(separation(swept, target_bounds_) > kClearanceSlack)) return false;
-    if (!idle) continue;
-    // note_idle_contact's bound: a point of the link at any sample is within bend of the chord
-    // between its two positions, so no farther from the bound's ends than the farther end is.
-    const IdleClearance& known = idle_clearance_[l];
-    const double room = known.gap - bend - options_.arm_margin - kClearanceSlack;
-    if (room > 0 &&
-        std::max({(x.a - known.a).squaredNorm(), (x.b - known.b).squaredNorm(),
-                  (y.a - known.a).squaredNorm(), (y.b - known.b).squaredNorm()}) < room * room)
-      continue;
-    if (!(separation(swept, idle_all_) - options_.arm_margin > kClearanceSlack))
-      for (std::size_t j = 0; j < idle_.size(); ++j)
-        if (!(separation(swept, idle_bounds_[j]) - options_.arm_margin > kClearanceSlack))
-          return false;
+    if (idle && !idle_clear(l, x, y, swept, bend)) return false;
   }
+  return true;
+}
+
+bool CollisionChecker::idle_clear(std::size_t l, const LinkCapsule& before,
+                                  const LinkCapsule& after, const Bounds& swept,
+                                  double bend) const {
+  // note_idle_contact's bound: a point of the link anywhere along the motion is within bend of
+  // its chord, so no farther than bend plus the farther end from where the bound was taken.
+  const IdleClearance& known = idle_clearance_[l];
+  const double spare = known.gap - bend - options_.arm_margin - kClearanceSlack;
+  if (spare > 0 && std::max({(before.a - known.a).squaredNorm(), (before.b - known.b).squaredNorm(),
+                             (after.a - known.a).squaredNorm(),
+                             (after.b - known.b).squaredNorm()}) < spare * spare)
+    return true;
+  if (separation(swept, idle_all_) - options_.arm_margin > kClearanceSlack) return true;
+  for (std::size_t j = 0; j < idle_.size(); ++j)
+    if (!(separation(swept, idle_bounds_[j]) - options_.arm_margin > kClearanceSlack)) return false;
   return true;
 }
 

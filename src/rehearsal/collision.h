@@ -60,10 +60,11 @@ class CollisionChecker {
   // length from the first joint to the link's far end (|x''| <= 2 S^2 rho, and a curve leaves its
   // chord by at most t (1 - t) / 2 max |x''|). Infinite where sweep_reach is.
   LinkDistances sweep_bend(const JointVector& dq) const;
-  // Whether no configuration of a joint-space motion can fail a check with these flags, not
-  // pushing: each link, `before` at its start and `after` at its end, stays within `bend`
-  // (sweep_bend) of the box that holds it at both ends, and that box, so grown, clears everything
-  // a check tests. With before = after and bend 0, whether one configuration's check passes.
+  // True only where no configuration of a joint-space motion can fail a check with these flags,
+  // not pushing: each link, `before` at its start and `after` at its end, stays within `bend`
+  // (sweep_bend) of the box that holds it at both ends, and that box, so grown, clears all that
+  // a check tests (room, idle_clear). A sufficient test: false says nothing. With before = after
+  // and bend 0, for one configuration.
   bool swept_clear(const ArmCapsules& before, const ArmCapsules& after, const LinkDistances& bend,
                    bool hand_touches, bool in_hand) const;
 
@@ -81,6 +82,10 @@ class CollisionChecker {
   // The least room of a link held in `bounds` to the table, the obstacles (less obstacle_margin)
   // and, with `target`, the moved target's box.
   double room(const Bounds& bounds, const Bounds* target) const;
+  // swept_clear's test of link l against the idle arm: by note_idle_contact's last gap less how
+  // far the link's ends have gone since and `bend`, else by bounding boxes.
+  bool idle_clear(std::size_t l, const LinkCapsule& before, const LinkCapsule& after,
+                  const Bounds& swept, double bend) const;
   Bounds moved_target_bounds() const;
 
   const RobotModel& model_;

@@ -1,6 +1,5 @@
 #include "rehearsal/rehearsal.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "rehearsal/arms.h"
@@ -142,11 +141,6 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
       // closest pose is isolated, and home finds it again (3B: within 2.5e-4 rad for 811 of 827
       // misses); a redundant arm's lies on a self-motion.
       ik_options.from_home = options.ik.from_home && !first && (!missed_before || a.redundant());
-      const bool within_misses = missed_before && !a.redundant();
-      ik_options.stalled_gain =
-          within_misses ? options.stalled_gain_within_misses : options.ik.stalled_gain;
-      ik_options.stalled_steps =
-          within_misses ? options.stalled_steps_within_misses : options.ik.stalled_steps;
       const IkResult ik = inverse_kinematics(model, arm, ToolTarget{p, kToolDown, true}, q, ws,
                                              ik_options);  // eq 76
       missed_before = !ik.success;

@@ -48,8 +48,10 @@ struct RehearsalOptions {
   // the target more than it moves it (Mason's stable pushing). The rehearsal counts a press where
   // the tool point lies within this fraction of the face's half-width across the push.
   double push_face_fraction = 0.5;
-  // Leave out the swept samples between two via points that provably pass (clearance at both ends
-  // against how far the joints' motion can carry each link): the same outcome as checking them.
+  // Leave out the checks of a motion that provably passes: a via point's whole motion from the
+  // previous one where the box of each link at both ends, grown by how far it can bend off its
+  // chord, clears everything (CollisionChecker::swept_clear), else the swept samples between
+  // them that no link can reach a failing check from either end. The same outcome as checking.
   bool skip_clear_samples = true;
   // Eq 76 warm-starts from the previous via point; on a continuous path a failure from there is
   // nearly always real, so fewer restarts than a cold IK query needs, and the seed is near enough
@@ -57,13 +59,6 @@ struct RehearsalOptions {
   // The rehearsal leaves out the attempt from home where it would repeat one: at the first via
   // point (its seed is home) and within a six-joint arm's run of misses (rehearsal.cpp); with
   // from_home false, everywhere.
-  // Within a six-joint arm's run of misses, eq 76 from the last miss's closest pose ends at the
-  // first step that cuts the cost by under this fraction (IkOptions::stalled_gain and
-  // stalled_steps; elsewhere five steps under 0.1 %): the closest pose moves little from one missed
-  // via point to the next, while a via point back within reach cuts it by far more at every step
-  // until it converges.
-  double stalled_gain_within_misses = 1e-2;
-  int stalled_steps_within_misses = 1;
   IkOptions ik = [] {
     IkOptions o;
     o.restarts = 0;

@@ -44,8 +44,8 @@ struct Residual {
     return axis_error_;
   }
 
-  // atan2(y, x) for y >= 0; below 1e-2 rad by atan's series to z^7 (the next term is under 1e-17
-  // of the angle), a sixth of atan2's instructions.
+  // atan2(y, x) for y >= 0; below 1e-2 rad by atan's series to z^7 (the first term left out is
+  // at most 1.2e-17 of the angle; within about an ulp of atan2), a sixth of its instructions.
   static double angle(double y, double x) {
     if (!(x > 0 && y < 1e-2 * x)) return std::atan2(y, x);
     const double z = y / x, z2 = z * z;
@@ -148,9 +148,9 @@ bool solve_spd(Eigen::Matrix<double, N, N> h, Eigen::Matrix<double, N, 1>& x) {
 
 // Levenberg-Marquardt on the residual [p* - p; w (a* - a)], projected onto the joint limits, for
 // an arm of N joints. Eq 76 is solved numerically; the IRS only needs a solution and its residual.
-// Short of the tolerances (a target out of reach) an attempt ends at a local minimum: stalled_steps
-// consecutive steps that each cut the cost by under stalled_gain, one that cuts it by under
-// kSettled (relative), or a step that would move no joint by kSmallestStep.
+// Short of the tolerances (a target out of reach) an attempt ends at a local minimum: five
+// consecutive steps that each cut the cost by under 0.1 %, one that cuts it by under kSettled
+// (relative), or a step that would move no joint by kSmallestStep.
 constexpr double kSettled = 1e-9, kSmallestStep = 1e-9;  // relative; rad
 template <int N>
 IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, JointVector q,
@@ -163,7 +163,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
   if (!options.seed_in_workspace || q != seed) forward_kinematics(model, arm, q, ws);
   Residual best = residual(ws, target, w);
   double lambda = options.damping;
-  int stalled = 0;  // consecutive iterations that cut the cost by less than stalled_gain
+  int stalled = 0;  // consecutive iterations that cut the cost by less than 0.1%
   IkResult result;
   bool ws_at_q = true;  // ws holds the forward kinematics of q (not of a rejected trial)
   for (; result.iterations < options.max_iterations && !converged(best, options);
@@ -208,7 +208,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
       const Residual res = residual(ws, target, w);
       if (res.cost < best.cost) {
         ws_at_q = true;
-        stalled = res.cost > (1 - options.stalled_gain) * best.cost ? stalled + 1 : 0;
+        stalled = res.cost > 0.999 * best.cost ? stalled + 1 : 0;
         settled = res.cost > (1 - kSettled) * best.cost;
         q = trial;
         best = res;
@@ -218,8 +218,7 @@ IkResult solve_from(const RobotModel& model, Arm arm, const ToolTarget& target, 
         lambda *= 10;
       }
     }
-    if (!improved || stalled >= options.stalled_steps || settled)
-      break;  // a local minimum (often at a joint limit)
+    if (!improved || stalled == 5 || settled) break;  // a local minimum (often at a joint limit)
   }
   if (!ws_at_q) forward_kinematics(model, arm, q, ws);  // leave the workspace at the answer
   result.success = converged(best, options);

@@ -65,10 +65,6 @@ struct IkOptions {
   // The start from home and the restarts take the default; a redundant arm's returns onto the
   // target after a null-space step (at most null_space_step away) take this one.
   double damping = 1e-2;
-  // Short of the tolerances an attempt ends at a local minimum: after `stalled_steps` consecutive
-  // steps that each cut the cost by under `stalled_gain` (relative), among other signs.
-  int stalled_steps = 5;
-  double stalled_gain = 1e-3;
 };
 
 struct IkResult {

@@ -1,6 +1,5 @@
 // The swept samples the rehearsal leaves out (RehearsalOptions::skip_clear_samples) change nothing:
-// random motions in random scenes give the same rehearsal, field for field, with and without. The
-// same cases bound what the iterations left out within a run of misses change.
+// random motions in random scenes give the same rehearsal, field for field, with and without.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -143,57 +142,12 @@ TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsalOfTheRedundantPandas
   std::cout << "Panda: checks " << checks_with << " of " << checks_without << ", ok " << ok << "\n";
 }
 
-// Eq 76 stopped at its first step under RehearsalOptions::stalled_gain_within_misses within a
-// six-joint arm's run of misses, against five steps under 0.1 %: over the random cases (a third of
-// them going on past missed via points), the verdicts are the same; where they fail moves by a via
-// point or two in a few; the paths, the misses and the pushed target are the same within the
-// tolerances of eq 76 and of the 3B reference where every miss is within 5 cm of reach. Farther
-// out the cost is flat about the closest pose, and where each attempt stops along it differs.
-TEST(RehearsalSkip, FewerIterationsWithinARunOfMissesChangeNoVerdict) {
-  std::mt19937 rng(20261225);
-  int misses = 0, moved = 0, worst_moved = 0, far = 0;
-  double worst_miss = 0, worst_joint = 0, worst_push = 0;
-  for (int trial = 0; trial < 1000; ++trial) {
-    RandomCase c = random_case(rng);
-    const Arm arm = trial % 2 == 0 ? Arm::right : Arm::left;
-    SCOPED_TRACE("trial " + std::to_string(trial));
-    const Rehearsal fewer = rehearse(test::isac(), arm, c.motion, c.scene, c.target, c.options);
-    c.options.stalled_gain_within_misses = c.options.ik.stalled_gain;
-    c.options.stalled_steps_within_misses = c.options.ik.stalled_steps;
-    const Rehearsal full = rehearse(test::isac(), arm, c.motion, c.scene, c.target, c.options);
-    EXPECT_EQ(fewer.verdict, full.verdict);
-    misses += full.largest_miss > 0;
-    moved += fewer.via_point != full.via_point;
-    worst_moved = std::max(worst_moved, std::abs(fewer.via_point - full.via_point));
-    if (full.largest_miss > 5 || fewer.via_point != full.via_point) {
-      far += full.largest_miss > 5;
-      continue;
-    }
-    EXPECT_EQ(fewer.link, full.link);
-    EXPECT_EQ(fewer.obstacle, full.obstacle);
-    ASSERT_EQ(fewer.joint_path.size(), full.joint_path.size());
-    for (std::size_t k = 0; k < full.joint_path.size(); ++k)
-      worst_joint =
-          std::max(worst_joint, (fewer.joint_path[k] - full.joint_path[k]).cwiseAbs().maxCoeff());
-    worst_miss = std::max(worst_miss, std::abs(fewer.largest_miss - full.largest_miss));
-    worst_push =
-        std::max(worst_push, (fewer.target_displacement - full.target_displacement).norm());
-  }
-  EXPECT_GT(misses, 100);
-  EXPECT_LE(moved, 30);
-  EXPECT_LE(worst_moved, 3);
-  EXPECT_LT(worst_joint, 1e-2);  // the reference test's tolerance for refused paths
-  EXPECT_LT(worst_miss, 0.02);   // eq 76's own position tolerance
-  EXPECT_LT(worst_push, 1e-2);
-  std::cout << misses << " cases with misses, " << far << " of them beyond 5 cm; the failing via "
-            << "point moved in " << moved << " by up to " << worst_moved << "; within 5 cm: joints "
-            << worst_joint << " rad, largest miss " << worst_miss << " cm, pushed target "
-            << worst_push << " cm\n";
-}
-
 // sweep_bend bounds how far a link leaves the chord between its two positions: along random
-// joint-space motions, small and large, of ISAC's arms and the Pandas' (whose origins turn), every
-// link's ends at every fraction of the motion lie within the bound of the chord's point there.
+// joint-space motions of ISAC's arms and the Pandas' (whose origins turn), every link's ends at
+// every tenth of the motion lie within the bound of the chord's point there. Random motions of all
+// joints at once (a via step and a wide swing), where the bound is loose, and swings of one joint
+// by 0.6 rad, where it comes within a small factor of the arc's own bulge (r theta^2 / 8 against
+// rho theta^2 / 4): a bound too small by a factor of three fails.
 TEST(RehearsalSkip, ALinkLeavesItsChordByNoMoreThanTheBend) {
   const RobotModel panda = read_robot_model(data_path("robot/dual_panda.json"));
   std::mt19937 rng(11);
@@ -202,18 +156,21 @@ TEST(RehearsalSkip, ALinkLeavesItsChordByNoMoreThanTheBend) {
   const Box target{"box", Vec3(50, 0, -40), Vec3(10, 10, 10), "yellow"};
   const RehearsalOptions options;
   int bounded = 0;
-  double tightest = 1e9;  // the smallest bound's slack over the largest deviation, at > 0.1 cm
+  double tightest[2] = {1e9, 1e9};  // the least bound over deviation (> 0.1 cm): all, one joint
   for (const RobotModel* model : {&test::isac(), &panda}) {
     for (const Arm arm : {Arm::right, Arm::left}) {
       const ArmModel& a = model->arm(arm);
       CollisionChecker checker(*model, arm, scene, target, options);
       KinematicsWorkspace ws;
-      for (int trial = 0; trial < 200; ++trial) {
-        const double span = trial % 2 ? 0.05 : 0.6;  // rad: a via step, a wide swing
+      for (int trial = 0; trial < 300; ++trial) {
+        const int kind = trial % 3;  // all joints by 0.05 or 0.6 rad, or one joint by 0.6 rad
         JointVector q0 = JointVector::Zero(), q1 = JointVector::Zero();
-        for (int i = 0; i < a.dof; ++i) {
-          q0[i] = a.lower[i] + unit(rng) * (a.upper[i] - a.lower[i]);
-          q1[i] = q0[i] + span * (2 * unit(rng) - 1);
+        for (int i = 0; i < a.dof; ++i) q0[i] = a.lower[i] + unit(rng) * (a.upper[i] - a.lower[i]);
+        q1 = q0;
+        if (kind < 2) {
+          for (int i = 0; i < a.dof; ++i) q1[i] += (kind ? 0.6 : 0.05) * (2 * unit(rng) - 1);
+        } else {
+          q1[static_cast<int>(rng() % a.dof)] += 0.6;
         }
         const LinkDistances bend = checker.sweep_bend(q1 - q0);
         forward_kinematics(*model, arm, q0, ws);
@@ -230,15 +187,72 @@ TEST(RehearsalSkip, ALinkLeavesItsChordByNoMoreThanTheBend) {
                                         (ct[l].b - (c0[l].b + (c1[l].b - c0[l].b) * t)).norm());
             EXPECT_LE(off, bend[l] + 1e-9) << ct[l].link << " trial " << trial;
             ++bounded;
-            if (off > 0.1) tightest = std::min(tightest, bend[l] / off);
+            double& least = tightest[kind == 2];
+            if (off > 0.1) least = std::min(least, bend[l] / off);
           }
         }
       }
     }
   }
-  EXPECT_GT(bounded, 10000);
-  std::cout << "bend bounds " << bounded << " link positions; at least " << tightest
-            << " times the deviation\n";
+  EXPECT_GT(bounded, 15000);
+  EXPECT_LT(tightest[1], 3.0);
+  std::cout << "bend bounds " << bounded << " link positions; at least " << tightest[0]
+            << " times the deviation, " << tightest[1] << " for one joint's swing\n";
+}
+
+// Where a swing's arc bulges past the box of the link's two ends, the swept test needs the bend:
+// one of ISAC's joints swings the hand by 0.6 rad, and a thin obstacle stands where the arc's
+// middle leaves that box. The middle configuration hits it, and swept_clear clears the motion
+// with no bend but not with sweep_bend's.
+TEST(RehearsalSkip, TheBendKeepsAnArcsBulgeInTheSweptBox) {
+  const RobotModel& isac = test::isac();
+  const ArmModel& a = isac.arm(Arm::right);
+  KinematicsWorkspace ws;
+  int tried = 0;
+  for (int joint = 0; joint < 3; ++joint) {
+    JointVector q0 = a.home;
+    q0[joint] = std::clamp(q0[joint] - 0.3, a.lower[joint], a.upper[joint] - 0.6);
+    JointVector q1 = q0;
+    q1[joint] += 0.6;
+    const JointVector middle = (q0 + q1) / 2;
+    forward_kinematics(isac, Arm::right, q0, ws);
+    const ArmCapsules c0 = link_capsules(a, ws);
+    forward_kinematics(isac, Arm::right, q1, ws);
+    const ArmCapsules c1 = link_capsules(a, ws);
+    forward_kinematics(isac, Arm::right, middle, ws);
+    const LinkCapsule hand = link_capsules(a, ws).back(), &h0 = c0.back(), &h1 = c1.back();
+    // The axis along which the middle hand's tip sticks out of the ends' box the most.
+    const Vec3 lo = h0.a.cwiseMin(h0.b).cwiseMin(h1.a.cwiseMin(h1.b)).array() - hand.radius;
+    const Vec3 hi = h0.a.cwiseMax(h0.b).cwiseMax(h1.a.cwiseMax(h1.b)).array() + hand.radius;
+    int axis = 0;
+    double out = -1e9, sign = 1;
+    for (int k = 0; k < 3; ++k)
+      for (const double s : {1.0, -1.0}) {
+        const double beyond =
+            s > 0 ? hand.b[k] + hand.radius - hi[k] : lo[k] - hand.b[k] + hand.radius;
+        if (beyond > out) out = beyond, axis = k, sign = s;
+      }
+    if (out < 0.3) continue;  // this swing's arc stays in its box
+    ++tried;
+    Vec3 size = Vec3::Constant(4), centre = hand.b;
+    size[axis] = out / 2;
+    centre[axis] = (sign > 0 ? hi[axis] : lo[axis]) + sign * (out / 4 + 1e-3);
+    Scene scene;
+    scene.table_z = -200;
+    scene.obstacles.push_back({"post", centre - Vec3(0, 0, size.z() / 2), size, "red"});
+    const Box target{"box", Vec3(300, 300, -100), Vec3(10, 10, 10), "yellow"};
+    RehearsalOptions options;
+    CollisionChecker checker(isac, Arm::right, scene, target, options);
+    CollisionReport report;
+    EXPECT_EQ(checker.check(middle, false, Vec3::UnitX(), report), Verdict::collision_obstacle)
+        << "joint " << joint;
+    EXPECT_EQ(checker.check(q0, false, Vec3::UnitX(), report), Verdict::ok);
+    EXPECT_EQ(checker.check(q1, false, Vec3::UnitX(), report), Verdict::ok);
+    EXPECT_TRUE(checker.swept_clear(c0, c1, LinkDistances{}, false, false)) << "joint " << joint;
+    EXPECT_FALSE(checker.swept_clear(c0, c1, checker.sweep_bend(q1 - q0), false, false))
+        << "joint " << joint;
+  }
+  EXPECT_GE(tried, 1);
 }
 
 }  // namespace

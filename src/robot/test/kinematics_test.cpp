@@ -119,7 +119,7 @@ TEST(Kinematics, TheAxisErrorIsTheAngleToTheTargetsAxis) {
     const Vec3 wanted = (axis * std::cos(tilt) + across * std::sin(tilt)).normalized();
     const IkResult r = inverse_kinematics(isac(), arm, {ws.tool_position, wanted}, q, ws, options);
     const double expected = std::atan2(axis.cross(wanted).norm(), axis.dot(wanted));
-    EXPECT_NEAR(r.axis_error, expected, 1e-14 * expected + 1e-300) << "tilt " << tilt;
+    EXPECT_NEAR(r.axis_error, expected, 1e-15 * expected + 1e-300) << "tilt " << tilt;
     EXPECT_NEAR(r.axis_error, tilt, 1e-12 + 1e-9 * tilt);
   }
 }
