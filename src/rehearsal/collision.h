@@ -45,7 +45,7 @@ class CollisionChecker {
   Verdict check_current(bool pushing, const Vec3& direction, CollisionReport& report,
                         bool hand_touches = false, bool in_hand = false);
   Verdict check_current(const ArmCapsules& links, bool pushing, const Vec3& direction,
-                        CollisionReport& report, bool hand_touches, bool in_hand);
+                        CollisionReport& report, bool hand_touches = false, bool in_hand = false);
 
   // How far each of `links` can move before a check with these flags, not pushing, could fail
   // (cm): a lower bound from bounding boxes (Bounds) of the gap to every obstacle, the table, the

@@ -93,6 +93,40 @@ bool clear_sample(const LinkDistances& before, const LinkDistances& after,
   return true;
 }
 
+// Which samples of the motion between two via points are left out (RehearsalOptions::
+// skip_clear_samples): conservative advancement, the same outcome with fewer checks. Where the box
+// that holds the links at both ends, grown by how far they can bend off their chords, clears
+// everything, every sample, the via point's own too (CollisionChecker::swept_clear); else the
+// samples that no link can reach a failing check from either end (clear_sample). A push moves the
+// target at every sample, so its samples are all checked.
+struct SampleSkip {
+  bool any = false, all = false;
+  LinkDistances room_before{}, room_after{}, reach{};
+
+  bool skips(int s, int steps, std::size_t links) const {
+    return any && (all || (s < steps && clear_sample(room_before, room_after, reach, links,
+                                                     static_cast<double>(s) / steps)));
+  }
+};
+
+SampleSkip sample_skip(const CollisionChecker& checker, const ArmCapsules& before,
+                       const ArmCapsules& after, const JointVector& dq, int steps,
+                       const BehaviorMotion& m, const RehearsalOptions& options) {
+  SampleSkip skip;
+  skip.any = options.skip_clear_samples && !m.pushes_target;
+  if (!skip.any) return skip;
+  const bool moves = steps > 1;  // else the via point alone is checked
+  skip.all = checker.swept_clear(moves ? before : after, after,
+                                 moves ? checker.sweep_bend(dq) : LinkDistances{}, m.touches_target,
+                                 m.holds_target);
+  if (!skip.all && moves) {
+    skip.room_before = checker.clearance(before, m.touches_target, m.holds_target);
+    skip.room_after = checker.clearance(after, m.touches_target, m.holds_target);
+    skip.reach = checker.sweep_reach(dq);
+  }
+  return skip;
+}
+
 }  // namespace
 
 Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorMotion>& motion,
@@ -159,35 +193,16 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
           first ? 1
                 : std::max(1, static_cast<int>(std::ceil(largest_motion(previous, at_ik, a.dof) /
                                                          options.swept_step)));
-      // The samples between via points that no link can reach a failing check from either end are
-      // left out: conservative advancement, the same outcome with fewer checks. Where the box that
-      // holds the links at both ends, grown by how far they can bend off their chords, clears
-      // everything, every sample is left out, the via point's own too (CollisionChecker::
-      // swept_clear). A push moves the target at every sample, so its samples are all checked.
-      const bool skip = options.skip_clear_samples && !m.pushes_target;
-      LinkDistances room_before{}, room_after{}, reach{};
-      bool all_clear = false;  // the whole motion's box clears: every sample is left out
       const ArmCapsules after = link_capsules(a, at_ik);
-      if (skip) {
-        const ArmCapsules& before = steps > 1 ? previous_links : after;
-        all_clear = checker.swept_clear(
-            before, after, steps > 1 ? checker.sweep_bend(ik.q - from) : LinkDistances{},
-            m.touches_target, m.holds_target);
-        if (!all_clear && steps > 1) {
-          room_before = checker.clearance(before, m.touches_target, m.holds_target);
-          room_after = checker.clearance(after, m.touches_target, m.holds_target);
-          reach = checker.sweep_reach(ik.q - from);
-        }
-      }
+      const SampleSkip skip =
+          sample_skip(checker, previous_links, after, ik.q - from, steps, m, options);
       previous = at_ik;
       previous_links = after;
       JointVector last_checked = ik.q;  // the workspace holds ik.q's forward kinematics
       bool ws_at_ik = true;  // no sample has moved the workspace off ik.q's forward kinematics
       for (int s = 1; s <= steps; ++s) {
+        if (skip.skips(s, steps, a.links.size())) continue;
         const double t = static_cast<double>(s) / steps;
-        if (skip && (all_clear || (s < steps && clear_sample(room_before, room_after, reach,
-                                                             a.links.size(), t))))
-          continue;
         const JointVector qs = from + (ik.q - from) * t;
         last_checked = qs;
         ++out.checks;
