@@ -89,7 +89,7 @@ constexpr double kClearanceSlack = 1e-9;
 CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene& scene,
                                    const Box& target, const RehearsalOptions& options)
     : model_(model), arm_(arm), scene_(scene), target_(target), options_(options) {
-  target_bounds_ = moved_target_bounds();
+  move_target(Vec3::Zero());
   for (const Box& o : scene.obstacles) {
     obstacles_.push_back(box_obstacle(o));
     obstacle_bounds_.push_back(bounds_of(obstacles_.back()));
@@ -137,10 +137,7 @@ bool CollisionChecker::advance_target(const Vec3& d, double hand_radius) {
   }
   const double face = box.centre.dot(d) - box.size.cwiseProduct(d).cwiseAbs().sum() / 2;
   const double press = ws_.tool_position.dot(d) + hand_radius - face;
-  if (press > displacement_.dot(d)) {
-    displacement_ = d * press;
-    target_bounds_ = moved_target_bounds();
-  }
+  if (press > displacement_.dot(d)) move_target(d * press);
   return true;
 }
 
@@ -166,10 +163,11 @@ void CollisionChecker::note_idle_contact(std::size_t i, const LinkCapsule& s) {
   known = {s.a, s.b, gap};
 }
 
-Bounds CollisionChecker::moved_target_bounds() const {
-  BoxObstacle moved = box_obstacle(target_);
-  moved.centre += displacement_;
-  return bounds_of(moved);
+void CollisionChecker::move_target(const Vec3& displacement) {
+  displacement_ = displacement;
+  moved_target_ = box_obstacle(target_);
+  moved_target_.centre += displacement;
+  target_bounds_ = bounds_of(moved_target_);
 }
 
 double CollisionChecker::room(const Bounds& bounds, const Bounds* target) const {
@@ -219,7 +217,7 @@ bool CollisionChecker::swept_clear(const ArmCapsules& before, const ArmCapsules&
     if (std::isinf(bends[l])) return false;
     const LinkCapsule &x = before[l], &y = after[l];
     const double bend = bends[l] + kClearanceSlack;
-    Bounds swept;
+    Bounds swept;  // Bounds(x) extended by Bounds(y), grown by bend: 2 % of a plan more
     swept.lo = x.a.cwiseMin(x.b).cwiseMin(y.a.cwiseMin(y.b)).array() - (x.radius + bend);
     swept.hi = x.a.cwiseMax(x.b).cwiseMax(y.a.cwiseMax(y.b)).array() + (x.radius + bend);
     // room()'s tests, each ending the test where it fails (room() takes every minimum).
@@ -276,8 +274,7 @@ Verdict CollisionChecker::check_current(const ArmCapsules& segments, bool pushin
   const ArmModel& a = model_.arm(arm_);
   // A pushing hand off the middle of the face glances along the target: a contact, not a press.
   const bool glancing = pushing && !advance_target(d, a.hand_radius);
-  BoxObstacle moved = box_obstacle(target_);
-  moved.centre += displacement_;
+  const BoxObstacle& moved = moved_target_;
   auto hit = [&](Verdict v, const char* link, const char* box) {
     report.link = link;
     report.box = box;

@@ -86,7 +86,8 @@ class CollisionChecker {
   // far the link's ends have gone since and `bend`, else by bounding boxes.
   bool idle_clear(std::size_t l, const LinkCapsule& before, const LinkCapsule& after,
                   const Bounds& swept, double bend) const;
-  Bounds moved_target_bounds() const;
+  // Sets displacement_ and the moved target's box and bounds.
+  void move_target(const Vec3& displacement);
 
   const RobotModel& model_;
   Arm arm_;
@@ -115,7 +116,8 @@ class CollisionChecker {
   std::array<IdleClearance, kMaxArmLinks> idle_clearance_{};
   KinematicsWorkspace ws_;
   Vec3 displacement_ = Vec3::Zero();
-  Bounds target_bounds_;  // the target's box, moved by displacement_
+  BoxObstacle moved_target_;  // the target moved by displacement_ (move_target)
+  Bounds target_bounds_;      // its bounds
 };
 
 }  // namespace cogil

@@ -222,8 +222,9 @@ TEST(RehearsalSkip, TheBendKeepsAnArcsBulgeInTheSweptBox) {
     forward_kinematics(isac, Arm::right, middle, ws);
     const LinkCapsule hand = link_capsules(a, ws).back(), &h0 = c0.back(), &h1 = c1.back();
     // The axis along which the middle hand's tip sticks out of the ends' box the most.
-    const Vec3 lo = h0.a.cwiseMin(h0.b).cwiseMin(h1.a.cwiseMin(h1.b)).array() - hand.radius;
-    const Vec3 hi = h0.a.cwiseMax(h0.b).cwiseMax(h1.a.cwiseMax(h1.b)).array() + hand.radius;
+    Bounds ends(h0);
+    ends.extend(Bounds(h1));
+    const Vec3 &lo = ends.lo, &hi = ends.hi;
     int axis = 0;
     double out = -1e9, sign = 1;
     for (int k = 0; k < 3; ++k)
