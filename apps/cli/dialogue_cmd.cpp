@@ -44,7 +44,7 @@ void add_dialogue_command(CLI::App& app) {
   struct Options {
     std::string library, scene, speak, skeleton, frames, cues, arm = "right", speaker, audio;
     int rate = kRecognizerRate;
-    bool json = false, no_accents = false;
+    bool json = false, no_accents = false, no_shift = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -64,6 +64,9 @@ void add_dialogue_command(CLI::App& app) {
   cmd->add_flag("--json", options->json, "Print one JSON document at the end");
   cmd->add_flag("--no-accents", options->no_accents,
                 "Hear only the dictionary's own pronunciations (as cogil listen --no-accents)");
+  cmd->add_flag("--no-shift", options->no_shift,
+                "The acoustic model without the calibration voices' shift (as cogil listen "
+                "--no-shift)");
   cmd->callback([options] {
     if (options->skeleton.empty() != options->cues.empty())
       throw CLI::ValidationError("--skeleton", "--skeleton and --cues go together");
@@ -80,6 +83,7 @@ void add_dialogue_command(CLI::App& app) {
       throw CLI::ValidationError("--audio", "--audio and --cues do not go together");
     Speaker speaker = options->speaker.empty() ? Speaker{} : read_speaker(options->speaker);
     if (options->no_accents) speaker.recognizer.accents = false;
+    if (options->no_shift && speaker.default_recognizer()) speaker.recognizer.mllr.clear();
     const ListenOptions& listen_options = speaker.listen;
     // The speaker's adapted model, made when first needed (unadapted: listen()'s shared one).
     std::optional<Recognizer> adapted;

@@ -38,7 +38,8 @@ void add_listen_command(CLI::App& app) {
     std::string wav, calibrate, out, speaker;
     int rate = kRecognizerRate;
     double end_ms = VadOptions{}.end_ms;
-    bool json = false, no_runner_up = false, adapt = false, adapt_full = false, no_accents = false;
+    bool json = false, no_runner_up = false, adapt = false, adapt_full = false, no_accents = false,
+         no_shift = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -66,6 +67,9 @@ void add_listen_command(CLI::App& app) {
   cmd->add_flag("--no-accents", options->no_accents,
                 "Only the dictionary's own (General American) pronunciations, without the "
                 "variants of other accents of English");
+  cmd->add_flag("--no-shift", options->no_shift,
+                "The acoustic model's means as they are, without the shift estimated on the "
+                "calibration voices (a profile's own transform still applies)");
   cmd->callback([options] {
     if (options->wav.empty() == options->calibrate.empty())
       throw CLI::ValidationError("listen", "give a WAV file, - or --calibrate DIR");
@@ -74,6 +78,7 @@ void add_listen_command(CLI::App& app) {
                                  "goes with --calibrate DIR");
     Speaker speaker = options->speaker.empty() ? Speaker{} : read_speaker(options->speaker);
     if (options->no_accents) speaker.recognizer.accents = false;
+    if (options->no_shift && speaker.default_recognizer()) speaker.recognizer.mllr.clear();
     ListenOptions listen_options = speaker.listen;
     listen_options.runner_up = !options->no_runner_up;
     if (!options->calibrate.empty()) {
@@ -82,14 +87,14 @@ void add_listen_command(CLI::App& app) {
           options->out.empty()
               ? (std::filesystem::path(options->calibrate) / "speaker.json").string()
               : options->out;
-      RecognizerOptions unadapted;  // calibration starts from the model itself
+      RecognizerOptions unadapted;  // calibration starts from the model and the default shift
       unadapted.accents = speaker.recognizer.accents;
+      if (options->no_shift) unadapted.mllr.clear();
       Recognizer recognizer(unadapted);
+      std::optional<MllrOptions> adapt;
+      if (options->adapt || options->adapt_full) adapt.emplace().full = options->adapt_full;
       const SpeakerProfile profile =
-          calibrate_speaker(recognizer, recordings, listen_options,
-                            options->adapt || options->adapt_full
-                                ? std::optional<MllrOptions>(MllrOptions{options->adapt_full})
-                                : std::nullopt);
+          calibrate_speaker(recognizer, recordings, listen_options, adapt);
       write_speaker_profile(out, profile);
       if (options->json) return print_json(to_json(profile));
       std::cout << "calibrated on " << recordings.size() << " recordings: max_normalized_gap "

@@ -6,7 +6,7 @@ pkg_get_variable(SPHINX_MODELDIR pocketsphinx modeldir)
 find_package(Threads REQUIRED)
 
 cogil_module(speech SOURCES jsgf.cpp wav.cpp resample.cpp recognizer.cpp listen.cpp speaker.cpp
-                    stream.cpp segmenter.cpp live.cpp speaker_profile.cpp adaptation.cpp
+                    stream.cpp segmenter.cpp live.cpp speaker_profile.cpp adaptation.cpp mllr.cpp
                     pronunciation.cpp
              DEPS cogil::language)
 # Only recognizer.cpp sees the sphinxbase headers (their int64 clashes with OpenCV's).
@@ -18,6 +18,7 @@ target_link_libraries(cogil_speech PRIVATE ${SPHINX_LINK_LIBRARIES} Threads::Thr
 # The grammar and the WAV reader (fast); the recogniser, the speaker, live streams and held-out
 # voices on synthesized speech (slow).
 cogil_test(speech_grammar_wav_test SOURCES test/jsgf_test.cpp test/wav_test.cpp test/test_set.cpp
+                                          test/mllr_test.cpp
                                           test/pronunciation_test.cpp
            DEPS cogil::speech Threads::Threads)
 cogil_test(speech_test

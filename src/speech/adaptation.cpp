@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/read_file.h"
+#include "speech/mllr.h"
 #include "speech/pronunciation.h"
 #include "speech/speaker.h"
 #include "speech/wav.h"
@@ -101,7 +102,7 @@ std::uint32_t read_u32(std::istream& in, bool swap) {
 }  // namespace
 
 std::string missing_adaptation_tool() {
-  for (const char* p : {"bw", "mllr_solve"})
+  for (const char* p : {"bw", "mllr_solve", "mllr_transform"})
     if (access(sphinxtrain(p).c_str(), X_OK) != 0) return sphinxtrain(p) + " (sphinxtrain)";
   if (!on_path("sphinx_fe")) return "sphinx_fe (sphinxbase-utils)";
   if (!on_path("pocketsphinx_mdef_convert")) return "pocketsphinx_mdef_convert (pocketsphinx)";
@@ -187,6 +188,15 @@ std::string estimate_mllr(const std::string& model_dir,
   }
   ids.close();
   transcription.close();
+  fs::path means = hmm / "means";
+  if (!options.base.empty()) {
+    if (!(std::ofstream(w / "base_mllr") << options.base))
+      throw std::runtime_error("cannot write " + (w / "base_mllr").string());
+    means = w / "base_means";
+    step({sphinxtrain("mllr_transform"), "-inmeanfn", (hmm / "means").string(), "-outmeanfn",
+          means.string(), "-mllrmat", (w / "base_mllr").string()},
+         w / "transform.log");
+  }
   std::ofstream(w / "dict") << dictionary_lines(fs::path(model_dir) / "cmudict-en-us.dict",
                                                 sentences);
   const fs::path params = hmm / "feat.params";
@@ -196,36 +206,62 @@ std::string estimate_mllr(const std::string& model_dir,
        w / "fe.log");
   // bw takes the front end's feature options; the tied-mixture kind names its codebook mapping.
   auto features = feature_parameters(params);
-  std::vector<std::string> bw = {
-      sphinxtrain("bw"), "-moddeffn", (w / "mdef.txt").string(), "-meanfn",
-      (hmm / "means").string(), "-varfn", (hmm / "variances").string(), "-mixwfn",
-      (w / "mixture_weights").string(), "-tmatfn", (hmm / "transition_matrices").string(),
-      "-dictfn", (w / "dict").string(), "-fdictfn", (hmm / "noisedict").string(), "-ctlfn",
-      (w / "fileids").string(), "-lsnfn", (w / "transcription").string(), "-cepdir", w.string(),
-      "-accumdir", w.string(), "-ts2cbfn",
-      features["-model"] == "ptm"    ? ".ptm."
-      : features["-model"] == "semi" ? ".semi."
-                                     : ".cont.",
-      // Wider than bw's 1e-100: a slow voice unlike the model's lost
-      // its alignment ("final state not reached").
-      "-abeam", "1e-250", "-bbeam", "1e-250", "-timing", "no"};
+  std::vector<std::string> bw = {sphinxtrain("bw"),
+                                 "-moddeffn",
+                                 (w / "mdef.txt").string(),
+                                 "-meanfn",
+                                 means.string(),
+                                 "-varfn",
+                                 (hmm / "variances").string(),
+                                 "-mixwfn",
+                                 (w / "mixture_weights").string(),
+                                 "-tmatfn",
+                                 (hmm / "transition_matrices").string(),
+                                 "-dictfn",
+                                 (w / "dict").string(),
+                                 "-fdictfn",
+                                 (hmm / "noisedict").string(),
+                                 "-ctlfn",
+                                 (w / "fileids").string(),
+                                 "-lsnfn",
+                                 (w / "transcription").string(),
+                                 "-cepdir",
+                                 w.string(),
+                                 "-accumdir",
+                                 w.string(),
+                                 "-ts2cbfn",
+                                 features["-model"] == "ptm"    ? ".ptm."
+                                 : features["-model"] == "semi" ? ".semi."
+                                                                : ".cont.",
+                                 "-timing",
+                                 "no"};
   for (const char* option : {"-feat", "-svspec", "-agc", "-cmn", "-varnorm", "-cmninit"})
     if (features.count(option)) bw.insert(bw.end(), {option, features[option]});
-  step(bw, w / "bw.log");
-  std::vector<std::string> solve = {sphinxtrain("mllr_solve"),
-                                    "-meanfn",
-                                    (hmm / "means").string(),
-                                    "-varfn",
-                                    (hmm / "variances").string(),
-                                    "-accumdir",
-                                    w.string(),
-                                    "-outmllrfn",
-                                    (w / "mllr_matrix").string()};
+  // Beams wider than bw's 1e-100: a slow voice unlike the model's lost its alignment ("final
+  // state not reached"). At 1e-250 bw's backward pass can underflow and abort on the whole set
+  // ("prior_beta[j] > 0": "drop the object to the left" in two calibration voices), so each
+  // narrower beam is tried in turn.
+  const std::vector<const char*> beams = {"1e-250", "1e-200", "1e-150", "1e-100"};
+  for (std::size_t b = 0; b < beams.size(); ++b) {
+    std::vector<std::string> argv = bw;
+    argv.insert(argv.end(), {"-abeam", beams[b], "-bbeam", beams[b]});
+    try {
+      step(argv, w / "bw.log");
+      break;
+    } catch (const std::runtime_error&) {
+      if (b + 1 == beams.size()) throw;
+    }
+  }
+  std::vector<std::string> solve = {
+      sphinxtrain("mllr_solve"),    "-meanfn",   means.string(), "-varfn",
+      (hmm / "variances").string(), "-accumdir", w.string(),     "-outmllrfn",
+      (w / "mllr_matrix").string()};
   if (!options.full) solve.insert(solve.end(), {"-mllrmult", "no"});
   step(solve, w / "mllr.log");
   const std::string matrix = file_contents(w / "mllr_matrix").value_or("");
   if (matrix.empty()) throw std::runtime_error("mllr_solve wrote no transform");
-  return matrix;
+  if (options.base.empty()) return matrix;
+  return to_text(compose(parse_mllr(matrix), parse_mllr(options.base)));
 }
 
 }  // namespace cogil

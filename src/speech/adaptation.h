@@ -22,6 +22,9 @@ struct MllrOptions {
   // on the calibration voices the full matrix lost 5 of 670 commands and the shift none, so the
   // shift is the default (README "Speech").
   bool full = false;
+  // The transform the recogniser applies already (RecognizerOptions::mllr): the means are moved
+  // by it before the counts are taken, and the result is the speaker's transform composed with it.
+  std::string base;
 };
 
 // The programs estimate_mllr runs (SphinxTrain's in its library folder, the rest on PATH); ""

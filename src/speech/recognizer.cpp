@@ -207,6 +207,7 @@ struct Recognizer::Decoder {
   ps_decoder_t* choice[2] = {nullptr, nullptr};
   bool retry = true;
   bool accents = true;
+  std::string mllr;
   std::unordered_map<std::string, int> phone_counts;  // dictionary entry -> its phones
   ~Decoder() {
     if (grammar) ps_free(grammar);
@@ -222,6 +223,7 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
     throw std::runtime_error("top_gaussians " + std::to_string(options.top_gaussians) +
                              " is below 1");
   decoder_->accents = options.accents && options.jsgf.empty();  // the variants: default grammar
+  decoder_->mllr = options.mllr;
   const fs::path dir = options.model_dir;
   const fs::path hmm = dir / "en-us", full_dict = dir / "cmudict-en-us.dict";
   if (!fs::exists(hmm / "mdef"))
@@ -302,6 +304,10 @@ Recognizer& Recognizer::operator=(Recognizer&&) noexcept = default;
 
 bool Recognizer::accents() const {
   return decoder_->accents;
+}
+
+const std::string& Recognizer::mllr() const {
+  return decoder_->mllr;
 }
 
 Decoding Recognizer::decode(std::span<const std::int16_t> samples, const std::string& sentence) {

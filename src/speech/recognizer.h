@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "speech/mllr.h"
+
 namespace cogil {
 
 // PocketSphinx's model folder for US English (acoustic model "en-us", cmudict-en-us.dict);
@@ -24,8 +26,9 @@ struct RecognizerOptions {
   std::string model_dir = default_model_dir();
   std::string jsgf;                     // empty: command_jsgf()
   std::vector<std::string> extra_args;  // more PocketSphinx options: {"-beam", "1e-40"}
-  // A speaker's MLLR transform of the model's means (estimate_mllr, adaptation.h); "": none.
-  std::string mllr;
+  // The MLLR transform of the model's means (mllr.h): by default the calibration voices' shift; a
+  // speaker's (estimate_mllr, adaptation.h, composed with that shift); "": the model as it is.
+  std::string mllr = calibration_voices_mllr();
   // When the grammar pass finds no sentence, it is decoded again with its beams this many times
   // wider (1: no retry). choose() uses these beams too.
   double retry_widening = 1e20;
@@ -116,6 +119,7 @@ class Recognizer {
   // Whether its dictionary holds the accent variants (RecognizerOptions::accents, with the
   // default grammar).
   bool accents() const;
+  const std::string& mllr() const;  // the transform it was made with
 
  private:
   struct Decoder;

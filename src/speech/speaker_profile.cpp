@@ -110,6 +110,7 @@ SpeakerProfile calibrate_speaker(Recognizer& recognizer,
   SpeakerProfile profile;
   profile.options = base;
   profile.accents = recognizer.accents();
+  profile.shift = !recognizer.mllr().empty();
   if (recordings.empty()) return profile;  // nothing to measure: the defaults stay
   std::vector<Audio> audio;
   for (const CalibrationRecording& r : recordings) audio.push_back(read_utterance(r.wav));
@@ -126,7 +127,9 @@ SpeakerProfile calibrate_speaker(Recognizer& recognizer,
                         "has no recording that aligns to its sentence: nothing to adapt to");
     RecognizerOptions options;
     options.accents = recognizer.accents();
-    options.mllr = profile.mllr = estimate_mllr(options.model_dir, sentences, *adapt);
+    MllrOptions from = *adapt;
+    from.base = recognizer.mllr();
+    options.mllr = profile.mllr = estimate_mllr(options.model_dir, sentences, from);
     adapted.emplace(options);
   }
   Recognizer& measuring = adapted ? *adapted : recognizer;
@@ -159,6 +162,7 @@ Json to_json(const SpeakerProfile& p) {
                {"confirm_margin", p.options.confirm_margin},
                {"normalized_gap_median", p.normalized_gap_median},
                {"accents", p.accents},
+               {"shift", p.shift},
                {"sentences", sentences}};
   if (!p.mllr.empty()) json["mllr"] = p.mllr;
   return json;
@@ -182,6 +186,9 @@ Speaker read_speaker(const std::string& path) {
         .fail("is above the largest a calibration sets (" +
               std::to_string(ListenOptions{}.max_normalized_gap + kMaxGapRaise) + ")");
   if (json.contains("accents")) speaker.recognizer.accents = root.at("accents").boolean();
+  // A profile without "shift" was written before the shift and measured without it; a transform
+  // of its own replaces the recogniser's either way.
+  if (!json.contains("shift") || !root.at("shift").boolean()) speaker.recognizer.mllr.clear();
   if (json.contains("mllr")) speaker.recognizer.mllr = mllr_transform(root.at("mllr"));
   return speaker;
 }

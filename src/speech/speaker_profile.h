@@ -33,8 +33,11 @@ struct CalibratedSentence {
 
 struct SpeakerProfile {
   ListenOptions options;
-  std::string mllr;     // the speaker's MLLR transform; "" when the model was not adapted
+  // The speaker's MLLR transform (composed with the recogniser's own); "" when the model was not
+  // adapted to the speaker.
+  std::string mllr;
   bool accents = true;  // measured with the accent variants' dictionary (RecognizerOptions)
+  bool shift = true;    // measured with the calibration voices' shift (mllr.h; --no-shift: false)
   double normalized_gap_median = 0;  // over the speaker's known sentences
   std::vector<CalibratedSentence> sentences;
 };
@@ -66,8 +69,10 @@ void write_speaker_profile(const std::string& path, const SpeakerProfile& profil
 struct Speaker {
   ListenOptions listen;
   RecognizerOptions recognizer;
-  // listen()'s shared recogniser serves this speaker: no transform, the default dictionary.
-  bool default_recognizer() const { return recognizer.mllr.empty() && recognizer.accents; }
+  // listen()'s shared recogniser serves this speaker: the default transform and dictionary.
+  bool default_recognizer() const {
+    return recognizer.mllr == RecognizerOptions{}.mllr && recognizer.accents;
+  }
 };
 Speaker read_speaker(const std::string& path);
 

@@ -3,7 +3,9 @@
 // held-out voice that PocketSphinx loads and that fits those sentences better than the model did.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,7 @@
 
 #include "speech/adaptation.h"
 #include "speech/jsgf.h"
+#include "speech/mllr.h"
 #include "speech/recognizer.h"
 #include "speech/wav.h"
 #include "test_set.h"
@@ -85,7 +88,9 @@ TEST(Adaptation, TheTransformFitsTheSentencesItWasEstimatedOnBetter) {
   ASSERT_EQ(missing_adaptation_tool(), "") << "make build installs sphinxtrain";
   const SynthVoice voice = held_out_voices()[6];  // flite awb: the model fits it least
   const std::vector<Sentence> commands = covering_sentences();
-  Recognizer plain;
+  RecognizerOptions raw;  // the model's own means, which estimate_mllr moves without a base
+  raw.mllr.clear();
+  Recognizer plain(raw);
   std::vector<AdaptationSentence> five;
   std::vector<std::string> known;
   for (std::size_t i = 0; i < 5; ++i) {
@@ -98,7 +103,9 @@ TEST(Adaptation, TheTransformFitsTheSentencesItWasEstimatedOnBetter) {
     five.push_back(s);
   }
   for (const bool full : {true, false}) {
-    const std::string mllr = estimate_mllr(default_model_dir(), five, {full});
+    MllrOptions how;
+    how.full = full;
+    const std::string mllr = estimate_mllr(default_model_dir(), five, how);
     // One class, three streams of 13: a 13 x 13 matrix, a shift and a variance scale each.
     const std::vector<double> v = numbers(mllr);
     ASSERT_EQ(v.size(), 2u + 3 * (1 + 13 * 13 + 13 + 13)) << mllr;
@@ -139,6 +146,64 @@ TEST(Adaptation, ASentenceNoDictionaryEntryNamesIsAnError) {
     FAIL() << "estimated from an unknown word";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("notaword(7)"), std::string::npos) << e.what();
+  }
+}
+
+// On a base transform (the recogniser's default shift) the speaker's transform is estimated from
+// the means the base moved and composed with it: still a shift, not the base, and the five
+// sentences fit it better than the base alone.
+TEST(Adaptation, OnABaseTheSpeakersTransformIsComposedWithIt) {
+  const SynthVoice voice = held_out_voices()[6];  // flite awb
+  const std::vector<Sentence> commands = covering_sentences();
+  Recognizer shifted;  // the default: the calibration voices' shift
+  ASSERT_EQ(shifted.mllr(), calibration_voices_mllr());
+  std::vector<AdaptationSentence> five;
+  std::vector<std::string> known;
+  for (std::size_t i = 0; i < 5; ++i) {
+    known.push_back(dictionary_text(commands[i * 7].text));
+    const Audio a = read_utterance(spoken_wav(commands[i * 7].text, voice, false));
+    AdaptationSentence s{a.samples, {}};
+    for (const WordScore& w : shifted.decode(a.samples, known.back()).words)
+      s.entries.push_back(w.entry);
+    five.push_back(s);
+  }
+  MllrOptions how;
+  how.base = shifted.mllr();
+  const std::string mllr = estimate_mllr(default_model_dir(), five, how);
+  const MllrTransform t = parse_mllr(mllr), base = calibration_voices_shift();
+  ASSERT_EQ(t.streams.size(), 3u);
+  double moved = 0;
+  for (int s = 0; s < 3; ++s) {
+    EXPECT_TRUE(t.streams[s].a.isIdentity(1e-9));
+    moved = std::max(moved, (t.streams[s].b - base.streams[s].b).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(moved, 1e-3);
+  RecognizerOptions options;
+  options.mllr = mllr;
+  Recognizer adapted(options);
+  double before = 0, after = 0;
+  for (std::size_t i = 0; i < five.size(); ++i) {
+    before += shifted.decode(five[i].samples_16k, known[i]).grammar_score;
+    after += adapted.decode(five[i].samples_16k, known[i]).grammar_score;
+  }
+  std::printf("on the shift: the five sentences' path score %.0f -> %.0f nats\n", before, after);
+  EXPECT_GT(after, before);
+}
+
+// bw's backward pass underflowed at the widest beam on "drop the object to the left" in two
+// calibration voices and aborted on the whole set; the narrower beams are tried in turn.
+TEST(Adaptation, ASentenceWhoseBackwardPassUnderflowsStillAdapts) {
+  RecognizerOptions raw;  // the model's own means, as when it aborted
+  raw.mllr.clear();
+  Recognizer recognizer(raw);
+  const std::string text = "drop the object to the left";
+  for (const SynthVoice& voice : calibration_voices()) {
+    const Audio a = read_utterance(spoken_wav(text, voice, false));
+    AdaptationSentence s{a.samples, {}};
+    for (const WordScore& w : recognizer.decode(a.samples, dictionary_text(text)).words)
+      s.entries.push_back(w.entry);
+    ASSERT_FALSE(s.entries.empty()) << voice.label();
+    EXPECT_NO_THROW(estimate_mllr(default_model_dir(), {s})) << voice.label();
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "speech/jsgf.h"
 #include "speech/live.h"
+#include "speech/mllr.h"
 #include "speech/speaker_profile.h"
 #include "test_set.h"
 
@@ -127,10 +128,10 @@ TEST(Generalize, CalibrationAndHeldOutVoicesPerVoice) {
   EXPECT_LE(sets[0].accepted, sets[0].off_task * 2 / 100 + 1);
   // The held-out voices fall short of the goals (98 % and 2 %, README "Speech": most missed
   // commands are the grammar's own wrong sentence): held to what was measured on this quarter,
-  // 93 % and 17 of 360 (4.7 %) with sixteen Gaussians a codebook (91 % and 18-19 with four; runs
-  // differ by one).
-  EXPECT_LE(sets[1].accepted, 18);
-  EXPECT_GE(sets[1].understood, sets[1].commands * 92 / 100);
+  // 95.4 % and 18 of 360 (5.0 %) with the calibration voices' shift (93 % and 17 without it;
+  // runs differ by one).
+  EXPECT_LE(sets[1].accepted, 19);
+  EXPECT_GE(sets[1].understood, sets[1].commands * 94 / 100);
   EXPECT_EQ(q.accepted, 0);
 }
 
@@ -307,6 +308,44 @@ TEST(Generalize, ConfusableCommandsReportTheirRunnerUp) {
       partner, with_runner_up, partner_no_better, heard_right);
   EXPECT_GE(partner_no_better, heard_right * 3 / 4);  // 33-36 of 40 when measured
   EXPECT_GE(with_runner_up, static_cast<int>(all.size()) * 9 / 10);
+}
+
+// The recogniser's default shift (mllr.h) is what estimate_mllr finds on the calibration voices'
+// clean commands, three of every four covering sentences (the quarter measured above is left
+// out), each aligned to its text by the model's own means. Which pronunciation an alignment picks
+// ("the(2)") depends a little on what each decoder heard before (its running cepstral mean), so
+// two runs on two threads differ by up to 1e-3.
+TEST(Generalize, TheCalibrationVoicesShiftIsWhatTheirCommandsGive) {
+  RecognizerOptions raw;
+  raw.mllr.clear();
+  std::vector<Recognizer> recognizers;
+  for (int t = 0; t < 2; ++t) recognizers.emplace_back(raw);
+  const std::vector<Sentence> commands = covering_sentences();
+  std::vector<std::pair<std::string, std::string>> said;  // WAV, text
+  for (const SynthVoice& v : calibration_voices())
+    for (std::size_t i = 0; i < commands.size(); ++i)
+      if (i % 4 != 0) said.emplace_back(spoken_wav(commands[i].text, v, false), commands[i].text);
+  std::vector<AdaptationSentence> sentences(said.size());
+  parallel_for(said.size(), 2, [&](std::size_t i, int t) {
+    const Audio a = read_utterance(said[i].first);
+    sentences[i].samples_16k = a.samples;
+    for (const WordScore& w :
+         recognizers[t].decode(a.samples, dictionary_text(said[i].second)).words)
+      sentences[i].entries.push_back(w.entry);
+  });
+  std::erase_if(sentences, [](const AdaptationSentence& s) { return s.entries.empty(); });
+  EXPECT_EQ(sentences.size(), said.size());
+  const MllrTransform t = parse_mllr(estimate_mllr(default_model_dir(), sentences));
+  const MllrTransform& shipped = calibration_voices_shift();
+  ASSERT_EQ(t.streams.size(), shipped.streams.size());
+  for (std::size_t s = 0; s < t.streams.size(); ++s) {
+    std::printf("stream %zu:", s);
+    for (Eigen::Index i = 0; i < t.streams[s].b.size(); ++i)
+      std::printf(" %.6f,", t.streams[s].b[i]);
+    std::printf("\n");
+    EXPECT_TRUE(t.streams[s].a.isIdentity(1e-9));
+    EXPECT_LT((t.streams[s].b - shipped.streams[s].b).cwiseAbs().maxCoeff(), 5e-3) << s;
+  }
 }
 
 }  // namespace
