@@ -83,7 +83,8 @@ void add_dialogue_command(CLI::App& app) {
       throw CLI::ValidationError("--audio", "--audio and --cues do not go together");
     Speaker speaker = options->speaker.empty() ? Speaker{} : read_speaker(options->speaker);
     if (options->no_accents) speaker.recognizer.accents = false;
-    if (options->no_shift && speaker.default_recognizer()) speaker.recognizer.mllr.clear();
+    if (options->no_shift && speaker.recognizer.mllr == calibration_voices_mllr())
+      speaker.recognizer.mllr.clear();
     const ListenOptions& listen_options = speaker.listen;
     // The speaker's adapted model, made when first needed (unadapted: listen()'s shared one).
     std::optional<Recognizer> adapted;

@@ -78,7 +78,8 @@ void add_listen_command(CLI::App& app) {
                                  "goes with --calibrate DIR");
     Speaker speaker = options->speaker.empty() ? Speaker{} : read_speaker(options->speaker);
     if (options->no_accents) speaker.recognizer.accents = false;
-    if (options->no_shift && speaker.default_recognizer()) speaker.recognizer.mllr.clear();
+    if (options->no_shift && speaker.recognizer.mllr == calibration_voices_mllr())
+      speaker.recognizer.mllr.clear();
     ListenOptions listen_options = speaker.listen;
     listen_options.runner_up = !options->no_runner_up;
     if (!options->calibrate.empty()) {

@@ -242,16 +242,19 @@ std::string estimate_mllr(const std::string& model_dir,
   // ("prior_beta[j] > 0": "drop the object to the left" in two calibration voices), so each
   // narrower beam is tried in turn.
   const std::vector<const char*> beams = {"1e-250", "1e-200", "1e-150", "1e-100"};
-  for (std::size_t b = 0; b < beams.size(); ++b) {
+  std::string first_failure;
+  for (const char* beam : beams) {
     std::vector<std::string> argv = bw;
-    argv.insert(argv.end(), {"-abeam", beams[b], "-bbeam", beams[b]});
+    argv.insert(argv.end(), {"-abeam", beam, "-bbeam", beam});
     try {
       step(argv, w / "bw.log");
+      first_failure.clear();
       break;
-    } catch (const std::runtime_error&) {
-      if (b + 1 == beams.size()) throw;
+    } catch (const std::runtime_error& e) {
+      if (first_failure.empty()) first_failure = e.what();
     }
   }
+  if (!first_failure.empty()) throw std::runtime_error(first_failure + " (at every beam)");
   std::vector<std::string> solve = {
       sphinxtrain("mllr_solve"),    "-meanfn",   means.string(), "-varfn",
       (hmm / "variances").string(), "-accumdir", w.string(),     "-outmllrfn",

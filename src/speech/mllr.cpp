@@ -1,6 +1,7 @@
 #include "speech/mllr.h"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -11,30 +12,38 @@ namespace {
 
 double number(std::istringstream& in, const char* what) {
   double v = 0;
-  if (!(in >> v)) throw std::runtime_error(std::string("MLLR transform: no ") + what);
+  if (!(in >> v) || !std::isfinite(v))
+    throw std::runtime_error(std::string("MLLR transform: no ") + what);
   return v;
+}
+
+// A count: a whole number in [lo, hi].
+int count(std::istringstream& in, const char* what, int lo, int hi) {
+  const double v = number(in, what);
+  if (v != std::floor(v) || v < lo || v > hi)
+    throw std::runtime_error(std::string("MLLR transform: bad ") + what);
+  return static_cast<int>(v);
 }
 
 }  // namespace
 
 MllrTransform parse_mllr(const std::string& text) {
   std::istringstream in(text);
-  if (number(in, "class count") != 1)
+  if (count(in, "class count", 1, 64) != 1)
     throw std::runtime_error("MLLR transform: not one regression class");
-  const double streams = number(in, "stream count");
-  if (streams < 1 || streams > 16) throw std::runtime_error("MLLR transform: bad stream count");
+  const int streams = count(in, "stream count", 1, 8);
   MllrTransform t;
-  for (int s = 0; s < static_cast<int>(streams); ++s) {
-    const double n = number(in, "stream length");
-    if (n < 1 || n > 256) throw std::runtime_error("MLLR transform: bad stream length");
-    const auto len = static_cast<Eigen::Index>(n);
-    MllrStream m{Eigen::MatrixXd(len, len), Eigen::VectorXd(len), Eigen::VectorXd(len)};
-    for (Eigen::Index r = 0; r < len; ++r)
-      for (Eigen::Index c = 0; c < len; ++c) m.a(r, c) = number(in, "matrix entry");
-    for (Eigen::Index r = 0; r < len; ++r) m.b[r] = number(in, "shift");
-    for (Eigen::Index r = 0; r < len; ++r) m.variance[r] = number(in, "variance scale");
+  for (int s = 0; s < streams; ++s) {
+    const Eigen::Index n = count(in, "stream length", 1, 128);
+    MllrStream m{Eigen::MatrixXd(n, n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+    for (Eigen::Index r = 0; r < n; ++r)
+      for (Eigen::Index c = 0; c < n; ++c) m.a(r, c) = number(in, "matrix entry");
+    for (Eigen::Index r = 0; r < n; ++r) m.b[r] = number(in, "shift");
+    for (Eigen::Index r = 0; r < n; ++r) m.variance[r] = number(in, "variance scale");
     t.streams.push_back(std::move(m));
   }
+  std::string rest;
+  if (in >> rest) throw std::runtime_error("MLLR transform: more after its last stream");
   return t;
 }
 

@@ -223,6 +223,10 @@ Recognizer::Recognizer(RecognizerOptions options) : decoder_(std::make_unique<De
     throw std::runtime_error("top_gaussians " + std::to_string(options.top_gaussians) +
                              " is below 1");
   decoder_->accents = options.accents && options.jsgf.empty();  // the variants: default grammar
+  // The default shift belongs to Debian's en-us model; another model is taken as it is.
+  if (options.mllr == calibration_voices_mllr() &&
+      fs::path(options.model_dir) != fs::path(default_model_dir()))
+    options.mllr.clear();
   decoder_->mllr = options.mllr;
   const fs::path dir = options.model_dir;
   const fs::path hmm = dir / "en-us", full_dict = dir / "cmudict-en-us.dict";

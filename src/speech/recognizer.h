@@ -26,8 +26,9 @@ struct RecognizerOptions {
   std::string model_dir = default_model_dir();
   std::string jsgf;                     // empty: command_jsgf()
   std::vector<std::string> extra_args;  // more PocketSphinx options: {"-beam", "1e-40"}
-  // The MLLR transform of the model's means (mllr.h): by default the calibration voices' shift; a
-  // speaker's (estimate_mllr, adaptation.h, composed with that shift); "": the model as it is.
+  // The MLLR transform of the model's means (mllr.h): by default the calibration voices' shift
+  // (only for the default model_dir: it is the en-us model's); a speaker's (estimate_mllr,
+  // adaptation.h, composed with that shift); "": the model as it is.
   std::string mllr = calibration_voices_mllr();
   // When the grammar pass finds no sentence, it is decoded again with its beams this many times
   // wider (1: no retry). choose() uses these beams too.

@@ -37,22 +37,15 @@ AdaptationSentence aligned(const Audio& audio, const Decoding& known) {
   return s;
 }
 
-// PocketSphinx's MLLR file: the number of classes and of feature streams, then for each class and
-// stream its length n, an n x n matrix, a shift and a variance scale of n each. Throws InputError
-// at `field` for anything else: PocketSphinx would read past it.
+// PocketSphinx's MLLR file (parse_mllr, mllr.h). Throws InputError at `field` for anything else:
+// PocketSphinx would read past it.
 std::string mllr_transform(const JsonField& field) {
   const std::string text = field.string();
-  std::istringstream in(text);
-  const auto next = [&](double& v) { return static_cast<bool>(in >> v) && std::isfinite(v); };
-  double classes = 0, streams = 0, n = 0, v = 0;
-  bool ok = next(classes) && next(streams) && classes >= 1 && classes <= 64 && streams >= 1 &&
-            streams <= 8 && classes == std::floor(classes) && streams == std::floor(streams);
-  for (int i = 0; ok && i < classes * streams; ++i) {
-    ok = next(n) && n >= 1 && n <= 128 && n == std::floor(n);
-    for (int k = 0; ok && k < n * n + 2 * n; ++k) ok = next(v);
+  try {
+    parse_mllr(text);
+  } catch (const std::runtime_error& e) {
+    field.fail("is not an MLLR transform (" + std::string(e.what()) + ")");
   }
-  if (!ok || (in >> v))
-    field.fail("is not an MLLR transform (classes, streams, then a matrix, shift and scale each)");
   return text;
 }
 
@@ -110,7 +103,7 @@ SpeakerProfile calibrate_speaker(Recognizer& recognizer,
   SpeakerProfile profile;
   profile.options = base;
   profile.accents = recognizer.accents();
-  profile.shift = !recognizer.mllr().empty();
+  profile.shift = recognizer.mllr() == calibration_voices_mllr();
   if (recordings.empty()) return profile;  // nothing to measure: the defaults stay
   std::vector<Audio> audio;
   for (const CalibrationRecording& r : recordings) audio.push_back(read_utterance(r.wav));

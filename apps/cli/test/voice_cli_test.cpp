@@ -202,6 +202,34 @@ TEST(ListenCli, CalibrationWritesAProfileThatListenAndTheDialogueUse) {
   EXPECT_EQ(bad.status, 2) << bad.err;
 }
 
+// The calibration voices' shift of the model's means is on by default; --no-shift (also with
+// --no-accents) decodes with the model as it is, and so does a profile without "shift" (written
+// before the shift) or with "shift": false, while "shift": true keeps it.
+TEST(ListenCli, NoShiftDecodesWithTheModelAsItIs) {
+  TempDir dir("listen_shift");
+  speak("push the box to the left", dir / "left.wav", {"en-us", 150, 50});
+  const auto grammar_score = [&](const std::string& flags) {
+    const CliRun r = run_cogil("listen " + (dir / "left.wav") + " --no-runner-up --json" + flags);
+    EXPECT_EQ(r.status, 0) << flags << ": " << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j["parsed"]["goal"], "pushing left") << flags << ": " << r.out;
+    return j["scores"]["grammar"].get<double>();
+  };
+  const double shifted = grammar_score(""), raw = grammar_score(" --no-shift");
+  EXPECT_NE(shifted, raw);
+  EXPECT_NE(grammar_score(" --no-accents"), grammar_score(" --no-accents --no-shift"));
+  json profile = {{"max_normalized_gap", 0.9}, {"confirm_margin", 8.0}};
+  write_file(dir / "old.json", profile.dump());
+  profile["shift"] = false;
+  write_file(dir / "off.json", profile.dump());
+  profile["shift"] = true;
+  write_file(dir / "on.json", profile.dump());
+  EXPECT_EQ(grammar_score(" --speaker " + (dir / "old.json")), raw);
+  EXPECT_EQ(grammar_score(" --speaker " + (dir / "off.json")), raw);
+  EXPECT_EQ(grammar_score(" --speaker " + (dir / "on.json")), shifted);
+  EXPECT_EQ(grammar_score(" --speaker " + (dir / "on.json") + " --no-shift"), raw);
+}
+
 // Calibration with --adapt stores the speaker's MLLR transform in the profile; listen and the
 // dialogue load the adapted model from it. A profile whose transform is not one, and --adapt
 // without --calibrate, are bad input.

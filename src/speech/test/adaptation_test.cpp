@@ -178,16 +178,24 @@ TEST(Adaptation, OnABaseTheSpeakersTransformIsComposedWithIt) {
     moved = std::max(moved, (t.streams[s].b - base.streams[s].b).cwiseAbs().maxCoeff());
   }
   EXPECT_GT(moved, 1e-3);
-  RecognizerOptions options;
-  options.mllr = mllr;
-  Recognizer adapted(options);
-  double before = 0, after = 0;
-  for (std::size_t i = 0; i < five.size(); ++i) {
-    before += shifted.decode(five[i].samples_16k, known[i]).grammar_score;
-    after += adapted.decode(five[i].samples_16k, known[i]).grammar_score;
-  }
-  std::printf("on the shift: the five sentences' path score %.0f -> %.0f nats\n", before, after);
+  // Without the composition the speaker's shift alone would be applied to the model's own means.
+  MllrTransform alone = t;
+  for (int s = 0; s < 3; ++s) alone.streams[s].b -= base.streams[s].b;
+  const auto score = [&](const std::string& transform) {
+    RecognizerOptions options;
+    options.mllr = transform;
+    Recognizer r(options);
+    double sum = 0;
+    for (std::size_t i = 0; i < five.size(); ++i)
+      sum += r.decode(five[i].samples_16k, known[i]).grammar_score;
+    return sum;
+  };
+  const double before = score(shifted.mllr()), after = score(mllr),
+               uncomposed = score(to_text(alone));
+  std::printf("on the shift: the five sentences' path score %.0f -> %.0f nats (%.0f uncomposed)\n",
+              before, after, uncomposed);
   EXPECT_GT(after, before);
+  EXPECT_GT(after, uncomposed);
 }
 
 // bw's backward pass underflowed at the widest beam on "drop the object to the left" in two

@@ -69,11 +69,16 @@ TEST(Mllr, TheCalibrationVoicesShiftKeepsTheMatrixAndMovesTheMeans) {
     EXPECT_GT(s.b.norm(), 0.1);
   }
   const MllrTransform back = parse_mllr(calibration_voices_mllr());
-  EXPECT_LT((back.streams[0].b - shift.streams[0].b).norm(), 1e-8);
+  ASSERT_EQ(back.streams.size(), 3u);
+  for (int s = 0; s < 3; ++s) {
+    EXPECT_TRUE(back.streams[s].a.isIdentity(0));
+    EXPECT_LT((back.streams[s].b - shift.streams[s].b).norm(), 1e-8) << s;
+  }
 }
 
 TEST(Mllr, MalformedTextIsAnErrorNamingWhatIsMissing) {
-  for (const char* text : {"", "2\n3\n", "1\n3\n13\n1 2 3", "1\n0\n", "1\nx\n"}) {
+  for (const char* text : {"", "2\n3\n", "1\n3\n13\n1 2 3", "1\n0\n", "1\nx\n", "1\n1.5\n1\n1 0 1",
+                           "1\n1\n1\n1 0 1 9", "1\n1\n1\n1 nan 1"}) {
     EXPECT_THROW(parse_mllr(text), std::runtime_error) << text;
   }
   try {
