@@ -24,6 +24,23 @@ namespace {
 namespace fs = std::filesystem;
 using namespace speech_test;
 
+// Five clean sentences of `voice` (every seventh covering sentence), each aligned to its text by
+// `recognizer`; their texts in `known`.
+std::vector<AdaptationSentence> five_aligned(Recognizer& recognizer, const SynthVoice& voice,
+                                             std::vector<std::string>& known) {
+  const std::vector<Sentence> commands = covering_sentences();
+  std::vector<AdaptationSentence> five;
+  for (std::size_t i = 0; i < 5; ++i) {
+    known.push_back(dictionary_text(commands[i * 7].text));
+    const Audio a = read_utterance(spoken_wav(commands[i * 7].text, voice, false));
+    AdaptationSentence s{a.samples, {}};
+    for (const WordScore& w : recognizer.decode(a.samples, known.back()).words)
+      s.entries.push_back(w.entry);
+    five.push_back(s);
+  }
+  return five;
+}
+
 std::string read_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;
@@ -87,21 +104,12 @@ std::vector<double> numbers(const std::string& text) {
 TEST(Adaptation, TheTransformFitsTheSentencesItWasEstimatedOnBetter) {
   ASSERT_EQ(missing_adaptation_tool(), "") << "make build installs sphinxtrain";
   const SynthVoice voice = held_out_voices()[6];  // flite awb: the model fits it least
-  const std::vector<Sentence> commands = covering_sentences();
   RecognizerOptions raw;  // the model's own means, which estimate_mllr moves without a base
   raw.mllr.clear();
   Recognizer plain(raw);
-  std::vector<AdaptationSentence> five;
   std::vector<std::string> known;
-  for (std::size_t i = 0; i < 5; ++i) {
-    known.push_back(dictionary_text(commands[i * 7].text));
-    const Audio a = read_utterance(spoken_wav(commands[i * 7].text, voice, false));
-    AdaptationSentence s{a.samples, {}};
-    for (const WordScore& w : plain.decode(a.samples, known.back()).words)
-      s.entries.push_back(w.entry);
-    ASSERT_FALSE(s.entries.empty()) << known.back();
-    five.push_back(s);
-  }
+  const std::vector<AdaptationSentence> five = five_aligned(plain, voice, known);
+  for (const AdaptationSentence& s : five) ASSERT_FALSE(s.entries.empty());
   for (const bool full : {true, false}) {
     MllrOptions how;
     how.full = full;
@@ -154,19 +162,10 @@ TEST(Adaptation, ASentenceNoDictionaryEntryNamesIsAnError) {
 // sentences fit it better than the base alone.
 TEST(Adaptation, OnABaseTheSpeakersTransformIsComposedWithIt) {
   const SynthVoice voice = held_out_voices()[6];  // flite awb
-  const std::vector<Sentence> commands = covering_sentences();
-  Recognizer shifted;  // the default: the calibration voices' shift
+  Recognizer shifted;                             // the default: the calibration voices' shift
   ASSERT_EQ(shifted.mllr(), calibration_voices_mllr());
-  std::vector<AdaptationSentence> five;
   std::vector<std::string> known;
-  for (std::size_t i = 0; i < 5; ++i) {
-    known.push_back(dictionary_text(commands[i * 7].text));
-    const Audio a = read_utterance(spoken_wav(commands[i * 7].text, voice, false));
-    AdaptationSentence s{a.samples, {}};
-    for (const WordScore& w : shifted.decode(a.samples, known.back()).words)
-      s.entries.push_back(w.entry);
-    five.push_back(s);
-  }
+  const std::vector<AdaptationSentence> five = five_aligned(shifted, voice, known);
   MllrOptions how;
   how.base = shifted.mllr();
   const std::string mllr = estimate_mllr(default_model_dir(), five, how);
