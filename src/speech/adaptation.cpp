@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -188,8 +189,11 @@ std::string estimate_mllr(const std::string& model_dir,
   }
   ids.close();
   transcription.close();
+  // The base is read before any work: a malformed one fails at once.
+  const std::optional<MllrTransform> base =
+      options.base.empty() ? std::nullopt : std::optional(parse_mllr(options.base));
   fs::path means = hmm / "means";
-  if (!options.base.empty()) {
+  if (base) {
     if (!(std::ofstream(w / "base_mllr") << options.base))
       throw std::runtime_error("cannot write " + (w / "base_mllr").string());
     means = w / "base_means";
@@ -263,8 +267,7 @@ std::string estimate_mllr(const std::string& model_dir,
   step(solve, w / "mllr.log");
   const std::string matrix = file_contents(w / "mllr_matrix").value_or("");
   if (matrix.empty()) throw std::runtime_error("mllr_solve wrote no transform");
-  if (options.base.empty()) return matrix;
-  return to_text(compose(parse_mllr(matrix), parse_mllr(options.base)));
+  return base ? to_text(compose(parse_mllr(matrix), *base)) : matrix;
 }
 
 }  // namespace cogil

@@ -71,7 +71,7 @@ struct Speaker {
   RecognizerOptions recognizer;
   // listen()'s shared recogniser serves this speaker: the default transform and dictionary.
   bool default_recognizer() const {
-    return recognizer.mllr == RecognizerOptions{}.mllr && recognizer.accents;
+    return recognizer.mllr == calibration_voices_mllr() && recognizer.accents;
   }
 };
 Speaker read_speaker(const std::string& path);
