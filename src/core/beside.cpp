@@ -70,6 +70,34 @@ bool beside_pays() {
   return !in_sweep() && !on_helper && sweep_threads() > 1;
 }
 
+bool Offer::begun_within(std::chrono::nanoseconds patience) {
+  const auto until = std::chrono::steady_clock::now() + patience;
+  while (!begun()) {
+    if (state_->phase.load(std::memory_order_relaxed) == kNotOffered ||
+        std::chrono::steady_clock::now() > until)
+      return !withdraw();
+    spin_pause();
+  }
+  return true;
+}
+
+void Offer::wait() const {
+  if (state_->phase.load(std::memory_order_acquire) != kRunning) return;
+  const auto until = std::chrono::steady_clock::now() + kBesideWatch;
+  while (state_->phase.load(std::memory_order_acquire) == kRunning) {
+    if (std::chrono::steady_clock::now() > until) std::this_thread::yield();
+    spin_pause();
+  }
+}
+
+void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
 namespace detail {
 
 bool try_run_on_helper(std::function<void()>& job) {

@@ -137,4 +137,57 @@ auto beside(F f) -> Beside<decltype(f())> {
   return Beside<Result>(state, std::function<Result()>(std::move(f)));
 }
 
+// f() offered to the helper thread (when beside_pays() and the helper is free), for work that
+// this thread does itself unless the helper begins it soon: a producer whose consumer is this
+// thread (the rehearsal's walk along the path, core of issue 18's pipeline). Exactly one of the
+// helper's start and withdraw() wins; a withdrawn f never runs, and the helper's late start then
+// touches only the offer's shared state, so f may refer to this thread's stack. f must not throw.
+class Offer {
+ public:
+  template <typename F>
+  explicit Offer(F f) : state_(std::make_shared<State>()) {
+    if (!beside_pays()) return;
+    std::function<void()> job = [state = state_, f = std::move(f)]() mutable {
+      int open = kOffered;
+      if (state->phase.compare_exchange_strong(open, kRunning, std::memory_order_acq_rel)) {
+        f();
+        detail::helper_free();
+        state->phase.store(kEnded, std::memory_order_release);
+      } else {
+        detail::helper_free();
+      }
+    };
+    state_->phase.store(kOffered, std::memory_order_relaxed);
+    if (!detail::try_run_on_helper(job))
+      state_->phase.store(kNotOffered, std::memory_order_relaxed);
+  }
+  Offer(const Offer&) = delete;
+  Offer& operator=(const Offer&) = delete;
+  ~Offer() { wait(); }
+
+  // The helper has begun f (it then runs to its end).
+  bool begun() const { return state_->phase.load(std::memory_order_acquire) >= kRunning; }
+  // True when f will never run: it was not offered, or is withdrawn now before the helper began it.
+  bool withdraw() {
+    int open = kOffered;
+    if (state_->phase.compare_exchange_strong(open, kWithdrawn, std::memory_order_acq_rel))
+      return true;
+    return open == kNotOffered || open == kWithdrawn;
+  }
+  // Watches up to `patience` for the helper to begin f; false (f withdrawn) if it has not.
+  bool begun_within(std::chrono::nanoseconds patience);
+  // Until f, begun on the helper, has ended (at once otherwise).
+  void wait() const;
+
+ private:
+  static constexpr int kNotOffered = -2, kWithdrawn = -1, kOffered = 0, kRunning = 1, kEnded = 2;
+  struct State {
+    std::atomic<int> phase{kNotOffered};
+  };
+  std::shared_ptr<State> state_;
+};
+
+// One spin of a thread that watches a flag another core will set (the CPU's pause hint).
+void spin_pause();
+
 }  // namespace cogil

@@ -81,9 +81,10 @@ ArmPoints arm_points(const KinematicsWorkspace& ws, int dof) {
 }
 
 double largest_motion(const ArmPoints& from, const ArmPoints& to, int dof) {
-  double most = (to[dof] - from[dof]).norm();
-  for (int i = 0; i < dof; ++i) most = std::max(most, (to[i] - from[i]).norm());
-  return most;
+  // One square root: a correctly rounded sqrt is monotonic, so this is the largest of the norms.
+  double most = (to[dof] - from[dof]).squaredNorm();
+  for (int i = 0; i < dof; ++i) most = std::max(most, (to[i] - from[i]).squaredNorm());
+  return std::sqrt(most);
 }
 
 double largest_motion(const RobotModel& model, Arm arm, const JointVector& q0,

@@ -127,16 +127,16 @@ CollisionChecker::CollisionChecker(const RobotModel& model, Arm arm, const Scene
 // The pushed face stays just ahead of the hand: the target moves as far as the hand presses, where
 // the hand is in front of the middle of the face (RehearsalOptions::push_face_fraction across the
 // push, below the target's top). Elsewhere it moves nothing: false.
-bool CollisionChecker::advance_target(const Vec3& d, double hand_radius) {
+bool CollisionChecker::advance_target(const Vec3& tool, const Vec3& d, double hand_radius) {
   const BoxObstacle box = box_obstacle(target_);
-  const Vec3 offset = ws_.tool_position - box.centre;
+  const Vec3 offset = tool - box.centre;
   const Vec3 across = offset - d * offset.dot(d);
   for (int i = 0; i < 3; ++i) {
     const double reach = box.size[i] / 2 * (i < 2 ? options_.push_face_fraction : 1.0);
     if (std::abs(d[i]) < 0.5 && std::abs(across[i]) > reach) return false;
   }
   const double face = box.centre.dot(d) - box.size.cwiseProduct(d).cwiseAbs().sum() / 2;
-  const double press = ws_.tool_position.dot(d) + hand_radius - face;
+  const double press = tool.dot(d) + hand_radius - face;
   if (press > displacement_.dot(d)) move_target(d * press);
   return true;
 }
@@ -265,15 +265,16 @@ Verdict CollisionChecker::check(const JointVector& q, bool pushing, const Vec3& 
 
 Verdict CollisionChecker::check_current(bool pushing, const Vec3& d, CollisionReport& report,
                                         bool hand_touches, bool in_hand) {
-  return check_current(link_capsules(model_.arm(arm_), ws_), pushing, d, report, hand_touches,
-                       in_hand);
+  return check_at(link_capsules(model_.arm(arm_), ws_), ws_.tool_position, pushing, d, report,
+                  hand_touches, in_hand);
 }
 
-Verdict CollisionChecker::check_current(const ArmCapsules& segments, bool pushing, const Vec3& d,
-                                        CollisionReport& report, bool hand_touches, bool in_hand) {
+Verdict CollisionChecker::check_at(const ArmCapsules& segments, const Vec3& tool, bool pushing,
+                                   const Vec3& d, CollisionReport& report, bool hand_touches,
+                                   bool in_hand) {
   const ArmModel& a = model_.arm(arm_);
   // A pushing hand off the middle of the face glances along the target: a contact, not a press.
-  const bool glancing = pushing && !advance_target(d, a.hand_radius);
+  const bool glancing = pushing && !advance_target(tool, d, a.hand_radius);
   const BoxObstacle& moved = moved_target_;
   auto hit = [&](Verdict v, const char* link, const char* box) {
     report.link = link;

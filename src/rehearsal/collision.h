@@ -40,12 +40,12 @@ class CollisionChecker {
   // links at its home pose (collision_arm).
   Verdict check(const JointVector& q, bool pushing, const Vec3& direction, CollisionReport& report,
                 bool hand_touches = false, bool in_hand = false);
-  // The same at the configuration whose forward kinematics workspace() holds (its links: `links`,
-  // when the caller has them).
+  // The same at the configuration whose forward kinematics workspace() holds.
   Verdict check_current(bool pushing, const Vec3& direction, CollisionReport& report,
                         bool hand_touches = false, bool in_hand = false);
-  Verdict check_current(const ArmCapsules& links, bool pushing, const Vec3& direction,
-                        CollisionReport& report, bool hand_touches = false, bool in_hand = false);
+  // The same with the arm's links `links` and its tool point at `tool` (workspace() unused).
+  Verdict check_at(const ArmCapsules& links, const Vec3& tool, bool pushing, const Vec3& direction,
+                   CollisionReport& report, bool hand_touches = false, bool in_hand = false);
 
   // How far each of `links` can move before a check with these flags, not pushing, could fail
   // (cm): a lower bound from bounding boxes (Bounds) of the gap to every obstacle, the table, the
@@ -75,7 +75,7 @@ class CollisionChecker {
   KinematicsWorkspace& workspace() { return ws_; }
 
  private:
-  bool advance_target(const Vec3& direction, double hand_radius);
+  bool advance_target(const Vec3& tool, const Vec3& direction, double hand_radius);
   // Records in idle_hit_ the first of the idle arm's capsules that `s`, link `i` of this arm,
   // comes within arm_margin of.
   void note_idle_contact(std::size_t i, const LinkCapsule& s);

@@ -53,6 +53,9 @@ struct RehearsalOptions {
   // chord, clears everything (CollisionChecker::swept_clear), else the swept samples between
   // them that no link can reach a failing check from either end. The same outcome as checking.
   bool skip_clear_samples = true;
+  // Walk eq 76 along the path on the helper thread (core/beside.h) while this thread checks the
+  // poses it has reached (when beside_pays()): the same rehearsal, in less time on two cores.
+  bool beside = true;
   // Eq 76 warm-starts from the previous via point; on a continuous path a failure from there is
   // nearly always real, so fewer restarts than a cold IK query needs, and the seed is near enough
   // for a lightly damped first step (the first via point, from home, takes IkOptions' default).
@@ -78,6 +81,7 @@ struct Rehearsal {
   double largest_miss = 0;                  // cm: the worst via point the closest pose missed
   Vec3 target_displacement = Vec3::Zero();  // where the rehearsal expects the pushed target to go
   int checks = 0;                           // arm configurations checked for collisions
+  bool beside = false;  // eq 76 was walked on the helper thread (RehearsalOptions::beside)
 
   bool ok() const { return verdict == Verdict::ok; }
 };

@@ -172,5 +172,50 @@ TEST(Beside, RunsOnTheHelperWhenItPaysAndOnTheCallerOtherwise) {
   EXPECT_FALSE(ran);  // deferred work nobody asks for is never run
 }
 
+// Offer: f runs on the helper exactly when begun_within() says the helper began it; withdrawn, it
+// never runs. With no patience the caller and the helper race, and whoever wins, the two agree.
+TEST(Offer, RunsOnTheHelperExactlyWhenItBeganThere) {
+  const std::thread::id caller = std::this_thread::get_id();
+  {
+    const ScopedEnv two("COGIL_THREADS", "2");
+    std::thread::id ran_on = caller;
+    {
+      Offer offer([&] { ran_on = std::this_thread::get_id(); });
+      EXPECT_TRUE(offer.begun_within(std::chrono::seconds(5)));
+      offer.wait();
+    }
+    EXPECT_NE(ran_on, caller);
+    std::atomic<int> ran{0};
+    int begun = 0;
+    for (int i = 0; i < 200; ++i) {
+      Offer offer([&] { ++ran; });
+      begun += offer.begun_within(std::chrono::nanoseconds(0));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // a late helper finds them withdrawn
+    EXPECT_EQ(ran.load(), begun);
+    // While the helper works for another caller, an offer is not taken and never runs.
+    std::atomic<bool> release{false};
+    Beside<void> busy = beside([&] {
+      while (!release.load()) std::this_thread::sleep_for(std::chrono::microseconds(100));
+    });
+    bool ran_busy = false;
+    {
+      Offer offer([&] { ran_busy = true; });
+      EXPECT_FALSE(offer.begun_within(std::chrono::milliseconds(2)));
+    }
+    release = true;
+    busy.get();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_FALSE(ran_busy);
+  }
+  const ScopedEnv one("COGIL_THREADS", "1");
+  bool ran_alone = false;
+  {
+    Offer offer([&] { ran_alone = true; });
+    EXPECT_FALSE(offer.begun_within(std::chrono::milliseconds(1)));
+  }
+  EXPECT_FALSE(ran_alone);
+}
+
 }  // namespace
 }  // namespace cogil

@@ -155,5 +155,50 @@ void BM_RehearseArms(benchmark::State& state) {
 }
 BENCHMARK(BM_RehearseArms)->Unit(benchmark::kMicrosecond);
 
+// `cogil bench`'s irs_right_us and irs_left_us: one arm's motion for the push rehearsed, with
+// range(0) 1 walks eq 76 beside the checks (RehearsalOptions::beside, on two threads), 0 in turn;
+// range(1) 1 checks the idle arm, as the executive's one-arm attempts do (cogil bench does not).
+void BM_RehearseOneArm(benchmark::State& state, Arm arm) {
+  const Command command = parse_command("push the box to the right");
+  const std::vector<Behavior> library = table4_library();
+  const SequenceResult sequence = find_sequence(BehaviorGraph(library), command.goal);
+  std::vector<Behavior> seq;
+  for (const auto& name : sequence.sequence)
+    for (const Behavior& b : library)
+      if (b.name == name) seq.push_back(b);
+  Scene scene;
+  scene.objects.push_back({"box", Vec3(40, 0, -46), Vec3(18, 18, 12), "yellow"});
+  Task task;
+  task.target = scene.objects.front();
+  task.direction = Direction::right;
+  KinematicsWorkspace ws;
+  forward_kinematics(test::isac(), arm, test::isac().arm(arm).home, ws);
+  const std::vector<BehaviorMotion> motion = generate_motion(seq, task, ws.tool_position);
+  RehearsalOptions options;
+  options.beside = state.range(0) == 1;
+  options.check_idle_arm = state.range(1) == 1;
+  int beside = 0;
+  for (auto _ : state) {
+    const Rehearsal r = rehearse(test::isac(), arm, motion, scene, task.target, options);
+    beside += r.beside;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["beside"] = static_cast<double>(beside) / static_cast<double>(state.iterations());
+}
+void BM_RehearseRightArm(benchmark::State& state) {
+  BM_RehearseOneArm(state, Arm::right);
+}
+void BM_RehearseLeftArm(benchmark::State& state) {
+  BM_RehearseOneArm(state, Arm::left);
+}
+BENCHMARK(BM_RehearseRightArm)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"beside", "idle"})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RehearseLeftArm)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"beside", "idle"})
+    ->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace cogil

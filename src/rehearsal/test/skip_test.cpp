@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/files.h"
+#include "core/parallel.h"
 #include "rehearsal/collision.h"
 #include "rehearsal/rehearsal.h"
 #include "robot/test/robot_test_util.h"
@@ -64,6 +65,27 @@ RandomCase random_case(std::mt19937& rng) {
   return c;
 }
 
+// The case mirrored into the left arm's side.
+void mirror_to_left(RandomCase& c) {
+  for (Box& o : c.scene.obstacles) o.position.y() *= -1;
+  c.target.position.y() *= -1;
+  for (BehaviorMotion& m : c.motion) {
+    for (Vec3& p : m.trajectory.points) p.y() *= -1;
+    m.push_direction.y() *= -1;
+  }
+}
+
+void expect_same(const Rehearsal& x, const Rehearsal& y) {
+  EXPECT_EQ(x.verdict, y.verdict);
+  EXPECT_EQ(x.via_point, y.via_point);
+  EXPECT_EQ(x.behavior, y.behavior);
+  EXPECT_EQ(x.link, y.link);
+  EXPECT_EQ(x.obstacle, y.obstacle);
+  EXPECT_EQ(x.largest_miss, y.largest_miss);
+  EXPECT_EQ(x.target_displacement, y.target_displacement);
+  EXPECT_EQ(x.joint_path, y.joint_path);  // bit for bit: Eigen's == on each
+}
+
 // Rehearses `c` with and without leaving out clear samples and expects the same rehearsal,
 // field for field; returns the verdict and both counts of checks.
 struct SkipOutcome {
@@ -76,14 +98,7 @@ SkipOutcome same_either_way(const RobotModel& model, Arm arm, RandomCase& c) {
   const Rehearsal with = rehearse(model, arm, c.motion, c.scene, c.target, c.options);
   c.options.skip_clear_samples = false;
   const Rehearsal without = rehearse(model, arm, c.motion, c.scene, c.target, c.options);
-  EXPECT_EQ(with.verdict, without.verdict);
-  EXPECT_EQ(with.via_point, without.via_point);
-  EXPECT_EQ(with.behavior, without.behavior);
-  EXPECT_EQ(with.link, without.link);
-  EXPECT_EQ(with.obstacle, without.obstacle);
-  EXPECT_EQ(with.largest_miss, without.largest_miss);
-  EXPECT_EQ(with.target_displacement, without.target_displacement);
-  EXPECT_EQ(with.joint_path, without.joint_path);  // bit for bit: Eigen's == on each
+  expect_same(with, without);
   EXPECT_LE(with.checks, without.checks);
   return {with.verdict, with.checks, without.checks};
 }
@@ -95,14 +110,7 @@ TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsal) {
   for (int trial = 0; trial < 1000; ++trial) {
     RandomCase c = random_case(rng);
     const Arm arm = trial % 2 == 0 ? Arm::right : Arm::left;
-    if (arm == Arm::left) {  // mirrored into the left arm's side
-      for (Box& o : c.scene.obstacles) o.position.y() *= -1;
-      c.target.position.y() *= -1;
-      for (BehaviorMotion& m : c.motion) {
-        for (Vec3& p : m.trajectory.points) p.y() *= -1;
-        m.push_direction.y() *= -1;
-      }
-    }
+    if (arm == Arm::left) mirror_to_left(c);
     SCOPED_TRACE("trial " + std::to_string(trial));
     const SkipOutcome o = same_either_way(test::isac(), arm, c);
     ++verdicts[o.verdict];
@@ -117,6 +125,46 @@ TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsal) {
   EXPECT_GT(verdicts[Verdict::unreachable] + verdicts[Verdict::out_of_workspace], 50);
   EXPECT_LT(checks_with, 0.9 * checks_without) << checks_with << " of " << checks_without;
   std::cout << "checks " << checks_with << " of " << checks_without << "; verdicts";
+  for (const auto& [v, n] : verdicts) std::cout << " " << to_string(v) << " " << n;
+  std::cout << "\n";
+}
+
+// Eq 76 walked along the path on the helper thread while this one checks the poses
+// (RehearsalOptions::beside) gives the rehearsal of the two in turn, field for field and bit for
+// bit, in random cases that end at every kind of via point: where the checks fail and the walk
+// has gone on ahead, where the walk ends first, and at the end of the motion. On ISAC and on the
+// redundant Pandas. A case is rehearsed again (up to ten times) while the helper did not take
+// the walk in time, so that the comparison is of the walk beside.
+TEST(RehearsalBeside, TheWalkBesideTheChecksGivesTheRehearsalInTurn) {
+  if (sweep_threads() < 2) GTEST_SKIP() << "one thread: the walk is never beside";
+  const RobotModel panda = read_robot_model(data_path("robot/dual_panda.json"));
+  std::mt19937 rng(20261225);
+  std::map<Verdict, int> verdicts;
+  int beside = 0, trials = 0;
+  for (const RobotModel* model : {&test::isac(), &panda}) {
+    for (int trial = 0; trial < 400; ++trial, ++trials) {
+      RandomCase c = random_case(rng);
+      const Arm arm = trial % 2 == 0 ? Arm::right : Arm::left;
+      if (arm == Arm::left) mirror_to_left(c);
+      SCOPED_TRACE("trial " + std::to_string(trial));
+      c.options.beside = false;
+      const Rehearsal in_turn = rehearse(*model, arm, c.motion, c.scene, c.target, c.options);
+      EXPECT_FALSE(in_turn.beside);
+      c.options.beside = true;
+      Rehearsal walked;
+      for (int attempt = 0; attempt < 10 && !walked.beside; ++attempt)
+        walked = rehearse(*model, arm, c.motion, c.scene, c.target, c.options);
+      expect_same(walked, in_turn);
+      EXPECT_EQ(walked.checks, in_turn.checks);
+      beside += walked.beside;
+      ++verdicts[in_turn.verdict];
+    }
+  }
+  EXPECT_GT(beside, trials * 9 / 10);
+  EXPECT_GT(verdicts[Verdict::ok], 50);
+  EXPECT_GT(verdicts[Verdict::collision_obstacle], 50);
+  EXPECT_GT(verdicts[Verdict::unreachable] + verdicts[Verdict::out_of_workspace], 50);
+  std::cout << beside << " of " << trials << " walked beside; verdicts";
   for (const auto& [v, n] : verdicts) std::cout << " " << to_string(v) << " " << n;
   std::cout << "\n";
 }
