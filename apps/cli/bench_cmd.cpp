@@ -2,6 +2,7 @@
 #include <chrono>
 
 #include "apps/cli/common.h"
+#include "core/beside.h"
 #include "core/files.h"
 #include "core/parallel.h"
 #include "experiments/experiments.h"
@@ -150,6 +151,9 @@ void add_bench_command(CLI::App& app) {
                          {"experiment_3b_all_cases_ms", all_3b / 1000},
                          {"experiment_3b_all_cases_parallel_ms", all_3b_parallel / 1000},
                          {"sweep_threads", sweep_threads()},
+                         // Whether each arm's rehearsal walks eq 76 beside its checks (under
+                         // 150 ns; core/beside.h), -1 on one thread.
+                         {"helper_round_trip_ns", helper_round_trip_ns()},
                          {"plan_avoiding_field_us", field_us},
                          {"plan_avoiding_ompl_ms", ompl_us / 1000},
                          {"dissertation_total_ms", dissertation_ms},

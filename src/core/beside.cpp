@@ -90,6 +90,63 @@ void Offer::wait() const {
   }
 }
 
+namespace {
+
+// The round trip of `bounces` flag hand-offs with the helper, after a few to wake it (ns); -1
+// when the helper is busy.
+double measure_round_trip(int bounces) {
+  constexpr int kWarm = 8;
+  const auto flag = std::make_shared<std::atomic<int>>(0);
+  const int total = kWarm + bounces;
+  std::function<void()> job = [flag, total] {
+    for (int i = 0; i < total; ++i) {
+      while (flag->load(std::memory_order_acquire) != 2 * i + 1) spin_pause();
+      flag->store(2 * i + 2, std::memory_order_release);
+    }
+    detail::helper_free();
+  };
+  if (!detail::try_run_on_helper(job)) return -1;
+  std::chrono::steady_clock::time_point start;
+  for (int i = 0; i < total; ++i) {
+    if (i == kWarm) start = std::chrono::steady_clock::now();
+    flag->store(2 * i + 1, std::memory_order_release);
+    while (flag->load(std::memory_order_acquire) != 2 * i + 2) spin_pause();
+  }
+  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start)
+             .count() /
+         bounces;
+}
+
+std::atomic<double> round_trip_ns{-1};
+std::atomic<long long> measured_at_ns{0};  // steady clock; 0: never
+std::atomic<bool> measuring{false};
+
+}  // namespace
+
+double helper_round_trip_ns() {
+  if (!beside_pays()) return -1;
+  const long long now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                            std::chrono::steady_clock::now().time_since_epoch())
+                            .count();
+  constexpr long long kRemeasureNs = 2'000'000'000;
+  const long long last = measured_at_ns.load(std::memory_order_relaxed);
+  bool idle = false;
+  if ((last == 0 || now - last > kRemeasureNs) &&
+      measuring.compare_exchange_strong(idle, true, std::memory_order_acq_rel)) {
+    if (const double rt = measure_round_trip(64); rt > 0) {
+      round_trip_ns.store(rt, std::memory_order_relaxed);
+      measured_at_ns.store(now, std::memory_order_relaxed);
+    }
+    measuring.store(false, std::memory_order_release);
+  }
+  return round_trip_ns.load(std::memory_order_relaxed);
+}
+
+bool close_beside_pays() {
+  const double rt = helper_round_trip_ns();
+  return rt > 0 && rt < kCloseCoresRoundTripNs;
+}
+
 void spin_pause() {
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_ia32_pause();

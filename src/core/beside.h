@@ -190,4 +190,17 @@ class Offer {
 // One spin of a thread that watches a flag another core will set (the CPU's pause hint).
 void spin_pause();
 
+// The time a cache line takes to go from this thread to the helper and back (ns): the cost of
+// each hand-off of work that is split finely between them. Measured by bouncing a flag with the
+// helper (a few microseconds), again when the last measurement is older than two seconds (a
+// virtual machine's host may move its cores); between, the last measurement. Negative when
+// beside_pays() is false or the helper has never been free to measure.
+double helper_round_trip_ns();
+// Where the round trip stays under this, a hand-off per few hundred nanoseconds of work pays (the
+// rehearsal's walk beside its checks: on this project's two-core virtual machine, 1.5 times
+// faster where its cores shared a cache, slower where they sat apart, at 400-500 ns).
+inline constexpr double kCloseCoresRoundTripNs = 150;
+// beside_pays(), and the helper's round trip is under kCloseCoresRoundTripNs.
+bool close_beside_pays();
+
 }  // namespace cogil

@@ -139,15 +139,26 @@ DmpIntegrator::DmpIntegrator(const Dmp& dmp, const Vec3& start, const Vec3& goal
   for (int i = 0; i < 4; ++i)  // f before t = 0 continues the same formula
     f_[i] = forcing((i - 1) * dt, std::exp(-dmp.alpha_x * (i - 1) * dt / tau));
   walk_ = LwrWalk(evaluator_, 3 * dt / tau, dt / tau);
+  goal_at_origin_ = goal.isZero(0);
 }
 
 Vec3 DmpIntegrator::forcing(double t, double x) const {
   return x * scale_.cwiseProduct(evaluator_(t / tau_));
 }
 
+void DmpIntegrator::step() {
+  if (!goal_at_origin_) return step(goal_);
+  exact_.advance_to_origin(state_, f_[0], f_[1], f_[2], f_[3]);
+  next_forcing();
+}
+
 void DmpIntegrator::step(const Vec3& goal_now) {
-  const double dt = exact_.dt();
   exact_.advance(state_, goal_now, f_[0], f_[1], f_[2], f_[3]);
+  next_forcing();
+}
+
+void DmpIntegrator::next_forcing() {
+  const double dt = exact_.dt();
   t_ += dt;
   x_ *= decay_;  // the canonical system, solved exactly
   f_[0] = f_[1];

@@ -78,7 +78,7 @@ class DmpIntegrator {
   DmpIntegrator(const Dmp& dmp, const Vec3& start, const Vec3& goal, const Vec3& scale, double tau,
                 double dt);
 
-  void step() { step(goal_); }
+  void step();                      // toward the goal it was made with
   void step(const Vec3& goal_now);  // toward a moved (virtual) goal, eq 73
 
   double time() const { return t_; }
@@ -91,13 +91,15 @@ class DmpIntegrator {
 
  private:
   Vec3 forcing(double t, double x) const;  // f at time t with phase x
+  void next_forcing();                     // t and x one step on, f two steps ahead
 
   LwrEvaluator evaluator_;
   LwrWalk walk_;  // F at t + 2 dt, step by step
   ExactStep exact_;
   SpringState state_;
   Vec3 goal_, scale_;
-  Vec3 f_[4];  // f at t - dt, t, t + dt, t + 2 dt
+  bool goal_at_origin_ = false;  // its term is left out of each step (rollout()'s forced response)
+  Vec3 f_[4];                    // f at t - dt, t, t + dt, t + 2 dt
   double tau_, t_ = 0;
   double x_ = 1, decay_ = 1;  // phase at t and its factor per step, exp(-alpha_x dt / tau)
 };

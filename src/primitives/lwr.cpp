@@ -79,8 +79,9 @@ LwrEvaluator::LwrEvaluator(const Lwr& model) : model_(&model) {
   uniform_ = spacing_ > 0;
   a_ = 0.5 / (h * h);
   q_ = std::exp(-2 * a_ * spacing_ * spacing_);
+  terms_.reserve(n);
   for (int j = 0; j < n; ++j)
-    terms_.emplace_back(1.0, model.offsets(j, 0), model.offsets(j, 1), model.offsets(j, 2));
+    terms_.push_back({Lanes{1.0, model.offsets(j, 0), model.offsets(j, 1), model.offsets(j, 2)}});
 }
 
 int LwrEvaluator::nearest(double x) const {
@@ -93,16 +94,19 @@ double LwrEvaluator::up(double x, int nearest) const {
   return std::exp(a_ * spacing_ * (2 * (x - (c0_ + nearest * spacing_)) - spacing_));
 }
 
-Vec3 LwrEvaluator::sum(int nearest, double up) const {
+// A first DMP rollout spends a third of its instructions here: where the machine has AVX2, its
+// clone takes the four lanes in one operation (without FMA, so the same bits as the baseline's).
+__attribute__((target_clones("avx2", "default"))) Vec3 LwrEvaluator::sum(int nearest,
+                                                                         double up) const {
   const int n = static_cast<int>(terms_.size());
   // psi relative to the nearest centre's (a common factor cancels in eq 68).
-  Eigen::Vector4d sums = terms_[nearest];
+  Lanes sums = terms_[nearest].lanes;
   double psi = 1.0, r = up;  // r = psi_{j+1} / psi_j
-  for (int j = nearest + 1; j < n; ++j, r *= q_) sums += (psi *= r) * terms_[j];
+  for (int j = nearest + 1; j < n; ++j, r *= q_) sums += (psi *= r) * terms_[j].lanes;
   psi = 1.0;
   r = q_ / up;  // psi_{j-1} / psi_j: the two first ratios multiply to q
-  for (int j = nearest - 1; j >= 0; --j, r *= q_) sums += (psi *= r) * terms_[j];
-  return sums.tail<3>() / sums[0];
+  for (int j = nearest - 1; j >= 0; --j, r *= q_) sums += (psi *= r) * terms_[j].lanes;
+  return Vec3(sums[1] / sums[0], sums[2] / sums[0], sums[3] / sums[0]);
 }
 
 Vec3 LwrEvaluator::operator()(double x) const {

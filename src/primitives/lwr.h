@@ -62,7 +62,16 @@ class LwrEvaluator {
   const Lwr* model_;
   bool uniform_ = false;
   double c0_ = 0, a_ = 0, spacing_ = 0, q_ = 0;  // a = 1 / (2 h^2), q = exp(-2 a spacing^2)
-  std::vector<Eigen::Vector4d> terms_;           // (1, w_j): sum psi and sum psi w together
+  // (1, w_j): sum psi and sum psi w together, as the four lanes of one vector (GCC's vector
+  // extension: two SSE2 operations on the baseline, one AVX operation where sum() runs as its
+  // AVX2 clone; the same IEEE operations in each lane either way, so the same bits).
+  // Aligned to a double only (the baseline caps a vector's alignment at 16 bytes, the AVX2 clone
+  // would assume 32; unaligned loads cost nothing here), in a struct that keeps that attribute.
+  using Lanes = double __attribute__((vector_size(32), aligned(8)));
+  struct Term {
+    Lanes lanes;
+  };
+  std::vector<Term> terms_;
 };
 
 // The evaluator at x0, x0 + dx, x0 + 2 dx, ... (a DMP's steps): between changes of the nearest

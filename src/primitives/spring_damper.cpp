@@ -125,6 +125,16 @@ void ExactStep::advance(SpringState& state, const Vec3& goal, const Vec3& f_befo
   }
 }
 
+void ExactStep::advance_to_origin(SpringState& state, const Vec3& f_before, const Vec3& f0,
+                                  const Vec3& f1, const Vec3& f_after) const {
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector2d next = phi_.col(0) * state(0, i) + phi_.col(1) * state(1, i) +
+                                 gamma_.col(1) * f_before[i] + gamma_.col(2) * f0[i] +
+                                 gamma_.col(3) * f1[i] + gamma_.col(4) * f_after[i];
+    state.col(i) = next;
+  }
+}
+
 Json to_json(const SpringDamper& gains) {
   return {{"alpha_z", gains.alpha_z}, {"beta_z", gains.beta_z}};
 }

@@ -37,6 +37,9 @@ class ExactStep {
   // From t to t + dt, given f at t - dt, t, t + dt, t + 2 dt. Never allocates.
   void advance(SpringState& state, const Vec3& goal, const Vec3& f_before, const Vec3& f0,
                const Vec3& f1, const Vec3& f_after) const;
+  // The same toward a goal at the origin, its term left out (rollout()'s forced response).
+  void advance_to_origin(SpringState& state, const Vec3& f_before, const Vec3& f0, const Vec3& f1,
+                         const Vec3& f_after) const;
   // The spring alone (g = 0, f = 0) over one step: (y, z) of one axis times the transition.
   Eigen::Vector2d advance_free(const Eigen::Vector2d& state) const { return phi_ * state; }
 

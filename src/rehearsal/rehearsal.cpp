@@ -139,8 +139,8 @@ SampleSkip sample_skip(const CollisionChecker& checker, const ArmCapsules& befor
 // helper begins within about 2 us, a sleeping one takes 20-60 us to wake.
 constexpr std::chrono::microseconds kWalkPatience{5};
 
-// Cache-line aligned, as the walk and the checks below: on two cores, a line that one writes and
-// the other reads or writes goes back and forth (the walk beside took 1.9 times its own time).
+// Cache-line aligned, as the walk, the checks and the hand-off's flags: no line holds what one
+// thread writes and the other uses (it made no measurable difference here; it costs nothing).
 struct alignas(64) Pose {
   JointVector q;        // eq 76's answer (the closest pose on a miss)
   ArmPoints points;     // its joints' and tool point's positions
@@ -360,7 +360,9 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
       }
     return outcome(motion, push, walk, checks, std::move(passed), pose, k, options);
   };
-  if (!options.beside || via_points < 2) {
+  using Beside = RehearsalOptions::Beside;
+  if (options.beside == Beside::never || via_points < 2 ||
+      (options.beside == Beside::where_close && !close_beside_pays())) {
     PathChecks checks(model, arm, scene, target, options);
     return in_turn(checks);
   }

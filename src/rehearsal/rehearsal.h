@@ -54,8 +54,11 @@ struct RehearsalOptions {
   // them that no link can reach a failing check from either end. The same outcome as checking.
   bool skip_clear_samples = true;
   // Walk eq 76 along the path on the helper thread (core/beside.h) while this thread checks the
-  // poses it has reached (when beside_pays()): the same rehearsal, in less time on two cores.
-  bool beside = true;
+  // poses it has reached: the same rehearsal, in less time where two cores share a cache. Each
+  // pose is one hand-off, so by default only where the helper's round trip says that pays
+  // (close_beside_pays()); `always` wherever there is a helper (beside_pays()), `never` in turn.
+  enum class Beside { never, where_close, always };
+  Beside beside = Beside::where_close;
   // Eq 76 warm-starts from the previous via point; on a continuous path a failure from there is
   // nearly always real, so fewer restarts than a cold IK query needs, and the seed is near enough
   // for a lightly damped first step (the first via point, from home, takes IkOptions' default).

@@ -172,6 +172,20 @@ TEST(Beside, RunsOnTheHelperWhenItPaysAndOnTheCallerOtherwise) {
   EXPECT_FALSE(ran);  // deferred work nobody asks for is never run
 }
 
+// The helper's round trip is measured where there is a helper, and says whether fine hand-offs
+// pay. (No upper bound: a preempted bounce on a loaded machine takes milliseconds.)
+TEST(Beside, TheHelpersRoundTripIsMeasuredWhereThereIsAHelper) {
+  {
+    const ScopedEnv two("COGIL_THREADS", "2");
+    const double rt = helper_round_trip_ns();
+    EXPECT_GT(rt, 0);
+    EXPECT_EQ(close_beside_pays(), rt < kCloseCoresRoundTripNs);
+  }
+  const ScopedEnv one("COGIL_THREADS", "1");
+  EXPECT_LT(helper_round_trip_ns(), 0);
+  EXPECT_FALSE(close_beside_pays());
+}
+
 // Offer: f runs on the helper exactly when begun_within() says the helper began it; withdrawn, it
 // never runs. With no patience the caller and the helper race, and whoever wins, the two agree.
 TEST(Offer, RunsOnTheHelperExactlyWhenItBeganThere) {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "core/beside.h"
 #include "core/files.h"
 #include "core/json_field.h"
 #include "executive/executive.h"
@@ -175,7 +176,8 @@ void BM_RehearseOneArm(benchmark::State& state, Arm arm) {
   forward_kinematics(test::isac(), arm, test::isac().arm(arm).home, ws);
   const std::vector<BehaviorMotion> motion = generate_motion(seq, task, ws.tool_position);
   RehearsalOptions options;
-  options.beside = state.range(0) == 1;
+  options.beside =
+      state.range(0) == 1 ? RehearsalOptions::Beside::always : RehearsalOptions::Beside::never;
   options.check_idle_arm = state.range(1) == 1;
   int beside = 0;
   for (auto _ : state) {
@@ -184,6 +186,7 @@ void BM_RehearseOneArm(benchmark::State& state, Arm arm) {
     benchmark::DoNotOptimize(r);
   }
   state.counters["beside"] = static_cast<double>(beside) / static_cast<double>(state.iterations());
+  state.counters["round_trip_ns"] = helper_round_trip_ns();
 }
 void BM_RehearseRightArm(benchmark::State& state) {
   BM_RehearseOneArm(state, Arm::right);

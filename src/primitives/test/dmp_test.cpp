@@ -252,6 +252,24 @@ void expect_stepped(const Dmp& dmp, const RolloutSpec& spec, const std::string& 
   EXPECT_LT(worst, 1e-10) << where;  // cm, on motions of up to 200 cm
 }
 
+// Toward a goal at the origin the integrator leaves the goal's term out of each step (the forced
+// response that rollout() keeps): the same positions as the general step given that goal.
+TEST(Dmp, AGoalAtTheOriginStepsAsTheGeneralStep) {
+  std::mt19937 rng(25);
+  for (int d = 0; d < 6; ++d) {
+    const Dmp dmp = learn_dmp(reach_demo(), with_basis(4 + 3 * d));
+    const Vec3 start = random_point(rng, 50), scale = random_point(rng, 2);
+    DmpIntegrator at_origin(dmp, start, Vec3::Zero(), scale, dmp.tau, 0.01);
+    DmpIntegrator general(dmp, start, Vec3::Zero(), scale, dmp.tau, 0.01);
+    for (int n = 0; n < 150; ++n) {
+      at_origin.step();
+      general.step(Vec3::Zero());
+      ASSERT_EQ(at_origin.position(), general.position()) << d << " " << n;
+      ASSERT_EQ(at_origin.velocity(), general.velocity()) << d << " " << n;
+    }
+  }
+}
+
 TEST(Dmp, RolloutIsTheIntegratorsStepsWithinRounding) {
   std::mt19937 rng(18);
   std::uniform_real_distribution<double> u(0, 1);

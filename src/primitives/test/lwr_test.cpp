@@ -101,6 +101,37 @@ TEST(Lwr, RecurrenceAgreesWithDirectEvaluation) {
   EXPECT_FALSE(LwrEvaluator(uneven).uses_recurrence());
 }
 
+// The recurrence's sums run as one four-lane operation per basis function, on AVX2 where the
+// machine has it (LwrEvaluator::sum's clone): each lane is the scalar arithmetic of eq 68 in the
+// same order, so the result is the same bits as plain doubles give (and as the baseline build).
+TEST(Lwr, TheRecurrenceIsTheScalarArithmeticBitForBit) {
+  std::mt19937 rng(9);
+  for (int n : {2, 10, 31}) {
+    const Lwr model = random_gaussian_model(n, rng);
+    const LwrEvaluator fast(model);
+    const double c0 = model.centers[0], spacing = (model.centers[n - 1] - c0) / (n - 1);
+    const double a = 0.5 / (model.widths[0] * model.widths[0]);
+    const double q = std::exp(-2 * a * spacing * spacing);
+    for (double x = -0.5; x <= 1.5; x += 0.0173) {
+      const double v = (x - c0) / spacing;
+      const int near = v <= 0 ? 0 : v >= n - 1 ? n - 1 : static_cast<int>(v + 0.5);
+      const double up = std::exp(a * spacing * (2 * (x - (c0 + near * spacing)) - spacing));
+      double sums[4] = {1, model.offsets(near, 0), model.offsets(near, 1), model.offsets(near, 2)};
+      const auto add = [&](int j, double psi) {
+        sums[0] += psi * 1.0;
+        for (int i = 0; i < 3; ++i) sums[i + 1] += psi * model.offsets(j, i);
+      };
+      double psi = 1, r = up;
+      for (int j = near + 1; j < n; ++j, r *= q) add(j, psi *= r);
+      psi = 1;
+      r = q / up;
+      for (int j = near - 1; j >= 0; --j, r *= q) add(j, psi *= r);
+      const Vec3 expected(sums[1] / sums[0], sums[2] / sums[0], sums[3] / sums[0]);
+      EXPECT_EQ(fast(x), expected) << n << " " << x;
+    }
+  }
+}
+
 // A DMP's steps: the walk from x0 by dx gives what the evaluator gives at each point, also with
 // steps wider than the spacing (the nearest centre jumps), from far before the first centre (its
 // ratio underflows) and on past the last, and on the direct path of a model with slopes.
