@@ -93,24 +93,37 @@ void Offer::wait() const {
 namespace {
 
 // The round trip of `bounces` flag hand-offs with the helper, after a few to wake it (ns); -1
-// when the helper is busy.
+// when the helper is busy. A measurement that outlasts kMeasureFor (a preempted thread: one core,
+// or a loaded machine) is ended by a flag of -1 and counts as far apart.
+constexpr auto kMeasureFor = std::chrono::microseconds(500);
 double measure_round_trip(int bounces) {
   constexpr int kWarm = 8;
+  constexpr double kFarApart = 1e9;
   const auto flag = std::make_shared<std::atomic<int>>(0);
   const int total = kWarm + bounces;
   std::function<void()> job = [flag, total] {
     for (int i = 0; i < total; ++i) {
-      while (flag->load(std::memory_order_acquire) != 2 * i + 1) spin_pause();
+      int seen = 0;
+      while ((seen = flag->load(std::memory_order_acquire)) != 2 * i + 1 && seen >= 0) spin_pause();
+      if (seen < 0 || i + 1 == total) detail::helper_free();  // before the caller can return
+      if (seen < 0) return;
       flag->store(2 * i + 2, std::memory_order_release);
     }
-    detail::helper_free();
   };
   if (!detail::try_run_on_helper(job)) return -1;
+  const auto deadline = std::chrono::steady_clock::now() + kMeasureFor;
   std::chrono::steady_clock::time_point start;
   for (int i = 0; i < total; ++i) {
     if (i == kWarm) start = std::chrono::steady_clock::now();
     flag->store(2 * i + 1, std::memory_order_release);
-    while (flag->load(std::memory_order_acquire) != 2 * i + 2) spin_pause();
+    while (flag->load(std::memory_order_acquire) != 2 * i + 2) {
+      spin_pause();
+      if (std::chrono::steady_clock::now() > deadline) {
+        int expected = 2 * i + 1;  // the helper has not answered: it stops at -1
+        if (flag->compare_exchange_strong(expected, -1, std::memory_order_acq_rel))
+          return kFarApart;
+      }
+    }
   }
   return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start)
              .count() /

@@ -141,7 +141,8 @@ auto beside(F f) -> Beside<decltype(f())> {
 // this thread does itself unless the helper begins it soon: a producer whose consumer is this
 // thread (the rehearsal's walk along the path, core of issue 18's pipeline). Exactly one of the
 // helper's start and withdraw() wins; a withdrawn f never runs, and the helper's late start then
-// touches only the offer's shared state, so f may refer to this thread's stack. f must not throw.
+// touches only the offer's shared state, so f may refer to this thread's stack (the helper still
+// destroys its copy of f, which must not own what this thread frees). f must not throw.
 class Offer {
  public:
   template <typename F>
@@ -158,12 +159,15 @@ class Offer {
       }
     };
     state_->phase.store(kOffered, std::memory_order_relaxed);
-    if (!detail::try_run_on_helper(job))
-      state_->phase.store(kNotOffered, std::memory_order_relaxed);
+    offered_ = detail::try_run_on_helper(job);
+    if (!offered_) state_->phase.store(kNotOffered, std::memory_order_relaxed);
   }
   Offer(const Offer&) = delete;
   Offer& operator=(const Offer&) = delete;
-  ~Offer() { wait(); }
+  ~Offer() {
+    withdraw();  // f must not begin once this thread's stack is gone
+    wait();
+  }
 
   // The helper has begun f (it then runs to its end).
   bool begun() const { return state_->phase.load(std::memory_order_acquire) >= kRunning; }
@@ -176,8 +180,11 @@ class Offer {
   }
   // Watches up to `patience` for the helper to begin f; false (f withdrawn) if it has not.
   bool begun_within(std::chrono::nanoseconds patience);
-  // Until f, begun on the helper, has ended (at once otherwise).
+  // Until f, begun on the helper, has ended (at once otherwise: call it once f is begun or
+  // withdrawn, as the destructor does).
   void wait() const;
+  // The helper was free and took the offer (it then begins f or finds it withdrawn).
+  bool offered() const { return offered_; }
 
  private:
   static constexpr int kNotOffered = -2, kWithdrawn = -1, kOffered = 0, kRunning = 1, kEnded = 2;
@@ -185,6 +192,7 @@ class Offer {
     std::atomic<int> phase{kNotOffered};
   };
   std::shared_ptr<State> state_;
+  bool offered_ = false;
 };
 
 // One spin of a thread that watches a flag another core will set (the CPU's pause hint).

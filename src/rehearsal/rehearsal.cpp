@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <thread>
 
 #include "core/beside.h"
 
@@ -132,9 +133,6 @@ SampleSkip sample_skip(const CollisionChecker& checker, const ArmCapsules& befor
   return skip;
 }
 
-// Eqs 74-76 along the path: each via point's working-space test and eq 76's answer, warm-started
-// from the previous via point's. It needs nothing of the checks, so it may run ahead of them on
-// another thread (rehearse()).
 // How long the checks wait for the helper to begin the walk before they walk it themselves: a warm
 // helper begins within about 2 us, a sleeping one takes 20-60 us to wake.
 constexpr std::chrono::microseconds kWalkPatience{5};
@@ -148,6 +146,9 @@ struct alignas(64) Pose {
   int worst;            // where it was, -1 while none
 };
 
+// Eqs 74-76 along the path: each via point's working-space test and eq 76's answer, warm-started
+// from the previous via point's. It needs nothing of the checks, so it may run ahead of them on
+// another thread (rehearse()).
 class alignas(64) PathWalk {
  public:
   PathWalk(const RobotModel& model, Arm arm, bool pushes, const RehearsalOptions& options)
@@ -292,15 +293,16 @@ const std::string& behavior_at(const std::vector<BehaviorMotion>& motion, int k)
   return motion.back().behavior;
 }
 
-// The rehearsal from the walk and the checks that ran on its poses: the first via point where
-// either ended it (the walk's tests come first at a via point), else the end of the motion.
-// `passed` holds the poses the checks passed; `checked` is the one they failed at, if they did.
 // The poses that a rehearsal's walk hands to its checks, kept for the thread's next rehearsal:
 // fresh memory's misses cost about 5 %.
 std::vector<Pose>& pose_buffer() {
   thread_local std::vector<Pose> poses;
   return poses;
 }
+
+// The rehearsal from the walk and the checks that ran on its poses: the first via point where
+// either ended it (the walk's tests come first at a via point), else the end of the motion.
+// `passed` holds the poses the checks passed; `checked` is the one they failed at, if they did.
 
 Rehearsal outcome(const std::vector<BehaviorMotion>& motion, const BehaviorMotion* push,
                   const PathWalk& walk, const PathChecks& checks, std::vector<JointVector>&& passed,
@@ -373,7 +375,7 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
   if (poses.size() < via_points) poses.resize(via_points);
   alignas(64) std::atomic<int> posed{0};                            // written by the walk
   alignas(64) std::atomic<int> stop{static_cast<int>(via_points)};  // by the checks
-  std::atomic<bool> walked{false};
+  alignas(64) std::atomic<bool> walked{false};                      // by the walk, at its end
   alignas(64) std::exception_ptr walk_error;  // eq 76's input errors, thrown where in_turn would
   const auto walk_all = [&] {
     int k = 0;
@@ -395,9 +397,11 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
   if (!offer.begun_within(kWalkPatience)) return in_turn(checks);
   // Whether pose k has come; false once the walk has ended before it.
   const auto posed_yet = [&](int k) {
+    const auto until = std::chrono::steady_clock::now() + kBesideWatch;
     while (posed.load(std::memory_order_acquire) <= k) {
       if (walked.load(std::memory_order_acquire)) return posed.load(std::memory_order_acquire) > k;
       spin_pause();
+      if (std::chrono::steady_clock::now() > until) std::this_thread::yield();  // a preempted walk
     }
     return true;
   };
@@ -410,7 +414,12 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
         passed.push_back(poses[k].q);
       }
   };
-  check_all();
+  try {
+    check_all();
+  } catch (...) {
+    stop.store(-1, std::memory_order_relaxed);  // the walk ends at its next via point
+    throw;
+  }
   offer.wait();
   if (walk_error && checks.verdict() == Verdict::ok) std::rethrow_exception(walk_error);
   const int checked = checks.verdict() == Verdict::ok ? 0 : checks.via_point();

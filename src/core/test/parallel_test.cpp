@@ -200,21 +200,32 @@ TEST(Offer, RunsOnTheHelperExactlyWhenItBeganThere) {
     }
     EXPECT_NE(ran_on, caller);
     std::atomic<int> ran{0};
-    int begun = 0;
-    for (int i = 0; i < 200; ++i) {
-      Offer offer([&] { ++ran; });
-      begun += offer.begun_within(std::chrono::nanoseconds(0));
+    int begun = 0, offered = 0;
+    for (int i = 0; i < 50; ++i) {
+      {
+        Offer offer([&] { ++ran; });
+        offered += offer.offered();
+        begun += offer.begun_within(std::chrono::nanoseconds(0));
+      }
+      // The helper finds a withdrawn offer when it gets to it, and is free again after.
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // a late helper finds them withdrawn
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
     EXPECT_EQ(ran.load(), begun);
+    EXPECT_GT(offered, 0);
     // While the helper works for another caller, an offer is not taken and never runs.
-    std::atomic<bool> release{false};
+    std::atomic<bool> release{false}, started{false};
     Beside<void> busy = beside([&] {
+      started = true;
       while (!release.load()) std::this_thread::sleep_for(std::chrono::microseconds(100));
     });
+    for (int i = 0; i < 5000 && !started.load(); ++i)
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+    ASSERT_TRUE(started.load()) << "the helper did not take the busy job";
     bool ran_busy = false;
     {
       Offer offer([&] { ran_busy = true; });
+      EXPECT_FALSE(offer.offered());
       EXPECT_FALSE(offer.begun_within(std::chrono::milliseconds(2)));
     }
     release = true;

@@ -101,9 +101,10 @@ TEST(Lwr, RecurrenceAgreesWithDirectEvaluation) {
   EXPECT_FALSE(LwrEvaluator(uneven).uses_recurrence());
 }
 
-// The recurrence's sums run as one four-lane operation per basis function, on AVX2 where the
-// machine has it (LwrEvaluator::sum's clone): each lane is the scalar arithmetic of eq 68 in the
-// same order, so the result is the same bits as plain doubles give (and as the baseline build).
+// The recurrence's sums run as one four-lane operation per basis function (LwrEvaluator::sum, on
+// AVX2 where the machine has it, else as two SSE2 halves): each lane is the scalar arithmetic of
+// eq 68 in the same order, so the result is the bits plain doubles give. This tests the clone that
+// this machine runs; the other does the same lanes' operations.
 TEST(Lwr, TheRecurrenceIsTheScalarArithmeticBitForBit) {
   std::mt19937 rng(9);
   for (int n : {2, 10, 31}) {

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <random>
+#include <thread>
 
 #include "core/files.h"
 #include "core/parallel.h"
@@ -133,9 +134,10 @@ TEST(RehearsalSkip, LeavingOutClearSamplesChangesNoRehearsal) {
 // (RehearsalOptions::beside) gives the rehearsal of the two in turn, field for field and bit for
 // bit, in random cases that end at every kind of via point: where the checks fail and the walk
 // has gone on ahead, where the walk ends first, and at the end of the motion. On ISAC and on the
-// redundant Pandas. A case is rehearsed again (up to 20 times) while the helper did not take the
-// walk in time (5 us), so that the comparison is of the walk beside; on a loaded machine the
-// helper misses that often (646 of 800 cases once, while other tests ran on both cores).
+// redundant Pandas. A case is rehearsed again (up to 20 times, 0.2 ms apart) while the helper did
+// not take the walk in time (5 us), so that the comparison is of the walk beside; on a loaded
+// machine it misses that often (at ten tries back to back, 154 of 800 cases once missed every
+// try, while other tests ran on both cores).
 TEST(RehearsalBeside, TheWalkBesideTheChecksGivesTheRehearsalInTurn) {
   if (sweep_threads() < 2) GTEST_SKIP() << "one thread: the walk is never beside";
   const RobotModel panda = read_robot_model(data_path("robot/dual_panda.json"));
@@ -153,8 +155,11 @@ TEST(RehearsalBeside, TheWalkBesideTheChecksGivesTheRehearsalInTurn) {
       EXPECT_FALSE(in_turn.beside);
       c.options.beside = RehearsalOptions::Beside::always;
       Rehearsal walked;
-      for (int attempt = 0; attempt < 20 && !walked.beside; ++attempt)
+      for (int attempt = 0; attempt < 20 && !walked.beside; ++attempt) {
+        if (attempt > 0)  // a preempted helper: give it the time to come back
+          std::this_thread::sleep_for(std::chrono::microseconds(200));
         walked = rehearse(*model, arm, c.motion, c.scene, c.target, c.options);
+      }
       expect_same(walked, in_turn);
       EXPECT_EQ(walked.checks, in_turn.checks);
       beside += walked.beside;
@@ -164,7 +169,10 @@ TEST(RehearsalBeside, TheWalkBesideTheChecksGivesTheRehearsalInTurn) {
   EXPECT_GT(beside, trials / 10);
   EXPECT_GT(verdicts[Verdict::ok], 50);
   EXPECT_GT(verdicts[Verdict::collision_obstacle], 50);
-  EXPECT_GT(verdicts[Verdict::unreachable] + verdicts[Verdict::out_of_workspace], 50);
+  EXPECT_GT(verdicts[Verdict::collision_object], 10);
+  EXPECT_GT(verdicts[Verdict::collision_arm], 10);
+  EXPECT_GT(verdicts[Verdict::unreachable], 50);
+  EXPECT_GT(verdicts[Verdict::out_of_workspace], 50);
   std::cout << beside << " of " << trials << " walked beside; verdicts";
   for (const auto& [v, n] : verdicts) std::cout << " " << to_string(v) << " " << n;
   std::cout << "\n";
