@@ -93,12 +93,14 @@ void Offer::wait() const {
 namespace {
 
 // The round trip of `bounces` flag hand-offs with the helper, after a few to wake it (ns); -1
-// when the helper is busy. A measurement that outlasts kMeasureFor (a preempted thread: one core,
-// or a loaded machine) is ended by a flag of -1 and counts as far apart.
+// when the helper is busy. The helper may take kWakeFor to answer first (a sleeping thread on an
+// idle virtual core took over 0.5 ms here); timed bounces that outlast kMeasureFor (a preempted
+// thread: one core, or a loaded machine) end with a flag of -1 and count as far apart.
+constexpr auto kWakeFor = std::chrono::milliseconds(50);
 constexpr auto kMeasureFor = std::chrono::microseconds(500);
+constexpr int kBounces = 64;
 double measure_round_trip(int bounces) {
   constexpr int kWarm = 8;
-  constexpr double kFarApart = 1e9;
   const auto flag = std::make_shared<std::atomic<int>>(0);
   const int total = kWarm + bounces;
   std::function<void()> job = [flag, total] {
@@ -111,17 +113,20 @@ double measure_round_trip(int bounces) {
     }
   };
   if (!detail::try_run_on_helper(job)) return -1;
-  const auto deadline = std::chrono::steady_clock::now() + kMeasureFor;
+  auto deadline = std::chrono::steady_clock::now() + kWakeFor;
   std::chrono::steady_clock::time_point start;
   for (int i = 0; i < total; ++i) {
-    if (i == kWarm) start = std::chrono::steady_clock::now();
+    if (i == kWarm) {
+      start = std::chrono::steady_clock::now();
+      deadline = start + kMeasureFor;
+    }
     flag->store(2 * i + 1, std::memory_order_release);
     while (flag->load(std::memory_order_acquire) != 2 * i + 2) {
       spin_pause();
       if (std::chrono::steady_clock::now() > deadline) {
         int expected = 2 * i + 1;  // the helper has not answered: it stops at -1
         if (flag->compare_exchange_strong(expected, -1, std::memory_order_acq_rel))
-          return kFarApart;
+          return kHelperFarApartNs;
       }
     }
   }
@@ -136,6 +141,10 @@ std::atomic<bool> measuring{false};
 
 }  // namespace
 
+double measure_helper_round_trip_ns() {
+  return beside_pays() ? measure_round_trip(kBounces) : -1;
+}
+
 double helper_round_trip_ns() {
   if (!beside_pays()) return -1;
   const long long now = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -146,7 +155,7 @@ double helper_round_trip_ns() {
   bool idle = false;
   if ((last == 0 || now - last > kRemeasureNs) &&
       measuring.compare_exchange_strong(idle, true, std::memory_order_acq_rel)) {
-    if (const double rt = measure_round_trip(64); rt > 0) {
+    if (const double rt = measure_round_trip(kBounces); rt > 0) {
       round_trip_ns.store(rt, std::memory_order_relaxed);
       measured_at_ns.store(now, std::memory_order_relaxed);
     }

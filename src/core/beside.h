@@ -204,6 +204,10 @@ void spin_pause();
 // virtual machine's host may move its cores); between, the last measurement. Negative when
 // beside_pays() is false or the helper has never been free to measure.
 double helper_round_trip_ns();
+// One measurement now, uncached: -1 as above, kHelperFarApartNs when cut short (a preempted
+// thread, 0.5 ms; the helper's first answer may take 50 ms to wake it).
+double measure_helper_round_trip_ns();
+inline constexpr double kHelperFarApartNs = 1e9;
 // Where the round trip stays under this, a hand-off per few hundred nanoseconds of work pays (the
 // rehearsal's walk beside its checks: on this project's two-core virtual machine, 1.5 times
 // faster where its cores shared a cache, slower where they sat apart, at 400-500 ns).

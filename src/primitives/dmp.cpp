@@ -210,9 +210,11 @@ bool same_values(const auto& a, const auto& b) {
   return a.size() == b.size() && std::equal(a.data(), a.data() + a.size(), b.data());
 }
 
+// The weights first: DMPs of one basis (every behavior's) differ there, and a miss ends sooner.
 bool same_forcing(const Lwr& a, const Lwr& b) {
-  return a.kind == b.kind && same_values(a.centers, b.centers) && same_values(a.widths, b.widths) &&
-         same_values(a.offsets, b.offsets) && same_values(a.slopes, b.slopes);
+  return a.kind == b.kind && same_values(a.offsets, b.offsets) &&
+         same_values(a.centers, b.centers) && same_values(a.widths, b.widths) &&
+         same_values(a.slopes, b.slopes);
 }
 
 // About 160 KB an entry at the cap, so at most 1.3 MB a thread; a longer rollout is not kept.

@@ -179,6 +179,12 @@ TEST(Beside, TheHelpersRoundTripIsMeasuredWhereThereIsAHelper) {
     const ScopedEnv two("COGIL_THREADS", "2");
     const double rt = helper_round_trip_ns();
     EXPECT_GT(rt, 0);
+    // A measurement is cut short only when a thread is preempted: of 20, one at least completes.
+    double least = kHelperFarApartNs;
+    for (int i = 0; i < 20 && least >= kHelperFarApartNs; ++i)
+      least = std::min(least, measure_helper_round_trip_ns());
+    EXPECT_GT(least, 0);
+    EXPECT_LT(least, kHelperFarApartNs);
     EXPECT_EQ(close_beside_pays(), rt < kCloseCoresRoundTripNs);
   }
   const ScopedEnv one("COGIL_THREADS", "1");
