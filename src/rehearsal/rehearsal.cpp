@@ -143,7 +143,6 @@ struct alignas(64) Pose {
   JointVector q;        // eq 76's answer (the closest pose on a miss)
   ArmPoints points;     // its joints' and tool point's positions
   double largest_miss;  // the worst miss so far, this via point's included
-  int worst;            // where it was, -1 while none
 };
 
 // Eqs 74-76 along the path: each via point's working-space test and eq 76's answer, warm-started
@@ -187,7 +186,6 @@ class alignas(64) PathWalk {
     pose.q = ik.q;
     pose.points = arm_points(ws_, a_.dof);
     pose.largest_miss = largest_miss_;
-    pose.worst = worst_;
     if (!pushes_ && largest_miss_ > options_.reach_tolerance) return end(Verdict::unreachable, k);
     return true;
   }
@@ -285,6 +283,17 @@ class alignas(64) PathChecks {
   int via_point_ = -1;
 };
 
+// f(m, j, k) for point j of motion m, via point k of the whole motion, in order while f returns
+// true; the via point where f stopped, or the count of via points.
+template <typename F>
+int for_each_via_point(const std::vector<BehaviorMotion>& motion, F&& f) {
+  int k = 0;
+  for (const BehaviorMotion& m : motion)
+    for (std::size_t j = 0; j < m.trajectory.size(); ++j, ++k)
+      if (!f(m, j, k)) return k;
+  return k;
+}
+
 const std::string& behavior_at(const std::vector<BehaviorMotion>& motion, int k) {
   for (const BehaviorMotion& m : motion) {
     if (k < static_cast<int>(m.trajectory.size())) return m.behavior;
@@ -353,13 +362,11 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
   // One after the other, via point by via point.
   const auto in_turn = [&](PathChecks& checks) {
     Pose pose;
-    int k = 0;
-    for (const BehaviorMotion& m : motion)
-      for (std::size_t j = 0; j < m.trajectory.size(); ++j, ++k) {
-        if (!walk.next(m, j, k, pose) || !checks.next(m, k, pose))
-          return outcome(motion, push, walk, checks, std::move(passed), pose, k, options);
-        passed.push_back(pose.q);
-      }
+    const int k = for_each_via_point(motion, [&](const BehaviorMotion& m, std::size_t j, int k) {
+      if (!walk.next(m, j, k, pose) || !checks.next(m, k, pose)) return false;
+      passed.push_back(pose.q);
+      return true;
+    });
     return outcome(motion, push, walk, checks, std::move(passed), pose, k, options);
   };
   using Beside = RehearsalOptions::Beside;
@@ -378,12 +385,11 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
   alignas(64) std::atomic<bool> walked{false};                      // by the walk, at its end
   alignas(64) std::exception_ptr walk_error;  // eq 76's input errors, thrown where in_turn would
   const auto walk_all = [&] {
-    int k = 0;
-    for (const BehaviorMotion& m : motion)
-      for (std::size_t j = 0; j < m.trajectory.size(); ++j, ++k) {
-        if (k > stop.load(std::memory_order_relaxed) || !walk.next(m, j, k, poses[k])) return;
-        posed.store(k + 1, std::memory_order_release);
-      }
+    for_each_via_point(motion, [&](const BehaviorMotion& m, std::size_t j, int k) {
+      if (k > stop.load(std::memory_order_relaxed) || !walk.next(m, j, k, poses[k])) return false;
+      posed.store(k + 1, std::memory_order_release);
+      return true;
+    });
   };
   Offer offer([&] {
     try {
@@ -406,13 +412,15 @@ Rehearsal rehearse(const RobotModel& model, Arm arm, const std::vector<BehaviorM
     return true;
   };
   const auto check_all = [&] {
-    int k = 0;
-    for (const BehaviorMotion& m : motion)
-      for (std::size_t j = 0; j < m.trajectory.size(); ++j, ++k) {
-        if (!posed_yet(k)) return;
-        if (!checks.next(m, k, poses[k])) return stop.store(k, std::memory_order_relaxed);
-        passed.push_back(poses[k].q);
+    for_each_via_point(motion, [&](const BehaviorMotion& m, std::size_t, int k) {
+      if (!posed_yet(k)) return false;
+      if (!checks.next(m, k, poses[k])) {
+        stop.store(k, std::memory_order_relaxed);
+        return false;
       }
+      passed.push_back(poses[k].q);
+      return true;
+    });
   };
   try {
     check_all();
